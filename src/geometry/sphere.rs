@@ -1,0 +1,153 @@
+//! The sphere: `sphere { centre, radius }`.
+
+use glam::{DVec2, DVec3};
+
+use super::LocalHit;
+use crate::math::{Aabb, Ray};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sphere {
+    pub centre: DVec3,
+    pub radius: f64,
+}
+
+impl Sphere {
+    pub fn new(centre: DVec3, radius: f64) -> Sphere {
+        Sphere { centre, radius }
+    }
+
+    /// Both crossings of the ray (unit direction) with the sphere, nearest first.
+    ///
+    /// The discriminant is formed from the ray's closest approach to the centre rather than from
+    /// b^2 - 4ac (Haines et al., "Precision Improvements for Ray/Sphere Intersection", Ray Tracing
+    /// Gems, 2019): a small sphere far from the ray origin keeps its digits.
+    pub fn crossings(&self, ray: &Ray) -> Option<(f64, f64)> {
+        let f = ray.origin - self.centre;
+        let b = f.dot(ray.dir);
+        let r2 = self.radius * self.radius;
+        let closest = f - ray.dir * b;
+        let disc = r2 - closest.length_squared();
+        if disc < 0.0 {
+            return None;
+        }
+        let c = f.length_squared() - r2;
+        let q = -b - b.signum() * disc.sqrt();
+        let (t0, t1) = if q == 0.0 { (0.0, 0.0) } else { (c / q, q) };
+        Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
+    }
+
+    pub fn hit_at(&self, ray: &Ray, t: f64) -> LocalHit {
+        let raw = ray.at(t) - self.centre;
+        let len = raw.length();
+        // Re-project onto the surface: the point is then exact to a few ulps of its magnitude.
+        let normal = if len > 0.0 { raw / len } else { DVec3::Y };
+        LocalHit {
+            t,
+            point: self.centre + normal * self.radius,
+            normal,
+            uv: self.uv(normal),
+            part: 0,
+        }
+    }
+
+    pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
+        let (t0, t1) = self.crossings(ray)?;
+        let t = if t0 > tmin { t0 } else { t1 };
+        (t > tmin && t < tmax).then(|| self.hit_at(ray, t))
+    }
+
+    pub fn intersect_all(&self, ray: &Ray, out: &mut Vec<LocalHit>) {
+        if let Some((t0, t1)) = self.crossings(ray) {
+            out.push(self.hit_at(ray, t0));
+            out.push(self.hit_at(ray, t1));
+        }
+    }
+
+    pub fn inside(&self, p: DVec3) -> bool {
+        (p - self.centre).length_squared() <= self.radius * self.radius
+    }
+
+    pub fn bounds(&self) -> Aabb {
+        let r = DVec3::splat(self.radius.abs());
+        Aabb::new(self.centre - r, self.centre + r)
+    }
+
+    /// POV-Ray's uv on a sphere: u around the y axis from -x... (0..1), v from the south pole.
+    pub fn uv(&self, n: DVec3) -> DVec2 {
+        let phi = (-n.z).atan2(n.x);
+        let u = (phi / std::f64::consts::TAU).rem_euclid(1.0);
+        let v = 0.5 + n.y.clamp(-1.0, 1.0).asin() / std::f64::consts::PI;
+        DVec2::new(u, v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ray(o: DVec3, d: DVec3) -> Ray {
+        Ray::new(o, d.normalize())
+    }
+
+    #[test]
+    fn hit_distance_and_normal_from_outside() {
+        let s = Sphere::new(DVec3::new(0.0, 0.0, 5.0), 1.0);
+        let h = s
+            .intersect(&ray(DVec3::ZERO, DVec3::Z), 0.0, f64::INFINITY)
+            .unwrap();
+        assert!((h.t - 4.0).abs() < 1e-12);
+        assert!((h.normal - DVec3::new(0.0, 0.0, -1.0)).length() < 1e-12);
+    }
+
+    #[test]
+    fn ray_from_inside_hits_the_far_side() {
+        let s = Sphere::new(DVec3::ZERO, 2.0);
+        let h = s
+            .intersect(&ray(DVec3::ZERO, DVec3::X), 0.0, f64::INFINITY)
+            .unwrap();
+        assert!((h.t - 2.0).abs() < 1e-12);
+        // The geometric normal points outward even when the ray leaves.
+        assert!((h.normal - DVec3::X).length() < 1e-12);
+    }
+
+    #[test]
+    fn tangent_ray_touches_once_and_a_near_miss_misses() {
+        let s = Sphere::new(DVec3::ZERO, 1.0);
+        let h = s
+            .intersect(
+                &ray(DVec3::new(-5.0, 1.0, 0.0), DVec3::X),
+                0.0,
+                f64::INFINITY,
+            )
+            .unwrap();
+        assert!((h.t - 5.0).abs() < 1e-6);
+        assert!(
+            s.intersect(
+                &ray(DVec3::new(-5.0, 1.0 + 1e-9, 0.0), DVec3::X),
+                0.0,
+                f64::INFINITY
+            )
+            .is_none()
+        );
+    }
+
+    #[test]
+    fn small_sphere_far_away_keeps_precision() {
+        let s = Sphere::new(DVec3::new(0.0, 0.0, 1e6), 1e-3);
+        let h = s
+            .intersect(&ray(DVec3::ZERO, DVec3::Z), 0.0, f64::INFINITY)
+            .unwrap();
+        assert!((h.t - (1e6 - 1e-3)).abs() < 1e-9, "{}", h.t);
+        // On the surface to a few ulps of the point's magnitude (an ulp of 1e6 is 1.2e-10).
+        assert!(((h.point - s.centre).length() - 1e-3).abs() < 5e-10);
+    }
+
+    #[test]
+    fn behind_the_origin_is_no_hit() {
+        let s = Sphere::new(DVec3::new(0.0, 0.0, -5.0), 1.0);
+        assert!(
+            s.intersect(&ray(DVec3::ZERO, DVec3::Z), 0.0, f64::INFINITY)
+                .is_none()
+        );
+    }
+}

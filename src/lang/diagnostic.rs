@@ -1,0 +1,251 @@
+//! Every problem Prism reports about a scene: a stable code, a message, the span underlined with
+//! a label, a help line, and the trace of macro calls and includes that led there. A
+//! `Diagnostic` is plain data; `Report` pairs it with the source map so miette can draw it.
+
+use std::fmt;
+use std::sync::Arc;
+
+use miette::{LabeledSpan, NamedSource, SourceSpan};
+
+use super::source::{SourceMap, Span};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Severity {
+    Error,
+    Warning,
+}
+
+/// One step of the path to an error: the call or include it happened in.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TraceStep {
+    /// Inside macro `name`, called at `span`.
+    Macro { name: String, call: Span },
+    /// Inside a file included at `span`.
+    Include { directive: Span },
+}
+
+/// A diagnostic: boxed, so the `Result`s that carry one stay small on the happy path.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Diagnostic(Box<DiagnosticData>);
+
+impl std::ops::Deref for Diagnostic {
+    type Target = DiagnosticData;
+    fn deref(&self) -> &DiagnosticData {
+        &self.0
+    }
+}
+
+impl std::ops::DerefMut for Diagnostic {
+    fn deref_mut(&mut self) -> &mut DiagnosticData {
+        &mut self.0
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct DiagnosticData {
+    pub severity: Severity,
+    /// Stable and documented: `prism::parse::syntax`, `prism::eval::expected_vector`, ...
+    pub code: &'static str,
+    pub message: String,
+    pub span: Option<Span>,
+    pub label: String,
+    pub help: Option<String>,
+    /// Innermost first.
+    pub trace: Vec<TraceStep>,
+}
+
+impl Diagnostic {
+    pub fn error(code: &'static str, message: impl Into<String>) -> Diagnostic {
+        Diagnostic(Box::new(DiagnosticData {
+            severity: Severity::Error,
+            code,
+            message: message.into(),
+            span: None,
+            label: String::new(),
+            help: None,
+            trace: Vec::new(),
+        }))
+    }
+
+    pub fn warning(code: &'static str, message: impl Into<String>) -> Diagnostic {
+        let mut d = Diagnostic::error(code, message);
+        d.severity = Severity::Warning;
+        d
+    }
+
+    pub fn at(mut self, span: Span, label: impl Into<String>) -> Diagnostic {
+        self.span = Some(span);
+        self.label = label.into();
+        self
+    }
+
+    pub fn help(mut self, help: impl Into<String>) -> Diagnostic {
+        self.help = Some(help.into());
+        self
+    }
+
+    pub fn is_error(&self) -> bool {
+        self.severity == Severity::Error
+    }
+
+    /// The report as plain text, one line per part: what the snapshot tests compare and what
+    /// `--quiet` tools can grep.
+    pub fn plain(&self, sources: &SourceMap) -> String {
+        let mut out = String::new();
+        let kind = match self.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+        };
+        out.push_str(&format!("{kind}[{}]: {}\n", self.code, self.message));
+        if let Some(span) = self.span {
+            out.push_str(&format!(
+                "  --> {}: {} `{}`\n",
+                sources.location(span),
+                self.label,
+                sources.text(span).lines().next().unwrap_or("")
+            ));
+        }
+        for step in &self.trace {
+            out.push_str(&format!("  {}\n", step.describe(sources)));
+        }
+        if let Some(help) = &self.help {
+            out.push_str(&format!("  help: {help}\n"));
+        }
+        out
+    }
+}
+
+impl TraceStep {
+    pub fn describe(&self, sources: &SourceMap) -> String {
+        match self {
+            TraceStep::Macro { name, call } => {
+                format!("in macro {name} called from {}", sources.location(*call))
+            }
+            TraceStep::Include { directive } => {
+                format!("included from {}", sources.location(*directive))
+            }
+        }
+    }
+
+    pub fn span(&self) -> Span {
+        match self {
+            TraceStep::Macro { call, .. } => *call,
+            TraceStep::Include { directive } => *directive,
+        }
+    }
+}
+
+/// A diagnostic made ready for miette: its own copy of the file text it points into.
+#[derive(Debug)]
+pub struct Report {
+    severity: Severity,
+    code: &'static str,
+    message: String,
+    help: Option<String>,
+    source: Option<NamedSource<Arc<str>>>,
+    labels: Vec<LabeledSpan>,
+    related: Vec<Report>,
+}
+
+impl Report {
+    pub fn new(diag: &Diagnostic, sources: &SourceMap) -> Report {
+        let (source, labels) = match diag.span {
+            Some(span) if (span.file as usize) < sources.files().len() => {
+                let file = sources.file(span.file);
+                let (line, col) = file.line_col(span.start);
+                let label = if diag.label.is_empty() {
+                    format!("{}:{line}:{col}", file.name)
+                } else {
+                    format!("{} ({}:{line}:{col})", diag.label, file.name)
+                };
+                (
+                    Some(NamedSource::new(file.name.clone(), file.text.clone())),
+                    vec![LabeledSpan::new_with_span(
+                        Some(label),
+                        SourceSpan::new((span.start as usize).into(), span.len()),
+                    )],
+                )
+            }
+            _ => (None, Vec::new()),
+        };
+        let related = diag
+            .trace
+            .iter()
+            .map(|step| {
+                let note = Diagnostic::warning("prism::trace", step.describe(sources)).at(
+                    step.span(),
+                    match step {
+                        TraceStep::Macro { .. } => "called here",
+                        TraceStep::Include { .. } => "included here",
+                    },
+                );
+                let mut r = Report::new(&note, sources);
+                r.code = "";
+                r
+            })
+            .collect();
+        Report {
+            severity: diag.severity,
+            code: diag.code,
+            message: diag.message.clone(),
+            help: diag.help.clone(),
+            source,
+            labels,
+            related,
+        }
+    }
+}
+
+impl fmt::Display for Report {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for Report {}
+
+impl miette::Diagnostic for Report {
+    fn code<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        if self.code.is_empty() {
+            None
+        } else {
+            Some(Box::new(self.code))
+        }
+    }
+
+    fn severity(&self) -> Option<miette::Severity> {
+        Some(match self.severity {
+            Severity::Error => miette::Severity::Error,
+            Severity::Warning if self.code.is_empty() => miette::Severity::Advice,
+            Severity::Warning => miette::Severity::Warning,
+        })
+    }
+
+    fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
+        self.help
+            .as_ref()
+            .map(|h| Box::new(h) as Box<dyn fmt::Display>)
+    }
+
+    fn source_code(&self) -> Option<&dyn miette::SourceCode> {
+        self.source.as_ref().map(|s| s as &dyn miette::SourceCode)
+    }
+
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
+        if self.labels.is_empty() {
+            None
+        } else {
+            Some(Box::new(self.labels.iter().cloned()))
+        }
+    }
+
+    fn related<'a>(&'a self) -> Option<Box<dyn Iterator<Item = &'a dyn miette::Diagnostic> + 'a>> {
+        if self.related.is_empty() {
+            None
+        } else {
+            Some(Box::new(
+                self.related.iter().map(|r| r as &dyn miette::Diagnostic),
+            ))
+        }
+    }
+}

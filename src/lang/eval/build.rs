@@ -1,0 +1,1556 @@
+//! Blocks to scene types: camera, lights, objects and their modifiers, pigments, finishes,
+//! textures, interiors, global settings. Each builder reads its block's elements in order through
+//! the cursor, so directives and macro calls may stand between any two of them.
+
+use std::rc::Rc;
+use std::sync::Arc;
+
+use glam::DVec3;
+
+use super::expr::{colour_of, type_error};
+use super::value::Value;
+use super::{EResult, Evaluator};
+use crate::geometry::transform::Transform;
+use crate::geometry::{Plane, Shape, Sphere};
+use crate::lang::ast::{Block, Element, Expr, Keyword};
+use crate::lang::diagnostic::Diagnostic;
+use crate::lang::source::{SourceRef, Span};
+use crate::scene::camera::Projection;
+use crate::scene::light::{LightKind, Spot};
+use crate::scene::texture::{Pattern, PigmentKind};
+use crate::scene::{
+    Camera, CsgOp, Finish, Geometry, Interior, Light, Object, Pigment, Reflection, Rgbft, Texture,
+};
+
+/// POV-Ray features Prism does not support: a clear error instead of a syntax error.
+const UNSUPPORTED: &[&str] = &[
+    "isosurface",
+    "media",
+    "radiosity",
+    "photons",
+    "fog",
+    "sky_sphere",
+    "rainbow",
+    "height_field",
+    "text",
+    "blob",
+    "lathe",
+    "sor",
+    "prism",
+    "superellipsoid",
+    "julia_fractal",
+    "bicubic_patch",
+    "polygon",
+    "sphere_sweep",
+    "quadric",
+    "poly",
+    "cubic",
+    "quartic",
+    "parametric",
+    "normal",
+    "bump_map",
+    "clipped_by",
+    "function",
+    "spline",
+    "interior_texture",
+    "material_map",
+    "light_group",
+    "subsurface",
+    "irid",
+    "scattering",
+    "density",
+    "looks_like",
+    "projected_through",
+    "pigment_map",
+    "texture_map",
+    "normal_map",
+    "slope_map",
+    "ovus",
+    "lemon",
+];
+
+/// Shapes POV-Ray has that Prism will support but this build does not yet.
+const NOT_YET: &[&str] = &[
+    "box",
+    "cylinder",
+    "cone",
+    "torus",
+    "disc",
+    "triangle",
+    "smooth_triangle",
+    "mesh",
+    "mesh2",
+];
+
+const OBJECT_MODIFIERS: &[&str] = &[
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
+    "pigment",
+    "finish",
+    "texture",
+    "interior",
+    "material",
+    "no_shadow",
+    "no_image",
+    "no_reflection",
+    "inverse",
+    "hollow",
+    "double_illuminate",
+    "bounded_by",
+];
+
+const FINISH_KEYWORDS: &[&str] = &[
+    "ambient",
+    "diffuse",
+    "brilliance",
+    "phong",
+    "phong_size",
+    "specular",
+    "roughness",
+    "metallic",
+    "reflection",
+    "conserve_energy",
+    "emission",
+    "crand",
+    "reflection_exponent",
+];
+
+const CAMERA_KEYWORDS: &[&str] = &[
+    "perspective",
+    "orthographic",
+    "location",
+    "look_at",
+    "up",
+    "right",
+    "sky",
+    "direction",
+    "angle",
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
+];
+
+const LIGHT_KEYWORDS: &[&str] = &[
+    "color",
+    "shadowless",
+    "spotlight",
+    "parallel",
+    "point_at",
+    "radius",
+    "falloff",
+    "tightness",
+    "fade_distance",
+    "fade_power",
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
+];
+
+const PIGMENT_KEYWORDS: &[&str] = &[
+    "color",
+    "rgb",
+    "checker",
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
+    "quick_color",
+];
+
+const GLOBAL_KEYWORDS: &[&str] = &[
+    "assumed_gamma",
+    "ambient_light",
+    "max_trace_level",
+    "adc_bailout",
+];
+
+/// A camera as written: POV-Ray applies its modifiers in a fixed order once the block ends, and a
+/// declared camera can be modified again (`camera { Cam rotate y*30 }`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CameraSpec {
+    pub projection: Projection,
+    pub location: DVec3,
+    pub direction: DVec3,
+    pub up: DVec3,
+    pub right: DVec3,
+    pub sky: DVec3,
+    pub look_at: Option<DVec3>,
+    pub angle: Option<f64>,
+    pub transform: Option<Transform>,
+}
+
+impl Default for CameraSpec {
+    fn default() -> Self {
+        let c = Camera::default();
+        CameraSpec {
+            projection: Projection::Perspective,
+            location: c.location,
+            direction: c.direction,
+            up: c.up,
+            right: c.right,
+            sky: DVec3::Y,
+            look_at: None,
+            angle: None,
+            transform: None,
+        }
+    }
+}
+
+impl CameraSpec {
+    /// POV-Ray's order: right and direction as given, then `angle` (only the direction's
+    /// length), then `look_at` (turning all three, keeping their lengths and the handedness),
+    /// then the transforms.
+    pub fn resolve(&self) -> Result<Camera, String> {
+        let mut d = self.direction;
+        let mut r = self.right;
+        let mut u = self.up;
+        if d.length_squared() == 0.0 {
+            return Err("the camera's direction is <0, 0, 0>".into());
+        }
+        if let Some(angle) = self.angle
+            && self.projection == Projection::Perspective {
+                if !(angle > 0.0 && angle < 180.0) {
+                    return Err(format!(
+                        "a perspective camera's angle must be between 0 and 180, found {angle}"
+                    ));
+                }
+                d = d.normalize() * (r.length() / (2.0 * (angle.to_radians() / 2.0).tan()));
+            }
+        if let Some(target) = self.look_at {
+            let (dl, ul, rl) = (d.length(), u.length(), r.length());
+            let handed = u.cross(d).dot(r);
+            let dir = target - self.location;
+            if dir.length_squared() < 1e-10 {
+                return Err("the camera's location and look_at are the same point".into());
+            }
+            let dn = dir.normalize();
+            let cross = self.sky.cross(dn);
+            let rn = if cross.abs().max_element() < 1e-10 {
+                r.normalize_or_zero()
+            } else {
+                cross.normalize()
+            };
+            let un = dn.cross(rn);
+            d = dn * dl;
+            r = rn * if handed > 0.0 { rl } else { -rl };
+            u = un * ul;
+        }
+        let mut cam = Camera {
+            projection: self.projection,
+            location: self.location,
+            direction: d,
+            right: r,
+            up: u,
+        };
+        if let Some(t) = &self.transform {
+            cam.location = t.point(cam.location);
+            cam.direction = t.vector(cam.direction);
+            cam.right = t.vector(cam.right);
+            cam.up = t.vector(cam.up);
+        }
+        Ok(cam)
+    }
+}
+
+fn is_object_keyword(k: &str) -> bool {
+    matches!(
+        k,
+        "sphere" | "plane" | "object" | "union" | "merge" | "intersection" | "difference"
+    )
+}
+
+impl Evaluator<'_> {
+    /// One top-level element of the scene.
+    pub(super) fn statement(&mut self, el: Element) -> EResult<()> {
+        match &el {
+            Element::Block(b) => {
+                let k = b.keyword.name;
+                match k {
+                    "camera" => {
+                        let spec = self.camera_block(b, None)?;
+                        self.set_camera(&spec, b.span)
+                    }
+                    "light_source" => {
+                        let l = self.light_block(b, None)?;
+                        self.scene.lights.push(l);
+                        Ok(())
+                    }
+                    "background" => {
+                        self.scene.background = self.in_block(&b.body, |ev| {
+                            let c = ev.expect_colour("the background colour")?;
+                            ev.expect_end("background")?;
+                            Ok(c)
+                        })?;
+                        Ok(())
+                    }
+                    "global_settings" => self.global_settings(b),
+                    _ if is_object_keyword(k) => {
+                        match self.object_or_light(b)? {
+                            ObjectOrLight::Object(o) => self.scene.objects.push(o),
+                            ObjectOrLight::Light(l) => self.scene.lights.push(l),
+                        }
+                        Ok(())
+                    }
+                    _ => Err(self.unknown_statement(&b.keyword)),
+                }
+            }
+            Element::Keyword(k) => Err(self.unknown_statement(k)),
+            Element::Expr(e) => {
+                // A declared camera or light on its own is not POV-Ray either; say what is.
+                let v = self.eval(e)?;
+                Err(Diagnostic::error(
+                    "prism::eval::stray_value",
+                    format!("{} cannot stand on its own here", v.kind()),
+                )
+                .at(e.span(), "a value where a statement is expected")
+                .help(match v {
+                    Value::Object(_) => "place a declared object with `object { Name }`",
+                    _ => "a statement is an object, a camera, a light_source, a #declare, ...",
+                }))
+            }
+            Element::Comma(s) | Element::Semicolon(s) => Err(Diagnostic::error(
+                "prism::parse::stray_punctuation",
+                format!("unexpected `{}`", self.source_text(*s)),
+            )
+            .at(*s, "nothing expects this here")
+            .help("a `;` ends a #declare of a number, vector or colour; commas separate values inside a block")),
+            Element::Bracket(b) => Err(Diagnostic::error(
+                "prism::parse::stray_bracket",
+                "a `[ ... ]` entry outside a map",
+            )
+            .at(b.span, "not inside a color_map")),
+            Element::Directive(_) => unreachable!("the cursor runs directives"),
+        }
+    }
+
+    fn set_camera(&mut self, spec: &CameraSpec, span: Span) -> EResult<()> {
+        match spec.resolve() {
+            Ok(c) => {
+                if self.camera_seen {
+                    self.warn(
+                        Diagnostic::warning(
+                            "prism::eval::second_camera",
+                            "a second camera replaces the first",
+                        )
+                        .at(span, "this camera is used"),
+                    );
+                }
+                self.camera_seen = true;
+                self.scene.camera = c;
+                Ok(())
+            }
+            Err(msg) => Err(Diagnostic::error("prism::eval::camera", msg)
+                .at(span, "this camera")
+                .help("give the camera a location and a look_at point that differ")),
+        }
+    }
+
+    fn unknown_statement(&self, k: &Keyword) -> Diagnostic {
+        if UNSUPPORTED.contains(&k.name) {
+            return unsupported(k);
+        }
+        if NOT_YET.contains(&k.name) {
+            return Diagnostic::error(
+                "prism::unsupported::shape",
+                format!(
+                    "`{}` is a POV-Ray shape this build of Prism does not support yet",
+                    k.name
+                ),
+            )
+            .at(k.span, "not supported yet");
+        }
+        let mut d = Diagnostic::error(
+            "prism::eval::unexpected_keyword",
+            format!("`{}` cannot start a statement", k.name),
+        )
+        .at(k.span, "not a statement");
+        let starts = [
+            "camera",
+            "light_source",
+            "background",
+            "global_settings",
+            "sphere",
+            "plane",
+            "object",
+            "union",
+            "merge",
+            "intersection",
+            "difference",
+        ];
+        if let Some(s) = super::suggest(k.name, starts) {
+            d = d.help(format!("did you mean `{s}`?"));
+        } else {
+            d = d.help("a statement is an object (sphere, plane, union, ...), a camera, a light_source, a background, global_settings or a directive");
+        }
+        d
+    }
+
+    /// Any block where a value is expected (`#declare X = block`, a macro argument).
+    pub(super) fn block_value(&mut self, b: &Rc<Block>) -> EResult<Value> {
+        let k = b.keyword.name;
+        Ok(match k {
+            "pigment" => Value::Pigment(Rc::new(self.pigment_block(b)?)),
+            "finish" => Value::Finish(Rc::new(self.finish_block(b, self.defaults.finish)?)),
+            "texture" => Value::Texture(Rc::new(self.texture_block(b, None)?)),
+            "interior" => Value::Interior(Rc::new(self.interior_block(b, Interior::default())?)),
+            "camera" => Value::Camera(Rc::new(self.camera_block(b, None)?)),
+            "light_source" => Value::Light(Rc::new(self.light_block(b, None)?)),
+            "transform" => Value::Transform(Rc::new(self.transform_block(b)?)),
+            "color" | "colour" => {
+                return Err(Diagnostic::error(
+                    "prism::parse::colour_block",
+                    "a colour is written without braces",
+                )
+                .at(b.span, "not a block")
+                .help("write `color rgb <1, 0, 0>`"));
+            }
+            _ if is_object_keyword(k) => match self.object_or_light(b)? {
+                ObjectOrLight::Object(o) => Value::Object(Rc::new(o)),
+                ObjectOrLight::Light(l) => Value::Light(Rc::new(l)),
+            },
+            _ => return Err(self.unknown_statement(&b.keyword)),
+        })
+    }
+
+    /// An element where a value is expected.
+    pub(super) fn element_value(&mut self, el: &Element) -> EResult<Value> {
+        match el {
+            Element::Expr(e) => self.eval(e),
+            Element::Block(b) => self.block_value(b),
+            other => Err(
+                Diagnostic::error("prism::eval::expected_value", "expected a value")
+                    .at(other.span(), "not a value"),
+            ),
+        }
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Reading arguments
+    // -----------------------------------------------------------------------------------------
+
+    fn expect_expr(&mut self, what: &str, example: &str) -> EResult<Rc<Expr>> {
+        match self.next()? {
+            Some(Element::Expr(e)) => Ok(e),
+            Some(other) => Err(Diagnostic::error(
+                "prism::eval::expected_value",
+                format!("expected {what}, found {}", describe(&other)),
+            )
+            .at(other.span(), format!("{what} is expected here"))
+            .help(format!("write {what} like {example}"))),
+            None => Err(Diagnostic::error(
+                "prism::eval::expected_value",
+                format!("expected {what}, found the end of the block"),
+            )
+            .at(self.end_span(), format!("{what} is missing"))
+            .help(format!("write {what} like {example}"))),
+        }
+    }
+
+    fn expect_float(&mut self, what: &str) -> EResult<f64> {
+        let e = self.expect_expr(what, "0.5")?;
+        self.float(&e, what)
+    }
+
+    fn expect_vector(&mut self, what: &str) -> EResult<DVec3> {
+        let e = self.expect_expr(what, "<1, 2, 3>")?;
+        self.vector(&e, what)
+    }
+
+    fn expect_colour(&mut self, what: &str) -> EResult<Rgbft> {
+        let e = self.expect_expr(what, "rgb <1, 0.5, 0>")?;
+        self.colour(&e)
+    }
+
+    /// A keyword's optional value: `metallic` alone or `metallic 0.5`.
+    fn optional_float(&mut self, default: f64) -> EResult<f64> {
+        if let Some(Element::Expr(e)) = self.peek()? {
+            self.advance();
+            return self.float(&e, "this value");
+        }
+        Ok(default)
+    }
+
+    fn expect_end(&mut self, block: &str) -> EResult<()> {
+        match self.peek()? {
+            None => Ok(()),
+            Some(el) => Err(Diagnostic::error(
+                "prism::eval::unexpected",
+                format!("unexpected {} in `{block}`", describe(&el)),
+            )
+            .at(el.span(), "nothing more is expected here")),
+        }
+    }
+
+    /// An element a block's builder does not accept: names the likely intent.
+    fn unexpected(&self, el: &Element, block: &str, valid: &[&str]) -> Diagnostic {
+        match el {
+            Element::Keyword(k) if UNSUPPORTED.contains(&k.name) => unsupported(k),
+            Element::Keyword(k) => {
+                let mut d = Diagnostic::error(
+                    "prism::eval::unexpected_keyword",
+                    format!("`{}` is not valid in `{block}`", k.name),
+                )
+                .at(k.span, format!("not valid in {block}"));
+                if let Some(s) = super::suggest(k.name, valid.iter().copied()) {
+                    d = d.help(format!("did you mean `{s}`?"));
+                } else {
+                    d = d.help(format!("`{block}` takes: {}", valid.join(", ")));
+                }
+                d
+            }
+            Element::Expr(e) => match &**e {
+                Expr::Ident(name, _, _) if !self.scopes.is_defined(&name.text) => {
+                    let mut d = Diagnostic::error(
+                        "prism::eval::unknown_keyword",
+                        format!("unknown keyword `{}` in `{block}`", name.text),
+                    )
+                    .at(name.span, "neither a keyword nor a declared name");
+                    let candidates = valid.iter().copied().chain(self.scopes.names());
+                    if let Some(s) = super::suggest(&name.text, candidates) {
+                        d = d.help(format!("did you mean `{s}`?"));
+                    } else {
+                        d = d.help(format!("`{block}` takes: {}", valid.join(", ")));
+                    }
+                    d
+                }
+                _ => Diagnostic::error(
+                    "prism::eval::unexpected_value",
+                    format!("unexpected value in `{block}`"),
+                )
+                .at(e.span(), "a value where a keyword is expected")
+                .help(format!(
+                    "a value follows a keyword here, as in `translate <1, 0, 0>`; `{block}` takes: {}",
+                    valid.join(", ")
+                )),
+            },
+            other => Diagnostic::error(
+                "prism::eval::unexpected",
+                format!("unexpected {} in `{block}`", describe(other)),
+            )
+            .at(other.span(), "not expected here"),
+        }
+    }
+
+    /// `translate`, `rotate`, `scale`, `matrix`, `transform`: the transform, if `k` is one.
+    fn transform_modifier(&mut self, k: &Keyword) -> EResult<Option<Transform>> {
+        Ok(Some(match k.name {
+            "translate" => Transform::translate(self.expect_vector("a translation")?),
+            "rotate" => Transform::rotate(self.expect_vector("a rotation in degrees")?),
+            "scale" => {
+                let e = self.expect_expr("a scale", "2 or <1, 2, 1>")?;
+                let mut v = self.vector(&e, "a scale")?;
+                if v.x == 0.0 || v.y == 0.0 || v.z == 0.0 {
+                    self.warn(
+                        Diagnostic::warning(
+                            "prism::eval::zero_scale",
+                            "scaling by 0 changed to 1, as POV-Ray does",
+                        )
+                        .at(e.span(), "a zero component"),
+                    );
+                    v = DVec3::new(
+                        if v.x == 0.0 { 1.0 } else { v.x },
+                        if v.y == 0.0 { 1.0 } else { v.y },
+                        if v.z == 0.0 { 1.0 } else { v.z },
+                    );
+                }
+                Transform::scale(v)
+            }
+            "matrix" => {
+                let e = self.expect_expr("a matrix", "<1,0,0, 0,1,0, 0,0,1, 0,0,0>")?;
+                self.matrix(&e)?
+            }
+            "transform" => match self.next()? {
+                Some(Element::Block(b)) if b.keyword.name == "transform" => {
+                    self.transform_block(&b)?
+                }
+                Some(Element::Expr(e)) => match self.eval(&e)? {
+                    Value::Transform(t) => *t,
+                    other => return Err(type_error("a transform", &other, e.span())),
+                },
+                Some(other) => {
+                    return Err(Diagnostic::error(
+                        "prism::eval::expected_transform",
+                        "expected a transform",
+                    )
+                    .at(other.span(), "not a transform"));
+                }
+                None => {
+                    return Err(Diagnostic::error(
+                        "prism::eval::expected_transform",
+                        "expected a transform after `transform`",
+                    )
+                    .at(k.span, "nothing follows"));
+                }
+            },
+            _ => return Ok(None),
+        }))
+    }
+
+    /// `matrix < 12 numbers >`: an expression of 12 components, written as a vector.
+    fn matrix(&mut self, e: &Expr) -> EResult<Transform> {
+        let comps: Vec<f64> = match e {
+            Expr::Vector(cs, _) if cs.len() == 12 => {
+                let mut out = Vec::with_capacity(12);
+                for c in cs {
+                    out.push(self.float(c, "a matrix entry")?);
+                }
+                out
+            }
+            _ => {
+                return Err(Diagnostic::error(
+                    "prism::eval::matrix",
+                    "a matrix needs 12 numbers",
+                )
+                .at(e.span(), "not 12 numbers")
+                .help("write matrix <m00, m01, m02, m10, m11, m12, m20, m21, m22, m30, m31, m32>"));
+            }
+        };
+        let mut m = [0.0; 12];
+        m.copy_from_slice(&comps);
+        Transform::matrix(m).ok_or_else(|| {
+            Diagnostic::error("prism::eval::matrix", "this matrix cannot be inverted")
+                .at(e.span(), "singular matrix")
+                .help("its first nine entries must not flatten space onto a plane")
+        })
+    }
+
+    pub(super) fn transform_block(&mut self, b: &Block) -> EResult<Transform> {
+        self.in_block(&b.body, |ev| {
+            let mut t = Transform::IDENTITY;
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Keyword(k) if k.name == "inverse" => t = t.inverse(),
+                    Element::Keyword(k) => match ev.transform_modifier(k)? {
+                        Some(m) => t = t.then(&m),
+                        None => {
+                            return Err(ev.unexpected(
+                                &el,
+                                "transform",
+                                &[
+                                    "translate",
+                                    "rotate",
+                                    "scale",
+                                    "matrix",
+                                    "transform",
+                                    "inverse",
+                                ],
+                            ));
+                        }
+                    },
+                    Element::Expr(e) => match ev.eval(e)? {
+                        Value::Transform(d) => t = t.then(&d),
+                        other => return Err(type_error("a transform", &other, e.span())),
+                    },
+                    _ => {
+                        return Err(ev.unexpected(
+                            &el,
+                            "transform",
+                            &[
+                                "translate",
+                                "rotate",
+                                "scale",
+                                "matrix",
+                                "transform",
+                                "inverse",
+                            ],
+                        ));
+                    }
+                }
+            }
+            Ok(t)
+        })
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Camera, lights, settings
+    // -----------------------------------------------------------------------------------------
+
+    fn camera_block(&mut self, b: &Block, base: Option<CameraSpec>) -> EResult<CameraSpec> {
+        self.in_block(&b.body, |ev| {
+            let mut c = base.unwrap_or_default();
+            let mut first = true;
+            while let Some(el) = ev.next()? {
+                let was_first = std::mem::replace(&mut first, false);
+                match &el {
+                    Element::Expr(e) if was_first => match ev.eval(e)? {
+                        Value::Camera(spec) => c = (*spec).clone(),
+                        other => return Err(type_error("a camera", &other, e.span())),
+                    },
+                    Element::Keyword(k) => match k.name {
+                        "perspective" => c.projection = Projection::Perspective,
+                        "orthographic" => c.projection = Projection::Orthographic,
+                        "location" => c.location = ev.expect_vector("the camera's location")?,
+                        "look_at" => c.look_at = Some(ev.expect_vector("the point to look at")?),
+                        "up" => c.up = ev.expect_vector("the up vector")?,
+                        "right" => c.right = ev.expect_vector("the right vector")?,
+                        "sky" => c.sky = ev.expect_vector("the sky vector")?,
+                        "direction" => c.direction = ev.expect_vector("the direction")?,
+                        "angle" => c.angle = Some(ev.expect_float("the field of view in degrees")?),
+                        "fisheye" | "ultra_wide_angle" | "omnimax" | "panoramic" | "cylinder"
+                        | "spherical" | "aperture" | "focal_point" | "blur_samples" => {
+                            return Err(unsupported(k));
+                        }
+                        _ => match ev.transform_modifier(k)? {
+                            Some(t) => {
+                                c.transform = Some(c.transform.map_or(t, |old| old.then(&t)));
+                            }
+                            None => return Err(ev.unexpected(&el, "camera", CAMERA_KEYWORDS)),
+                        },
+                    },
+                    _ => return Err(ev.unexpected(&el, "camera", CAMERA_KEYWORDS)),
+                }
+            }
+            Ok(c)
+        })
+    }
+
+    fn light_block(&mut self, b: &Block, base: Option<Light>) -> EResult<Light> {
+        self.in_block(&b.body, |ev| {
+            let mut light = match base {
+                Some(l) => l,
+                None => {
+                    let first = ev.expect_expr("the light's position", "<10, 20, -10>")?;
+                    match ev.eval(&first)? {
+                        Value::Light(l) => *l,
+                        other => {
+                            let pos = match other {
+                                Value::Float(f) => DVec3::splat(f),
+                                Value::Vector(v) if v.len <= 3 => v.vec3(),
+                                other => {
+                                    return Err(type_error("a vector", &other, first.span())
+                                        .help("a light_source starts with its position, like <10, 20, -10>"));
+                                }
+                            };
+                            Light {
+                                position: pos,
+                                ..Light::default()
+                            }
+                        }
+                    }
+                }
+            };
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Comma(_) => {}
+                    Element::Expr(e) => {
+                        // The colour: `color rgb 1`, or a declared colour.
+                        match ev.eval(e)? {
+                            v @ (Value::Colour(_) | Value::Vector(_)) => {
+                                light.colour = colour_of(v, e.span())?.rgb;
+                            }
+                            other => return Err(ev.unexpected_value_in(&other, e.span(), "light_source", LIGHT_KEYWORDS)),
+                        }
+                    }
+                    Element::Keyword(k) => match k.name {
+                        "shadowless" => light.shadowless = true,
+                        "fade_distance" => light.fade_distance = ev.expect_float("the fade distance")?,
+                        "fade_power" => light.fade_power = ev.expect_float("the fade power")?,
+                        "spotlight" => {
+                            light.kind = LightKind::Spot(Spot {
+                                point_at: DVec3::Z,
+                                radius: 30.0,
+                                falloff: 45.0,
+                                tightness: 0.0,
+                            })
+                        }
+                        "parallel" => light.kind = LightKind::Parallel { point_at: DVec3::Z },
+                        "point_at" => {
+                            let p = ev.expect_vector("the point the light aims at")?;
+                            match &mut light.kind {
+                                LightKind::Spot(s) => s.point_at = p,
+                                LightKind::Parallel { point_at } => *point_at = p,
+                                LightKind::Point => {}
+                            }
+                        }
+                        "radius" | "falloff" | "tightness" => {
+                            let v = ev.expect_float("a spotlight angle")?;
+                            if let LightKind::Spot(s) = &mut light.kind {
+                                match k.name {
+                                    "radius" => s.radius = v,
+                                    "falloff" => s.falloff = v,
+                                    _ => s.tightness = v,
+                                }
+                            }
+                        }
+                        "area_light" | "cylinder" | "looks_like" | "projected_through"
+                        | "media_interaction" | "media_attenuation" | "photons" => {
+                            return Err(unsupported(k));
+                        }
+                        _ => match ev.transform_modifier(k)? {
+                            Some(t) => {
+                                light.position = t.point(light.position);
+                                match &mut light.kind {
+                                    LightKind::Spot(s) => s.point_at = t.point(s.point_at),
+                                    LightKind::Parallel { point_at } => *point_at = t.point(*point_at),
+                                    LightKind::Point => {}
+                                }
+                            }
+                            None => return Err(ev.unexpected(&el, "light_source", LIGHT_KEYWORDS)),
+                        },
+                    },
+                    _ => return Err(ev.unexpected(&el, "light_source", LIGHT_KEYWORDS)),
+                }
+            }
+            Ok(light)
+        })
+    }
+
+    fn unexpected_value_in(
+        &self,
+        v: &Value,
+        span: Span,
+        block: &str,
+        valid: &[&str],
+    ) -> Diagnostic {
+        Diagnostic::error(
+            "prism::eval::unexpected_value",
+            format!("unexpected {} in `{block}`", v.kind()),
+        )
+        .at(span, format!("this is {}", v.kind()))
+        .help(format!("`{block}` takes: {}", valid.join(", ")))
+    }
+
+    fn global_settings(&mut self, b: &Block) -> EResult<()> {
+        self.in_block(&b.body, |ev| {
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Keyword(k) => match k.name {
+                        "assumed_gamma" => {
+                            let g = ev.expect_float("the assumed gamma")?;
+                            if g <= 0.0 {
+                                return Err(Diagnostic::error(
+                                    "prism::eval::gamma",
+                                    format!("assumed_gamma must be positive, found {g}"),
+                                )
+                                .at(k.span, "here")
+                                .help(
+                                    "use assumed_gamma 1.0 for linear, physically based colours",
+                                ));
+                            }
+                            ev.scene.settings.assumed_gamma = Some(g);
+                        }
+                        "ambient_light" => {
+                            let c = ev.expect_colour("the ambient light colour")?;
+                            ev.scene.settings.ambient_light = c.rgb;
+                        }
+                        "max_trace_level" => {
+                            let n = ev.expect_float("the maximum trace level")?;
+                            if n.is_nan() || n < 1.0 {
+                                return Err(Diagnostic::error(
+                                    "prism::eval::trace_level",
+                                    format!("max_trace_level must be at least 1, found {n}"),
+                                )
+                                .at(k.span, "here"));
+                            }
+                            ev.scene.settings.max_trace_level = n.min(256.0) as u32;
+                        }
+                        "adc_bailout" => {
+                            ev.scene.settings.adc_bailout =
+                                ev.expect_float("the bailout weight")?;
+                        }
+                        "charset" | "hf_gray_16" | "irid_wavelength" | "max_intersections"
+                        | "number_of_waves" | "noise_generator" => {
+                            // Settings that change nothing Prism draws: read and ignore.
+                            if let Some(Element::Expr(_)) = ev.peek()? {
+                                ev.advance();
+                            }
+                            ev.warn(
+                                Diagnostic::warning(
+                                    "prism::eval::ignored_setting",
+                                    format!("`{}` is ignored by Prism", k.name),
+                                )
+                                .at(k.span, "ignored"),
+                            );
+                        }
+                        _ => return Err(ev.unexpected(&el, "global_settings", GLOBAL_KEYWORDS)),
+                    },
+                    Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
+                        return Err(unsupported(&bb.keyword));
+                    }
+                    _ => return Err(ev.unexpected(&el, "global_settings", GLOBAL_KEYWORDS)),
+                }
+            }
+            Ok(())
+        })
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Objects
+    // -----------------------------------------------------------------------------------------
+
+    fn object_or_light(&mut self, b: &Block) -> EResult<ObjectOrLight> {
+        let k = b.keyword.name;
+        let src = SourceRef(b.span);
+        if k == "object" {
+            return self.in_block(&b.body, |ev| {
+                let e = ev.expect_expr("a declared object", "`object { MyObject }`")?;
+                match ev.eval(&e)? {
+                    Value::Object(o) => {
+                        let mut o = (*o).clone();
+                        ev.count_object(b.span)?;
+                        ev.object_modifiers(&mut o, "object")?;
+                        Ok(ObjectOrLight::Object(o))
+                    }
+                    Value::Light(l) => {
+                        let l = ev.light_modifiers_from_object(*l)?;
+                        Ok(ObjectOrLight::Light(l))
+                    }
+                    other => Err(type_error("an object", &other, e.span())
+                        .help("`object { Name }` takes a name declared as an object, like `#declare Name = sphere { 0, 1 }`")),
+                }
+            });
+        }
+        self.count_object(b.span)?;
+        let obj = self.in_block(&b.body, |ev| {
+            let mut obj = match k {
+                "sphere" => {
+                    let c = ev.expect_vector("the sphere's centre")?;
+                    ev.skip_comma()?;
+                    let r = ev.expect_float("the sphere's radius")?;
+                    Object::new(Geometry::Shape(Shape::Sphere(Sphere::new(c, r))), src)
+                }
+                "plane" => {
+                    let e = ev.expect_expr("the plane's normal", "y or <0, 1, 0>")?;
+                    let n = ev.vector(&e, "the plane's normal")?;
+                    ev.skip_comma()?;
+                    let d = ev.expect_float("the plane's distance from the origin")?;
+                    let plane = Plane::new(n, d).ok_or_else(|| {
+                        Diagnostic::error(
+                            "prism::eval::plane_normal",
+                            "a plane's normal cannot be <0, 0, 0>",
+                        )
+                        .at(e.span(), "zero normal")
+                        .help("give the direction the plane faces, like y")
+                    })?;
+                    Object::new(Geometry::Shape(Shape::Plane(plane)), src)
+                }
+                "union" | "merge" | "intersection" | "difference" => {
+                    let op = match k {
+                        "union" => CsgOp::Union,
+                        "merge" => CsgOp::Merge,
+                        "intersection" => CsgOp::Intersection,
+                        _ => CsgOp::Difference,
+                    };
+                    Object::new(Geometry::Csg(op, Vec::new()), src)
+                }
+                _ => unreachable!("object keyword {k}"),
+            };
+            ev.object_modifiers(&mut obj, k)?;
+            if let Geometry::Csg(op, children) = &mut obj.geometry {
+                if children.is_empty() {
+                    return Err(Diagnostic::error(
+                        "prism::eval::empty_csg",
+                        format!("`{k}` needs at least one object"),
+                    )
+                    .at(b.keyword.span, "empty")
+                    .help(format!(
+                        "put objects inside: `{k} {{ sphere {{ 0, 1 }} box {{ 0, 1 }} }}`"
+                    )));
+                }
+                if matches!(op, CsgOp::Intersection | CsgOp::Difference)
+                    && children.len() < 2
+                    && *op == CsgOp::Difference
+                {
+                    // A difference of one object is that object, as in POV-Ray.
+                }
+                // Children without a texture take the CSG's (POV-Ray fills missing textures
+                // from the parent, not parts of textures).
+                if let Some(t) = &obj.texture {
+                    for c in children.iter_mut() {
+                        inherit_texture(c, t);
+                    }
+                }
+            }
+            Ok(obj)
+        })?;
+        Ok(ObjectOrLight::Object(obj))
+    }
+
+    fn light_modifiers_from_object(&mut self, mut l: Light) -> EResult<Light> {
+        while let Some(el) = self.next()? {
+            match &el {
+                Element::Keyword(k) => match self.transform_modifier(k)? {
+                    Some(t) => l.position = t.point(l.position),
+                    None => {
+                        return Err(self.unexpected(
+                            &el,
+                            "object",
+                            &["translate", "rotate", "scale", "matrix", "transform"],
+                        ));
+                    }
+                },
+                _ => {
+                    return Err(self.unexpected(
+                        &el,
+                        "object",
+                        &["translate", "rotate", "scale", "matrix", "transform"],
+                    ));
+                }
+            }
+        }
+        Ok(l)
+    }
+
+    /// The modifiers of any object (and, in CSG, its child objects), to the end of the block.
+    fn object_modifiers(&mut self, obj: &mut Object, block: &str) -> EResult<()> {
+        while let Some(el) = self.next()? {
+            match &el {
+                Element::Block(b) => {
+                    let k = b.keyword.name;
+                    match k {
+                        "pigment" => {
+                            let p = self.pigment_block(b)?;
+                            self.texture_mut(obj).pigment = p;
+                        }
+                        "finish" => {
+                            let base = obj
+                                .texture
+                                .as_ref()
+                                .map_or(self.defaults.finish, |t| t.finish);
+                            let f = self.finish_block(b, base)?;
+                            self.texture_mut(obj).finish = f;
+                        }
+                        "texture" => {
+                            let t = self.texture_block(b, None)?;
+                            obj.texture = Some(Arc::new(t));
+                        }
+                        "interior" => {
+                            let base = obj.interior.unwrap_or_default();
+                            obj.interior = Some(self.interior_block(b, base)?);
+                        }
+                        "material" => self.material_block(b, obj)?,
+                        "bounded_by" => {
+                            // A bounding hint for POV-Ray's own intersection tests; Prism
+                            // builds its own bounds. The contents are read and dropped.
+                            self.in_block(&b.body, |ev| {
+                                while let Some(el) = ev.next()? {
+                                    if let Element::Block(inner) = &el
+                                        && is_object_keyword(inner.keyword.name) {
+                                            ev.object_or_light(inner)?;
+                                        }
+                                }
+                                Ok(())
+                            })?;
+                        }
+                        _ if is_object_keyword(k) => {
+                            let Geometry::Csg(_, children) = &mut obj.geometry else {
+                                return Err(Diagnostic::error(
+                                    "prism::eval::nested_object",
+                                    format!("a `{k}` cannot stand inside a `{block}`"),
+                                )
+                                .at(b.keyword.span, "an object inside an object")
+                                .help(
+                                    "combine objects with union { ... }, difference { ... }, ...",
+                                ));
+                            };
+                            match self.object_or_light(b)? {
+                                ObjectOrLight::Object(o) => children.push(o),
+                                ObjectOrLight::Light(_) => {
+                                    return Err(Diagnostic::error(
+                                        "prism::unsupported::light_in_csg",
+                                        "a light_source inside solid geometry is not supported",
+                                    )
+                                    .at(b.span, "here")
+                                    .help("place the light_source at the top level"));
+                                }
+                            }
+                        }
+                        "light_source" => {
+                            return Err(Diagnostic::error(
+                                "prism::unsupported::light_in_csg",
+                                "a light_source inside an object is not supported",
+                            )
+                            .at(b.span, "here")
+                            .help("place the light_source at the top level"));
+                        }
+                        _ if NOT_YET.contains(&k) => return Err(self.unknown_statement(&b.keyword)),
+                        _ if UNSUPPORTED.contains(&k) => return Err(unsupported(&b.keyword)),
+                        _ => {
+                            return Err(self.unexpected(
+                                &Element::Keyword(b.keyword),
+                                block,
+                                OBJECT_MODIFIERS,
+                            ));
+                        }
+                    }
+                }
+                Element::Keyword(k) => match k.name {
+                    "no_shadow" => obj.flags.no_shadow = true,
+                    "no_image" => obj.flags.no_image = true,
+                    "no_reflection" => obj.flags.no_reflection = true,
+                    "inverse" => obj.flags.inverse = !obj.flags.inverse,
+                    "hollow" => {
+                        obj.flags.hollow = self.optional_float(1.0).map(super::value::truthy)?;
+                    }
+                    "double_illuminate" => obj.flags.double_illuminate = true,
+                    "open" | "sturm" | "smooth" => {
+                        return Err(self.unexpected(&el, block, OBJECT_MODIFIERS));
+                    }
+                    _ => match self.transform_modifier(k)? {
+                        Some(t) => obj.transform(&t),
+                        None => return Err(self.unexpected(&el, block, OBJECT_MODIFIERS)),
+                    },
+                },
+                _ => return Err(self.unexpected(&el, block, OBJECT_MODIFIERS)),
+            }
+        }
+        Ok(())
+    }
+
+    /// The object's own texture, made from the defaults if it has none yet.
+    fn texture_mut<'o>(&self, obj: &'o mut Object) -> &'o mut Texture {
+        let defaults = &self.defaults;
+        Arc::make_mut(obj.texture.get_or_insert_with(|| {
+            Arc::new(Texture {
+                pigment: defaults.pigment.clone().unwrap_or_default(),
+                finish: defaults.finish,
+            })
+        }))
+    }
+
+    fn material_block(&mut self, b: &Block, obj: &mut Object) -> EResult<()> {
+        self.in_block(&b.body, |ev| {
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Block(bb) if bb.keyword.name == "texture" => {
+                        obj.texture = Some(Arc::new(ev.texture_block(bb, None)?));
+                    }
+                    Element::Block(bb) if bb.keyword.name == "interior" => {
+                        let base = obj.interior.unwrap_or_default();
+                        obj.interior = Some(ev.interior_block(bb, base)?);
+                    }
+                    _ => return Err(ev.unexpected(&el, "material", &["texture", "interior"])),
+                }
+            }
+            Ok(())
+        })
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Textures
+    // -----------------------------------------------------------------------------------------
+
+    pub(super) fn texture_block(&mut self, b: &Block, base: Option<Texture>) -> EResult<Texture> {
+        self.in_block(&b.body, |ev| {
+            let mut t = base.unwrap_or_else(|| Texture {
+                pigment: ev.defaults.pigment.clone().unwrap_or_default(),
+                finish: ev.defaults.finish,
+            });
+            let mut first = true;
+            while let Some(el) = ev.next()? {
+                let was_first = std::mem::replace(&mut first, false);
+                match &el {
+                    Element::Expr(e) if was_first => match ev.eval(e)? {
+                        Value::Texture(tex) => t = (*tex).clone(),
+                        other => return Err(type_error("a texture", &other, e.span())),
+                    },
+                    Element::Block(bb) => match bb.keyword.name {
+                        "pigment" => t.pigment = ev.pigment_block(bb)?,
+                        "finish" => t.finish = ev.finish_block(bb, t.finish)?,
+                        _ => {
+                            return Err(ev.unexpected(
+                                &Element::Keyword(bb.keyword),
+                                "texture",
+                                &["pigment", "finish", "translate", "rotate", "scale"],
+                            ));
+                        }
+                    },
+                    Element::Keyword(k) => match ev.transform_modifier(k)? {
+                        Some(m) => t.transform(&m),
+                        None => {
+                            return Err(ev.unexpected(
+                                &el,
+                                "texture",
+                                &[
+                                    "pigment",
+                                    "finish",
+                                    "translate",
+                                    "rotate",
+                                    "scale",
+                                    "matrix",
+                                    "transform",
+                                ],
+                            ));
+                        }
+                    },
+                    _ => {
+                        return Err(ev.unexpected(
+                            &el,
+                            "texture",
+                            &[
+                                "pigment",
+                                "finish",
+                                "translate",
+                                "rotate",
+                                "scale",
+                                "matrix",
+                                "transform",
+                            ],
+                        ));
+                    }
+                }
+            }
+            Ok(t)
+        })
+    }
+
+    /// A `pigment { ... }`. `base` is the pigment it modifies, when the block starts from one.
+    pub(super) fn pigment_block(&mut self, b: &Block) -> EResult<Pigment> {
+        self.in_block(&b.body, |ev| {
+            let mut p = Pigment::default();
+            let mut first = true;
+            while let Some(el) = ev.next()? {
+                let was_first = std::mem::replace(&mut first, false);
+                match &el {
+                    Element::Expr(e) if was_first => match ev.eval(e)? {
+                        Value::Pigment(pg) => p = (*pg).clone(),
+                        v @ (Value::Colour(_) | Value::Vector(_) | Value::Float(_)) => {
+                            p = Pigment::solid(colour_of(v, e.span())?);
+                        }
+                        other => return Err(type_error("a pigment or a colour", &other, e.span())),
+                    },
+                    Element::Expr(e) => match ev.eval(e)? {
+                        // `pigment { checker ... }` then a colour: POV-Ray replaces the pattern
+                        // with a solid colour. Keep its transform.
+                        v @ Value::Colour(_) => {
+                            let t = p.transform;
+                            p = Pigment::solid(colour_of(v, e.span())?);
+                            p.transform = t;
+                        }
+                        other => {
+                            return Err(ev.unexpected_value_in(
+                                &other,
+                                e.span(),
+                                "pigment",
+                                PIGMENT_KEYWORDS,
+                            ));
+                        }
+                    },
+                    Element::Keyword(k) => match k.name {
+                        "checker" => {
+                            let entries = ev.pattern_entries(Pattern::Checker, k.span)?;
+                            p.kind = PigmentKind::List(Pattern::Checker, entries);
+                        }
+                        "quick_color" | "quick_colour" => {
+                            ev.expect_colour("the quick colour")?;
+                        }
+                        "image_map" | "bozo" | "granite" | "marble" | "wood" | "gradient"
+                        | "radial" | "hexagon" | "brick" | "agate" | "bumps" | "dents"
+                        | "leopard" | "onion" | "spotted" | "wrinkles" | "ripples" | "waves"
+                        | "crackle" | "spiral1" | "spiral2" | "mandel" | "julia" | "boxed"
+                        | "cylindrical" | "spherical" | "planar" | "cells" | "facets"
+                        | "average" | "object" | "tiling" | "pavement" | "uv_mapping"
+                        | "turbulence" => {
+                            return Err(Diagnostic::error(
+                                "prism::unsupported::pattern",
+                                format!(
+                                    "the `{}` pattern is not supported by this build of Prism",
+                                    k.name
+                                ),
+                            )
+                            .at(k.span, "not supported yet")
+                            .help("solid colours and `checker` are supported"));
+                        }
+                        _ => match ev.transform_modifier(k)? {
+                            Some(t) => p.transform(&t),
+                            None => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
+                        },
+                    },
+                    Element::Block(bb)
+                        if bb.keyword.name == "color_map" || bb.keyword.name == "colour_map" =>
+                    {
+                        return Err(Diagnostic::error(
+                            "prism::unsupported::pattern",
+                            "`color_map` is not supported by this build of Prism",
+                        )
+                        .at(bb.keyword.span, "not supported yet"));
+                    }
+                    _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
+                }
+            }
+            Ok(p)
+        })
+    }
+
+    /// The list after a pattern keyword: colours or pigments, commas optional.
+    fn pattern_entries(&mut self, pattern: Pattern, span: Span) -> EResult<Vec<Pigment>> {
+        let n = pattern.entries();
+        let mut out = Vec::new();
+        while out.len() < n {
+            match self.peek()? {
+                Some(Element::Comma(_)) if !out.is_empty() => self.advance(),
+                Some(Element::Expr(e)) => {
+                    let v = self.eval(&e)?;
+                    match v {
+                        Value::Colour(_) | Value::Vector(_) | Value::Float(_) => {
+                            self.advance();
+                            out.push(Pigment::solid(colour_of(v, e.span())?));
+                        }
+                        Value::Pigment(p) => {
+                            self.advance();
+                            out.push((*p).clone());
+                        }
+                        _ => break,
+                    }
+                }
+                Some(Element::Block(b)) if b.keyword.name == "pigment" => {
+                    self.advance();
+                    out.push(self.pigment_block(&b)?);
+                }
+                _ => break,
+            }
+        }
+        if out.is_empty() {
+            // POV-Ray's default checker colours.
+            out.push(Pigment::solid(Rgbft::rgb(DVec3::new(0.0, 0.0, 1.0))));
+            out.push(Pigment::solid(Rgbft::rgb(DVec3::new(0.0, 1.0, 0.0))));
+        } else if out.len() < n {
+            return Err(Diagnostic::error(
+                "prism::eval::pattern_entries",
+                format!("this pattern needs {n} colours, found {}", out.len()),
+            )
+            .at(span, "too few colours")
+            .help("write `checker color rgb 1 color rgb 0`"));
+        }
+        Ok(out)
+    }
+
+    pub(super) fn finish_block(&mut self, b: &Block, base: Finish) -> EResult<Finish> {
+        self.in_block(&b.body, |ev| {
+            let mut f = base;
+            let mut first = true;
+            while let Some(el) = ev.next()? {
+                let was_first = std::mem::replace(&mut first, false);
+                match &el {
+                    Element::Expr(e) if was_first => match ev.eval(e)? {
+                        Value::Finish(fin) => f = *fin,
+                        other => return Err(type_error("a finish", &other, e.span())),
+                    },
+                    Element::Keyword(k) => match k.name {
+                        "ambient" => {
+                            let e = ev.expect_expr("the ambient amount", "0.1 or rgb <0.1, 0, 0>")?;
+                            f.ambient = colour_of(ev.eval(&e)?, e.span())?.rgb;
+                        }
+                        "emission" => {
+                            let e = ev.expect_expr("the emission", "0.5 or rgb <1, 0.5, 0>")?;
+                            f.emission = colour_of(ev.eval(&e)?, e.span())?.rgb;
+                        }
+                        "diffuse" => f.diffuse = ev.expect_float("the diffuse amount")?,
+                        "brilliance" => f.brilliance = ev.expect_float("the brilliance")?,
+                        "phong" => f.phong = ev.expect_float("the phong amount")?,
+                        "phong_size" => f.phong_size = ev.expect_float("the phong size")?,
+                        "specular" => f.specular = ev.expect_float("the specular amount")?,
+                        "roughness" => {
+                            let r = ev.expect_float("the roughness")?;
+                            if r <= 0.0 {
+                                return Err(Diagnostic::error(
+                                    "prism::eval::roughness",
+                                    format!("roughness must be greater than 0, found {r}"),
+                                )
+                                .at(k.span, "here")
+                                .help("small values (0.001) give tight highlights, large (0.5) broad ones"));
+                            }
+                            f.roughness = r;
+                        }
+                        "metallic" => f.metallic = ev.optional_float(1.0)?,
+                        "conserve_energy" => {
+                            f.conserve_energy = ev.optional_float(1.0).map(super::value::truthy)?;
+                        }
+                        "crand" => {
+                            ev.expect_float("the crand amount")?;
+                            ev.warn(
+                                Diagnostic::warning("prism::eval::ignored", "`crand` is ignored by Prism")
+                                    .at(k.span, "ignored"),
+                            );
+                        }
+                        "reflection_exponent" => f.reflection.exponent = ev.expect_float("the reflection exponent")?,
+                        "reflection" => {
+                            let e = ev.expect_expr("the reflection", "0.3 or rgb <0.3, 0.3, 0.3>")?;
+                            let c = colour_of(ev.eval(&e)?, e.span())?.rgb;
+                            f.reflection.min = c;
+                            f.reflection.max = c;
+                        }
+                        _ => return Err(ev.unexpected(&el, "finish", FINISH_KEYWORDS)),
+                    },
+                    Element::Block(bb) if bb.keyword.name == "reflection" => {
+                        f.reflection = ev.reflection_block(bb, f.reflection)?;
+                    }
+                    Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
+                        return Err(unsupported(&bb.keyword));
+                    }
+                    _ => return Err(ev.unexpected(&el, "finish", FINISH_KEYWORDS)),
+                }
+            }
+            Ok(f)
+        })
+    }
+
+    /// `reflection { [min,] max [fresnel [on]] [falloff F] [exponent E] [metallic [M]] }`.
+    fn reflection_block(&mut self, b: &Block, base: Reflection) -> EResult<Reflection> {
+        self.in_block(&b.body, |ev| {
+            let mut r = base;
+            let mut colours = Vec::new();
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Comma(_) => {}
+                    Element::Expr(e) if colours.len() < 2 => {
+                        colours.push(colour_of(ev.eval(e)?, e.span())?.rgb);
+                    }
+                    Element::Keyword(k) => match k.name {
+                        "fresnel" => {
+                            r.fresnel = ev.optional_float(1.0).map(super::value::truthy)?
+                        }
+                        "falloff" => r.falloff = ev.expect_float("the falloff")?,
+                        "exponent" => r.exponent = ev.expect_float("the exponent")?,
+                        "metallic" => r.metallic = ev.optional_float(1.0)?,
+                        _ => {
+                            return Err(ev.unexpected(
+                                &el,
+                                "reflection",
+                                &["fresnel", "falloff", "exponent", "metallic"],
+                            ));
+                        }
+                    },
+                    _ => {
+                        return Err(ev.unexpected(
+                            &el,
+                            "reflection",
+                            &["fresnel", "falloff", "exponent", "metallic"],
+                        ));
+                    }
+                }
+            }
+            match colours.as_slice() {
+                [max] if r.fresnel => {
+                    r.min = DVec3::ZERO;
+                    r.max = *max;
+                }
+                [only] => {
+                    r.min = *only;
+                    r.max = *only;
+                }
+                [min, max] => {
+                    r.min = *min;
+                    r.max = *max;
+                }
+                _ => {}
+            }
+            Ok(r)
+        })
+    }
+
+    pub(super) fn interior_block(&mut self, b: &Block, base: Interior) -> EResult<Interior> {
+        self.in_block(&b.body, |ev| {
+            let mut i = base;
+            let mut first = true;
+            while let Some(el) = ev.next()? {
+                let was_first = std::mem::replace(&mut first, false);
+                match &el {
+                    Element::Expr(e) if was_first => match ev.eval(e)? {
+                        Value::Interior(int) => i = *int,
+                        other => return Err(type_error("an interior", &other, e.span())),
+                    },
+                    Element::Keyword(k) => match k.name {
+                        "ior" => {
+                            let v = ev.expect_float("the index of refraction")?;
+                            if v <= 0.0 {
+                                return Err(Diagnostic::error(
+                                    "prism::eval::ior",
+                                    format!("an index of refraction must be positive, found {v}"),
+                                )
+                                .at(k.span, "here")
+                                .help("glass is about 1.5, water 1.33, air 1.0"));
+                            }
+                            i.ior = v;
+                        }
+                        "fade_distance" => {
+                            i.fade_distance = ev.expect_float("the fade distance")?
+                        }
+                        "fade_power" => i.fade_power = ev.expect_float("the fade power")?,
+                        "fade_color" | "fade_colour" => {
+                            i.fade_colour = ev.expect_colour("the fade colour")?.rgb
+                        }
+                        "caustics" | "dispersion" | "dispersion_samples" => {
+                            ev.expect_float("a value")?;
+                            ev.warn(
+                                Diagnostic::warning(
+                                    "prism::eval::ignored",
+                                    format!("`{}` is ignored by Prism", k.name),
+                                )
+                                .at(k.span, "ignored"),
+                            );
+                        }
+                        _ => {
+                            return Err(ev.unexpected(
+                                &el,
+                                "interior",
+                                &["ior", "fade_distance", "fade_power", "fade_color"],
+                            ));
+                        }
+                    },
+                    Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
+                        return Err(unsupported(&bb.keyword));
+                    }
+                    _ => {
+                        return Err(ev.unexpected(
+                            &el,
+                            "interior",
+                            &["ior", "fade_distance", "fade_power", "fade_color"],
+                        ));
+                    }
+                }
+            }
+            Ok(i)
+        })
+    }
+}
+
+enum ObjectOrLight {
+    Object(Object),
+    Light(Light),
+}
+
+/// Gives `t` to every child (recursively into CSG) that has no texture of its own.
+fn inherit_texture(obj: &mut Object, t: &Arc<Texture>) {
+    match &mut obj.geometry {
+        Geometry::Csg(_, children) if obj.texture.is_none() => {
+            for c in children {
+                inherit_texture(c, t);
+            }
+        }
+        _ => {
+            if obj.texture.is_none() {
+                obj.texture = Some(t.clone());
+            }
+        }
+    }
+}
+
+fn unsupported(k: &Keyword) -> Diagnostic {
+    Diagnostic::error(
+        "prism::unsupported::feature",
+        format!("`{}` is a POV-Ray feature Prism does not support", k.name),
+    )
+    .at(k.span, "not supported")
+    .help("see docs/porting.md for what Prism supports and how to work around the rest")
+}
+
+fn describe(el: &Element) -> String {
+    match el {
+        Element::Block(b) => format!("a `{}` block", b.keyword.name),
+        Element::Keyword(k) => format!("`{}`", k.name),
+        Element::Expr(_) => "a value".into(),
+        Element::Comma(_) => "`,`".into(),
+        Element::Semicolon(_) => "`;`".into(),
+        Element::Bracket(_) => "a `[ ... ]` entry".into(),
+        Element::Directive(_) => "a directive".into(),
+    }
+}

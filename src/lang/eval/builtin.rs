@@ -1,0 +1,460 @@
+//! Built-in functions: maths, vectors, strings, arrays. Each checks its argument count and types
+//! and reports at the argument that is wrong.
+
+use std::rc::Rc;
+
+use glam::DVec3;
+
+use super::value::{Value, VecN};
+use super::{EResult, Evaluator};
+use crate::geometry::transform::Transform;
+use crate::lang::ast::{Arg, Expr};
+use crate::lang::diagnostic::Diagnostic;
+use crate::lang::source::Span;
+
+/// The signature of each function, for "takes 2 arguments" reports.
+fn arity(name: &str) -> (usize, usize) {
+    match name {
+        "abs" | "sqrt" | "exp" | "ln" | "log" | "sin" | "cos" | "tan" | "asin" | "acos"
+        | "sinh" | "cosh" | "tanh" | "asinh" | "acosh" | "atanh" | "radians" | "degrees"
+        | "floor" | "ceil" | "int" | "vlength" | "vnormalize" | "strlen" | "strupr" | "strlwr"
+        | "chr" | "asc" | "val" | "defined" | "file_exists" | "dimensions" | "seed" | "rand" => {
+            (1, 1)
+        }
+        "atan" => (1, 2),
+        "pow" | "atan2" | "mod" | "div" | "vdot" | "vcross" | "vrotate" | "strcmp"
+        | "dimension_size" => (2, 2),
+        "bitwise_and" | "bitwise_or" | "bitwise_xor" => (2, usize::MAX),
+        "min" | "max" => (1, usize::MAX),
+        "select" => (3, 4),
+        "vaxis_rotate" | "str" | "substr" => (3, 3),
+        "vstr" => (5, 5),
+        "concat" => (1, usize::MAX),
+        _ => (0, usize::MAX),
+    }
+}
+
+impl Evaluator<'_> {
+    pub(super) fn builtin(
+        &mut self,
+        name: &'static str,
+        args: &[Arg],
+        span: Span,
+    ) -> EResult<Value> {
+        let (lo, hi) = arity(name);
+        if args.len() < lo || args.len() > hi {
+            let want = if lo == hi {
+                format!("{lo}")
+            } else if hi == usize::MAX {
+                format!("at least {lo}")
+            } else {
+                format!("{lo} or {hi}")
+            };
+            return Err(Diagnostic::error(
+                "prism::eval::function_arguments",
+                format!("`{name}` takes {want} argument(s), found {}", args.len()),
+            )
+            .at(span, "this call"));
+        }
+        // Functions whose argument is a name, not a value.
+        match name {
+            "defined" => {
+                let Arg::Expr(Expr::Ident(n, indices, _)) = &args[0] else {
+                    return Err(Diagnostic::error(
+                        "prism::eval::function_arguments",
+                        "`defined` takes a name",
+                    )
+                    .at(args[0].span(), "not a name"));
+                };
+                if !indices.is_empty() {
+                    return Ok(Value::Float(bool_f(self.scopes.is_defined(&n.text))));
+                }
+                return Ok(Value::Float(bool_f(self.scopes.is_defined(&n.text))));
+            }
+            "seed" => {
+                let s = self.farg(args, 0)?;
+                return Ok(Value::Float(s.floor()));
+            }
+            _ => {}
+        }
+        let f1 = |ev: &mut Self| ev.farg(args, 0);
+        let v = match name {
+            "abs" => Value::Float(f1(self)?.abs()),
+            "sqrt" => {
+                let x = f1(self)?;
+                if x < 0.0 {
+                    return Err(domain(name, x, &args[0], "a number ≥ 0"));
+                }
+                Value::Float(x.sqrt())
+            }
+            "exp" => Value::Float(f1(self)?.exp()),
+            "ln" | "log" => {
+                let x = f1(self)?;
+                if x <= 0.0 {
+                    return Err(domain(name, x, &args[0], "a number > 0"));
+                }
+                Value::Float(if name == "ln" { x.ln() } else { x.log10() })
+            }
+            "sin" => Value::Float(f1(self)?.sin()),
+            "cos" => Value::Float(f1(self)?.cos()),
+            "tan" => Value::Float(f1(self)?.tan()),
+            "asin" | "acos" => {
+                let x = f1(self)?;
+                if !(-1.0..=1.0).contains(&x) {
+                    return Err(domain(name, x, &args[0], "a number from -1 to 1"));
+                }
+                Value::Float(if name == "asin" { x.asin() } else { x.acos() })
+            }
+            "atan" if args.len() == 2 => {
+                Value::Float(self.farg(args, 0)?.atan2(self.farg(args, 1)?))
+            }
+            "atan" => Value::Float(f1(self)?.atan()),
+            "atan2" => Value::Float(self.farg(args, 0)?.atan2(self.farg(args, 1)?)),
+            "sinh" => Value::Float(f1(self)?.sinh()),
+            "cosh" => Value::Float(f1(self)?.cosh()),
+            "tanh" => Value::Float(f1(self)?.tanh()),
+            "asinh" => Value::Float(f1(self)?.asinh()),
+            "acosh" => Value::Float(f1(self)?.acosh()),
+            "atanh" => Value::Float(f1(self)?.atanh()),
+            "radians" => Value::Float(f1(self)?.to_radians()),
+            "degrees" => Value::Float(f1(self)?.to_degrees()),
+            "floor" => Value::Float(f1(self)?.floor()),
+            "ceil" => Value::Float(f1(self)?.ceil()),
+            "int" => Value::Float(f1(self)?.trunc()),
+            "pow" => {
+                let (a, b) = (self.farg(args, 0)?, self.farg(args, 1)?);
+                Value::Float(a.powf(b))
+            }
+            "mod" | "div" => {
+                let (a, b) = (self.farg(args, 0)?, self.farg(args, 1)?);
+                if b == 0.0 {
+                    return Err(Diagnostic::error(
+                        "prism::eval::division_by_zero",
+                        format!("`{name}` by zero"),
+                    )
+                    .at(args[1].span(), "this is zero"));
+                }
+                Value::Float(if name == "mod" {
+                    a % b
+                } else {
+                    (a / b).trunc()
+                })
+            }
+            "min" | "max" => {
+                let mut acc = self.farg(args, 0)?;
+                for i in 1..args.len() {
+                    let x = self.farg(args, i)?;
+                    acc = if name == "min" {
+                        acc.min(x)
+                    } else {
+                        acc.max(x)
+                    };
+                }
+                Value::Float(acc)
+            }
+            "select" => {
+                let a = self.farg(args, 0)?;
+                let pick = if args.len() == 3 {
+                    if a < 0.0 { 1 } else { 2 }
+                } else if a < 0.0 {
+                    1
+                } else if a == 0.0 {
+                    2
+                } else {
+                    3
+                };
+                self.arg_value(&args[pick])?
+            }
+            "bitwise_and" | "bitwise_or" | "bitwise_xor" => {
+                let mut acc = self.farg(args, 0)? as i64;
+                for i in 1..args.len() {
+                    let x = self.farg(args, i)? as i64;
+                    acc = match name {
+                        "bitwise_and" => acc & x,
+                        "bitwise_or" => acc | x,
+                        _ => acc ^ x,
+                    };
+                }
+                Value::Float(acc as f64)
+            }
+            "vlength" => Value::Float(self.varg(args, 0)?.length()),
+            "vnormalize" => {
+                let v = self.varg(args, 0)?;
+                if v.length_squared() == 0.0 {
+                    return Err(Diagnostic::error(
+                        "prism::eval::domain",
+                        "`vnormalize` of a zero-length vector",
+                    )
+                    .at(args[0].span(), "this vector is <0, 0, 0>"));
+                }
+                vec3(v.normalize())
+            }
+            "vdot" => Value::Float(self.varg(args, 0)?.dot(self.varg(args, 1)?)),
+            "vcross" => vec3(self.varg(args, 0)?.cross(self.varg(args, 1)?)),
+            "vrotate" => {
+                let v = self.varg(args, 0)?;
+                let r = self.varg(args, 1)?;
+                vec3(Transform::rotate(r).vector(v))
+            }
+            "vaxis_rotate" => {
+                let v = self.varg(args, 0)?;
+                let axis = self.varg(args, 1)?;
+                let deg = self.farg(args, 2)?;
+                if axis.length_squared() == 0.0 {
+                    return Err(Diagnostic::error(
+                        "prism::eval::domain",
+                        "`vaxis_rotate` about a zero-length axis",
+                    )
+                    .at(args[1].span(), "this axis is <0, 0, 0>"));
+                }
+                vec3(Transform::axis_rotate(axis.normalize(), deg).vector(v))
+            }
+            "rand" => {
+                // A deterministic stream per seed value (not POV-Ray's sequence).
+                let s = self.farg(args, 0)?;
+                let mut x =
+                    (s.to_bits() ^ 0x9E37_79B9_7F4A_7C15).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+                x ^= x >> 31;
+                Value::Float((x >> 11) as f64 / (1u64 << 53) as f64)
+            }
+            "strlen" => Value::Float(self.sarg(args, 0)?.chars().count() as f64),
+            "strupr" => Value::Str(self.sarg(args, 0)?.to_uppercase().into()),
+            "strlwr" => Value::Str(self.sarg(args, 0)?.to_lowercase().into()),
+            "chr" => {
+                let n = self.farg(args, 0)?;
+                let c = char::from_u32(n as u32).unwrap_or('\u{FFFD}');
+                Value::Str(c.to_string().into())
+            }
+            "asc" => Value::Float(
+                self.sarg(args, 0)?
+                    .chars()
+                    .next()
+                    .map_or(0.0, |c| c as u32 as f64),
+            ),
+            "val" => {
+                let s = self.sarg(args, 0)?;
+                Value::Float(leading_number(&s))
+            }
+            "strcmp" => {
+                let (a, b) = (self.sarg(args, 0)?, self.sarg(args, 1)?);
+                Value::Float(match a.cmp(&b) {
+                    std::cmp::Ordering::Less => -1.0,
+                    std::cmp::Ordering::Equal => 0.0,
+                    std::cmp::Ordering::Greater => 1.0,
+                })
+            }
+            "concat" => {
+                let mut s = String::new();
+                for i in 0..args.len() {
+                    s.push_str(&self.sarg(args, i)?);
+                }
+                Value::Str(s.into())
+            }
+            "substr" => {
+                let s = self.sarg(args, 0)?;
+                let start = self.farg(args, 1)? as i64;
+                let len = self.farg(args, 2)? as i64;
+                let n = s.chars().count() as i64;
+                if start < 1 || len < 0 || start + len - 1 > n {
+                    return Err(Diagnostic::error(
+                        "prism::eval::domain",
+                        format!(
+                            "`substr` from {start} for {len} is outside a string of {n} characters"
+                        ),
+                    )
+                    .at(span, "this call")
+                    .help("positions start at 1"));
+                }
+                Value::Str(
+                    s.chars()
+                        .skip(start as usize - 1)
+                        .take(len as usize)
+                        .collect::<String>()
+                        .into(),
+                )
+            }
+            "str" => {
+                let x = self.farg(args, 0)?;
+                let width = self.farg(args, 1)? as i64;
+                let prec = self.farg(args, 2)? as i64;
+                Value::Str(format_number(x, width, prec).into())
+            }
+            "vstr" => {
+                let n = self.farg(args, 0)? as usize;
+                let v = self.numeric_arg(args, 1)?;
+                let sep = self.sarg(args, 2)?;
+                let width = self.farg(args, 3)? as i64;
+                let prec = self.farg(args, 4)? as i64;
+                let parts: Vec<String> = (0..n.min(5))
+                    .map(|i| format_number(v.c[i], width, prec))
+                    .collect();
+                Value::Str(parts.join(&sep).into())
+            }
+            "file_exists" => {
+                let name = self.sarg(args, 0)?;
+                Value::Float(bool_f(self.resolve_file(&name, args[0].span()).is_ok()))
+            }
+            "dimensions" => match self.arg_value(&args[0])? {
+                Value::Array(a) => Value::Float(a.dims.len() as f64),
+                other => return Err(super::expr::type_error("an array", &other, args[0].span())),
+            },
+            "dimension_size" => {
+                let a = self.arg_value(&args[0])?;
+                let d = self.farg(args, 1)? as usize;
+                match a {
+                    Value::Array(a) if d >= 1 && d <= a.dims.len() => {
+                        Value::Float(a.dims[d - 1] as f64)
+                    }
+                    Value::Array(a) => {
+                        return Err(Diagnostic::error(
+                            "prism::eval::domain",
+                            format!("this array has dimensions 1 to {}", a.dims.len()),
+                        )
+                        .at(args[1].span(), "no such dimension"));
+                    }
+                    other => {
+                        return Err(super::expr::type_error("an array", &other, args[0].span()));
+                    }
+                }
+            }
+            other => {
+                return Err(Diagnostic::error(
+                    "prism::unsupported::function",
+                    format!("`{other}` is a POV-Ray function Prism does not support"),
+                )
+                .at(span, "not supported")
+                .help("see docs/language.md for the functions Prism has"));
+            }
+        };
+        Ok(v)
+    }
+
+    fn arg_value(&mut self, a: &Arg) -> EResult<Value> {
+        match a {
+            Arg::Expr(e) => self.eval(e),
+            Arg::Block(b) => self.block_value(b),
+        }
+    }
+
+    fn farg(&mut self, args: &[Arg], i: usize) -> EResult<f64> {
+        match &args[i] {
+            Arg::Expr(e) => self.float(e, "this argument"),
+            Arg::Block(b) => Err(Diagnostic::error(
+                "prism::eval::expected_float",
+                format!("expected a float, found a `{}` block", b.keyword.name),
+            )
+            .at(b.span, "not a number")),
+        }
+    }
+
+    fn varg(&mut self, args: &[Arg], i: usize) -> EResult<DVec3> {
+        match &args[i] {
+            Arg::Expr(e) => self.vector(e, "this argument"),
+            Arg::Block(b) => Err(Diagnostic::error(
+                "prism::eval::expected_vector",
+                format!("expected a vector, found a `{}` block", b.keyword.name),
+            )
+            .at(b.span, "not a vector")),
+        }
+    }
+
+    fn numeric_arg(&mut self, args: &[Arg], i: usize) -> EResult<VecN> {
+        let v = self.arg_value(&args[i])?;
+        v.as_numeric()
+            .ok_or_else(|| super::expr::type_error("a vector", &v, args[i].span()))
+    }
+
+    fn sarg(&mut self, args: &[Arg], i: usize) -> EResult<String> {
+        match &args[i] {
+            Arg::Expr(e) => self.string(e, "this argument"),
+            Arg::Block(b) => Err(Diagnostic::error(
+                "prism::eval::expected_string",
+                format!("expected a string, found a `{}` block", b.keyword.name),
+            )
+            .at(b.span, "not a string")),
+        }
+    }
+}
+
+fn vec3(v: DVec3) -> Value {
+    Value::Vector(VecN::from3(v))
+}
+
+fn bool_f(b: bool) -> f64 {
+    if b { 1.0 } else { 0.0 }
+}
+
+fn domain(name: &str, x: f64, arg: &Arg, wants: &str) -> Diagnostic {
+    Diagnostic::error(
+        "prism::eval::domain",
+        format!("`{name}` of {x} is undefined"),
+    )
+    .at(arg.span(), format!("this is {x}"))
+    .help(format!("`{name}` takes {wants}"))
+}
+
+/// POV-Ray's `str(value, width, precision)`: at least `|width|` characters (zero-padded when
+/// `width` is negative), `precision` decimals (a negative precision: as many as needed, up to 6).
+pub fn format_number(x: f64, width: i64, prec: i64) -> String {
+    let body = if prec >= 0 {
+        format!("{:.*}", prec as usize, x)
+    } else {
+        let s = format!("{x:.6}");
+        let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
+        if s == "-0" { "0".into() } else { s }
+    };
+    let w = width.unsigned_abs() as usize;
+    if body.len() >= w {
+        return body;
+    }
+    if width < 0 {
+        let (sign, digits) = body
+            .strip_prefix('-')
+            .map_or(("", body.as_str()), |d| ("-", d));
+        format!("{sign}{}{digits}", "0".repeat(w - body.len()))
+    } else {
+        format!("{}{body}", " ".repeat(w - body.len()))
+    }
+}
+
+/// The number a string starts with, 0 if none (POV-Ray's `val`).
+fn leading_number(s: &str) -> f64 {
+    let s = s.trim_start();
+    let mut end = 0;
+    for i in (1..=s.len()).rev() {
+        if s.is_char_boundary(i) && s[..i].parse::<f64>().is_ok() {
+            end = i;
+            break;
+        }
+    }
+    if end == 0 {
+        0.0
+    } else {
+        s[..end].parse().unwrap_or(0.0)
+    }
+}
+
+#[allow(dead_code)]
+fn rc_str(s: String) -> Rc<str> {
+    s.into()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn str_pads_and_rounds_like_pov_ray() {
+        assert_eq!(format_number(1.0, -3, 0), "001");
+        assert_eq!(format_number(1.23456, 0, 2), "1.23");
+        assert_eq!(format_number(2.5, 6, 1), "   2.5");
+        assert_eq!(format_number(0.25, 0, -1), "0.25");
+        assert_eq!(format_number(-4.0, -4, 0), "-004");
+    }
+
+    #[test]
+    fn val_reads_the_leading_number() {
+        assert_eq!(leading_number("12.5abc"), 12.5);
+        assert_eq!(leading_number("x"), 0.0);
+    }
+}

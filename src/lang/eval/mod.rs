@@ -1,0 +1,685 @@
+//! The interpreter: walks the syntax tree in order, as POV-Ray's parser walks its tokens, and
+//! builds a `scene::Scene`.
+//!
+//! Elements are read through a cursor over a stack of frames (the file, a block's contents, an
+//! `#if` branch, a loop body, a macro body, an included file). Reading the next element runs every
+//! directive in the way and expands macro calls in place, so a directive may stand wherever a
+//! statement, a modifier, a block item or a list element may. Blocks are boundaries: a builder
+//! reading a sphere's contents sees the end of the sphere, never the elements after it.
+//!
+//! - `value`: the values; `scope`: `#declare`/`#local`; `directive`: `#if`, loops, macros,
+//!   includes; `expr` and `builtin`: expressions and functions; `build`: blocks to scene types.
+
+mod build;
+pub mod builtin;
+mod directive;
+mod expr;
+pub mod scope;
+pub mod value;
+
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+use std::sync::Arc;
+
+use crate::lang::ast::{Body, Directive, Element, Expr};
+use crate::lang::diagnostic::{Diagnostic, TraceStep};
+use crate::lang::parser::parse_file;
+use crate::lang::source::{SourceMap, Span};
+use crate::scene::Scene;
+
+pub use build::CameraSpec;
+use scope::Scopes;
+use value::Value;
+
+/// Bounds on what a scene may make Prism do. Scenes come from strangers.
+#[derive(Clone, Debug)]
+pub struct Limits {
+    /// Total `#while`/`#for` iterations.
+    pub max_iterations: u64,
+    /// Nesting of macro calls and of include files (each counted separately).
+    pub max_depth: usize,
+    /// Primitive objects created.
+    pub max_objects: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_iterations: 10_000_000,
+            max_depth: 200,
+            max_objects: 10_000_000,
+        }
+    }
+}
+
+/// How to load a scene.
+#[derive(Clone, Debug)]
+pub struct LoadOptions {
+    /// Searched after the including file's folder, in order, for `#include` and data files.
+    pub include_paths: Vec<PathBuf>,
+    /// Folders a scene may read below, besides its own, the include paths and the library.
+    pub allow_paths: Vec<PathBuf>,
+    /// `clock`, for animation.
+    pub clock: f64,
+    /// `image_width`, `image_height`.
+    pub image_size: (u32, u32),
+    pub limits: Limits,
+    /// Print `#debug` text to stderr as it happens (it is collected either way).
+    pub echo_debug: bool,
+    /// Stop after this many errors.
+    pub max_errors: usize,
+}
+
+impl Default for LoadOptions {
+    fn default() -> Self {
+        LoadOptions {
+            include_paths: Vec::new(),
+            allow_paths: Vec::new(),
+            clock: 0.0,
+            image_size: (800, 600),
+            limits: Limits::default(),
+            echo_debug: false,
+            max_errors: 20,
+        }
+    }
+}
+
+/// A scene that loaded, with the warnings found on the way.
+#[derive(Debug)]
+pub struct Loaded {
+    pub scene: Scene,
+    pub sources: SourceMap,
+    pub warnings: Vec<Diagnostic>,
+    /// Everything `#debug` wrote.
+    pub debug_output: String,
+}
+
+/// A scene that did not load: every error found (up to the limit), and the warnings.
+#[derive(Debug)]
+pub struct LoadFailure {
+    pub diagnostics: Vec<Diagnostic>,
+    pub sources: SourceMap,
+}
+
+/// The scene's own file, or text given directly (tests, stdin).
+pub enum Input<'a> {
+    File(&'a Path),
+    Text {
+        name: &'a str,
+        text: &'a str,
+        dir: &'a Path,
+    },
+}
+
+/// Loads and interprets a scene. Runs on a thread with a large stack, so deep but legal
+/// recursion (nested blocks, macro calls up to the depth limit) cannot overflow it.
+pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailure> {
+    let (name, text, dir) = match input {
+        Input::File(path) => {
+            let name = path.display().to_string();
+            match std::fs::read_to_string(path) {
+                Ok(t) => (
+                    name,
+                    t,
+                    path.parent()
+                        .map_or_else(|| PathBuf::from("."), Path::to_path_buf),
+                ),
+                Err(e) => {
+                    return Err(LoadFailure {
+                        diagnostics: vec![
+                            Diagnostic::error(
+                                "prism::io::read_scene",
+                                format!("cannot read scene file `{name}`: {e}"),
+                            )
+                            .help("check the path and that the file is readable text"),
+                        ],
+                        sources: SourceMap::new(),
+                    });
+                }
+            }
+        }
+        Input::Text { name, text, dir } => (name.to_string(), text.to_string(), dir.to_path_buf()),
+    };
+    let options = options.clone();
+    let work = move || run(name, text, dir, options);
+    match std::thread::Builder::new()
+        .name("prism-parse".into())
+        .stack_size(1 << 30)
+        .spawn(work)
+    {
+        Ok(handle) => handle.join().unwrap_or_else(|_| {
+            Err(LoadFailure {
+                diagnostics: vec![Diagnostic::error(
+                    "prism::internal",
+                    "the interpreter stopped unexpectedly",
+                )],
+                sources: SourceMap::new(),
+            })
+        }),
+        Err(e) => Err(LoadFailure {
+            diagnostics: vec![Diagnostic::error(
+                "prism::internal",
+                format!("cannot start the interpreter: {e}"),
+            )],
+            sources: SourceMap::new(),
+        }),
+    }
+}
+
+fn run(
+    name: String,
+    text: String,
+    dir: PathBuf,
+    options: LoadOptions,
+) -> Result<Loaded, LoadFailure> {
+    let mut sources = SourceMap::new();
+    let path = dir.join(&name);
+    let file = sources.add(&path, name, text.into());
+    let body = match parse_file(&sources.file(file).text.clone(), file) {
+        Ok(b) => b,
+        Err(d) => {
+            return Err(LoadFailure {
+                diagnostics: vec![d],
+                sources,
+            });
+        }
+    };
+    let mut ev = Evaluator::new(&mut sources, options, dir);
+    ev.run_file(body);
+    let Evaluator {
+        diagnostics,
+        scene,
+        debug_output,
+        ..
+    } = ev;
+    let (errors, warnings): (Vec<_>, Vec<_>) = diagnostics.into_iter().partition(|d| d.is_error());
+    if errors.is_empty() {
+        Ok(Loaded {
+            scene,
+            sources,
+            warnings,
+            debug_output,
+        })
+    } else {
+        let mut all = errors;
+        all.extend(warnings);
+        Err(LoadFailure {
+            diagnostics: all,
+            sources,
+        })
+    }
+}
+
+pub(crate) type EResult<T> = Result<T, Diagnostic>;
+
+/// What happens when a frame's elements run out.
+#[derive(Clone, Debug)]
+enum FrameKind {
+    /// The scene file: the end of input.
+    File,
+    /// A block's contents, or any other boundary a reader must not cross.
+    Block,
+    /// An `#if` branch or a `#switch` case: falls back to the enclosing frame.
+    Branch,
+    /// A `#switch` case body (a `#break` target).
+    Case,
+    While(Rc<Directive>),
+    For {
+        var: Rc<str>,
+        end: f64,
+        step: f64,
+        span: Span,
+    },
+    Macro {
+        scope_depth: usize,
+        name: Rc<str>,
+        call: Span,
+    },
+    Include {
+        scope_depth: usize,
+        directive: Span,
+    },
+}
+
+#[derive(Clone, Debug)]
+struct Frame {
+    body: Body,
+    pos: usize,
+    kind: FrameKind,
+}
+
+/// The `#default { ... }` texture parts.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Defaults {
+    pub finish: crate::scene::Finish,
+    pub pigment: Option<crate::scene::Pigment>,
+}
+
+pub(crate) struct Evaluator<'s> {
+    sources: &'s mut SourceMap,
+    options: LoadOptions,
+    /// Folders reads may come from (canonical).
+    allowed: Vec<PathBuf>,
+    scopes: Scopes,
+    frames: Vec<Frame>,
+    diagnostics: Vec<Diagnostic>,
+    error_count: usize,
+    scene: Scene,
+    defaults: Defaults,
+    iterations: u64,
+    macro_depth: usize,
+    include_depth: usize,
+    objects_created: usize,
+    debug_output: String,
+    camera_seen: bool,
+}
+
+impl<'s> Evaluator<'s> {
+    fn new(sources: &'s mut SourceMap, options: LoadOptions, scene_dir: PathBuf) -> Self {
+        let mut allowed = vec![scene_dir];
+        allowed.extend(options.include_paths.iter().cloned());
+        allowed.extend(options.allow_paths.iter().cloned());
+        let allowed = allowed
+            .into_iter()
+            .filter_map(|p| std::fs::canonicalize(p).ok())
+            .collect();
+        Evaluator {
+            sources,
+            options,
+            allowed,
+            scopes: Scopes::default(),
+            frames: Vec::new(),
+            diagnostics: Vec::new(),
+            error_count: 0,
+            scene: Scene::default(),
+            defaults: Defaults::default(),
+            iterations: 0,
+            macro_depth: 0,
+            include_depth: 0,
+            objects_created: 0,
+            debug_output: String::new(),
+            camera_seen: false,
+        }
+    }
+
+    fn run_file(&mut self, body: Body) {
+        self.frames.push(Frame {
+            body,
+            pos: 0,
+            kind: FrameKind::File,
+        });
+        loop {
+            if self.error_count >= self.options.max_errors {
+                break;
+            }
+            let depth = self.frames.len();
+            let scope_depth = self.scopes.depth();
+            let next = self.next();
+            match next {
+                Ok(None) => break,
+                Ok(Some(el)) => {
+                    if let Err(d) = self.statement(el) {
+                        self.report(d);
+                        self.unwind_to(depth.min(self.frames.len()), scope_depth);
+                    }
+                }
+                Err(d) => {
+                    let fatal = d.code == "prism::limit::iterations"
+                        || d.code == "prism::limit::depth"
+                        || d.code == "prism::directive::error_directive";
+                    self.report(d);
+                    if fatal {
+                        break;
+                    }
+                    self.unwind_to(depth.min(self.frames.len()), scope_depth);
+                }
+            }
+        }
+        self.scene.settings.language_version = self.language_version();
+    }
+
+    fn language_version(&self) -> Option<f64> {
+        self.scene.settings.language_version
+    }
+
+    /// Records a diagnostic, with the macro and include trace of where the cursor is now.
+    fn report(&mut self, mut d: Diagnostic) {
+        if d.trace.is_empty() {
+            d.trace = self.trace();
+        }
+        if d.is_error() {
+            self.error_count += 1;
+        }
+        self.diagnostics.push(d);
+    }
+
+    fn warn(&mut self, d: Diagnostic) {
+        let mut d = d;
+        d.severity = crate::lang::diagnostic::Severity::Warning;
+        self.report(d);
+    }
+
+    /// The macro calls and includes the cursor is inside, innermost first.
+    fn trace(&self) -> Vec<TraceStep> {
+        self.frames
+            .iter()
+            .rev()
+            .filter_map(|f| match &f.kind {
+                FrameKind::Macro { name, call, .. } => Some(TraceStep::Macro {
+                    name: name.to_string(),
+                    call: *call,
+                }),
+                FrameKind::Include { directive, .. } => Some(TraceStep::Include {
+                    directive: *directive,
+                }),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Adds the current trace to an error that has none (before the frames it names unwind).
+    fn traced(&self, mut d: Diagnostic) -> Diagnostic {
+        if d.trace.is_empty() {
+            d.trace = self.trace();
+        }
+        d
+    }
+
+    /// Pops frames down to `depth`, restoring the scopes and depth counters they held.
+    fn unwind_to(&mut self, depth: usize, scope_depth: usize) {
+        while self.frames.len() > depth {
+            self.pop_frame();
+        }
+        if self.scopes.depth() > scope_depth {
+            self.scopes.truncate(scope_depth);
+        }
+    }
+
+    fn pop_frame(&mut self) {
+        if let Some(f) = self.frames.pop() {
+            match f.kind {
+                FrameKind::Macro { scope_depth, .. } => {
+                    self.scopes.truncate(scope_depth);
+                    self.macro_depth -= 1;
+                }
+                FrameKind::Include { scope_depth, .. } => {
+                    self.scopes.truncate(scope_depth);
+                    self.include_depth -= 1;
+                }
+                _ => {}
+            }
+        }
+    }
+
+    fn push_frame(&mut self, body: Body, kind: FrameKind) {
+        self.frames.push(Frame { body, pos: 0, kind });
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // The cursor
+    // -----------------------------------------------------------------------------------------
+
+    /// The next element at this level, running directives and expanding macro calls on the way;
+    /// `None` at the end of the current block (or of the file).
+    fn peek(&mut self) -> EResult<Option<Element>> {
+        loop {
+            let Some(frame) = self.frames.last_mut() else {
+                return Ok(None);
+            };
+            if frame.pos < frame.body.len() {
+                let el = frame.body[frame.pos].clone();
+                match &el {
+                    Element::Directive(d) => {
+                        frame.pos += 1;
+                        self.directive(d)?;
+                        continue;
+                    }
+                    Element::Expr(e) => {
+                        if let Expr::Call(name, args, span) = &**e
+                            && let Some(Value::Macro(def)) = self.scopes.get(&name.text) {
+                                frame.pos += 1;
+                                self.invoke_macro_inline(&def, args, *span)?;
+                                continue;
+                            }
+                        return Ok(Some(el));
+                    }
+                    _ => return Ok(Some(el)),
+                }
+            }
+            // The frame is exhausted.
+            match frame.kind.clone() {
+                FrameKind::File | FrameKind::Block => return Ok(None),
+                FrameKind::Branch | FrameKind::Case => {
+                    self.pop_frame();
+                }
+                FrameKind::Macro { .. } | FrameKind::Include { .. } => {
+                    self.pop_frame();
+                }
+                FrameKind::While(d) => {
+                    let body = frame.body.clone();
+                    self.pop_frame();
+                    self.loop_again_while(&d, body)?;
+                }
+                FrameKind::For {
+                    var,
+                    end,
+                    step,
+                    span,
+                } => {
+                    let body = frame.body.clone();
+                    self.pop_frame();
+                    self.loop_again_for(var, end, step, span, body)?;
+                }
+            }
+        }
+    }
+
+    /// Consumes the element `peek` returned.
+    fn advance(&mut self) {
+        if let Some(f) = self.frames.last_mut() {
+            f.pos += 1;
+        }
+    }
+
+    fn next(&mut self) -> EResult<Option<Element>> {
+        let el = self.peek()?;
+        if el.is_some() {
+            self.advance();
+        }
+        Ok(el)
+    }
+
+    /// Runs `f` over the contents of a block, which it must read to the end.
+    fn in_block<T>(&mut self, body: &Body, f: impl FnOnce(&mut Self) -> EResult<T>) -> EResult<T> {
+        let depth = self.frames.len();
+        let scope_depth = self.scopes.depth();
+        self.push_frame(body.clone(), FrameKind::Block);
+        let result = f(self).map_err(|d| self.traced(d));
+        self.unwind_to(depth, scope_depth);
+        result
+    }
+
+    /// Reads one optional comma.
+    fn skip_comma(&mut self) -> EResult<()> {
+        if let Some(Element::Comma(_)) = self.peek()? {
+            self.advance();
+        }
+        Ok(())
+    }
+
+    /// Where to point when something is missing at the end of a block.
+    fn end_span(&self) -> Span {
+        self.frames
+            .last()
+            .and_then(|f| f.body.last().map(|e| e.span()))
+            .map(|s| Span {
+                file: s.file,
+                start: s.end,
+                end: s.end,
+            })
+            .unwrap_or_default()
+    }
+
+    fn count_object(&mut self, span: Span) -> EResult<()> {
+        self.objects_created += 1;
+        if self.objects_created > self.options.limits.max_objects {
+            return Err(Diagnostic::error(
+                "prism::limit::objects",
+                format!(
+                    "the scene creates more than {} objects",
+                    self.options.limits.max_objects
+                ),
+            )
+            .at(span, "the object over the limit")
+            .help("raise the limit with --max-objects if the scene really needs more"));
+        }
+        Ok(())
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Files
+    // -----------------------------------------------------------------------------------------
+
+    /// Finds a file named in the scene: beside the including file, then in the include paths.
+    /// Returns the path and whether it is the bundled library's.
+    pub(crate) fn resolve_file(&self, name: &str, span: Span) -> EResult<Resolved> {
+        let here = self
+            .sources
+            .file(span.file)
+            .path
+            .parent()
+            .map(Path::to_path_buf)
+            .unwrap_or_else(|| PathBuf::from("."));
+        let mut tried = Vec::new();
+        let candidates = std::iter::once(here).chain(self.options.include_paths.iter().cloned());
+        for dir in candidates {
+            let p = dir.join(name);
+            if p.is_file() {
+                self.check_allowed(&p, span)?;
+                return Ok(Resolved::File(p));
+            }
+            tried.push(dir.display().to_string());
+        }
+        if let Some(text) = crate::lang::library::file(name) {
+            return Ok(Resolved::Library(text));
+        }
+        Err(
+            Diagnostic::error("prism::io::not_found", format!("cannot find `{name}`"))
+                .at(span, "this file")
+                .help(format!(
+                    "searched {} and Prism's bundled library; add a folder with --include-path",
+                    tried.join(", ")
+                )),
+        )
+    }
+
+    fn check_allowed(&self, path: &Path, span: Span) -> EResult<()> {
+        let canon = std::fs::canonicalize(path).map_err(|e| {
+            Diagnostic::error(
+                "prism::io::read",
+                format!("cannot read `{}`: {e}", path.display()),
+            )
+            .at(span, "this file")
+        })?;
+        if self.allowed.iter().any(|dir| canon.starts_with(dir)) {
+            Ok(())
+        } else {
+            Err(Diagnostic::error(
+                "prism::io::refused_path",
+                format!("`{}` is outside the folders this scene may read", canon.display()),
+            )
+            .at(span, "refused")
+            .help("a scene reads only below its own folder, the --include-path folders and the bundled library; widen that with --allow-path DIR"))
+        }
+    }
+
+    /// Reads and parses a file found by `resolve_file`; returns its id and body.
+    pub(crate) fn load_file(
+        &mut self,
+        resolved: Resolved,
+        name: &str,
+        span: Span,
+    ) -> EResult<(u32, Body)> {
+        let (path, text): (PathBuf, Arc<str>) = match resolved {
+            Resolved::File(p) => {
+                let text = std::fs::read_to_string(&p).map_err(|e| {
+                    Diagnostic::error(
+                        "prism::io::read",
+                        format!("cannot read `{}`: {e}", p.display()),
+                    )
+                    .at(span, "this file")
+                    .help("the file must be readable UTF-8 text")
+                })?;
+                (p, text.into())
+            }
+            Resolved::Library(text) => (
+                PathBuf::from(format!("<prism library>/{name}")),
+                text.into(),
+            ),
+        };
+        let id = self.sources.add(&path, name.to_string(), text.clone());
+        let body = parse_file(&text, id).map_err(|d| self.traced(d))?;
+        Ok((id, body))
+    }
+
+    pub(crate) fn source_text(&self, span: Span) -> &str {
+        self.sources.text(span)
+    }
+}
+
+pub(crate) enum Resolved {
+    File(PathBuf),
+    Library(&'static str),
+}
+
+/// Levenshtein distance, for "did you mean".
+pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    let mut cur = vec![0; b.len() + 1];
+    for (i, ca) in a.chars().enumerate() {
+        cur[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let cost = usize::from(ca != cb);
+            cur[j + 1] = (prev[j] + cost).min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        std::mem::swap(&mut prev, &mut cur);
+    }
+    prev[b.len()]
+}
+
+/// The closest of `candidates` to `word`, if close enough to be a likely typo.
+pub(crate) fn suggest<'a>(
+    word: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<&'a str> {
+    let limit = (word.chars().count() / 3).clamp(1, 3);
+    candidates
+        .into_iter()
+        .filter(|c| *c != word)
+        .map(|c| (edit_distance(word, c), c))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, c)| (*d, c.len()))
+        .map(|(_, c)| c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edit_distance_counts_single_edits() {
+        assert_eq!(edit_distance("phong_sise", "phong_size"), 1);
+        assert_eq!(edit_distance("sphere", "sphere"), 0);
+        assert_eq!(edit_distance("", "abc"), 3);
+    }
+
+    #[test]
+    fn suggestion_is_the_nearest_close_word() {
+        assert_eq!(
+            suggest("phong_sise", ["phong", "phong_size", "specular"]),
+            Some("phong_size")
+        );
+        assert_eq!(suggest("zzzzzz", ["phong", "specular"]), None);
+    }
+}

@@ -1,0 +1,984 @@
+//! Text to syntax tree: pest over `grammar/scene.pest`, then a walk over pest's pairs that builds
+//! `ast` nodes with their spans. Syntax errors become diagnostics that say what was expected in
+//! words, not in grammar rule names.
+
+use std::collections::HashSet;
+use std::rc::Rc;
+use std::sync::{Mutex, OnceLock};
+
+use pest::Parser as _;
+use pest::iterators::Pair;
+
+use super::ast::*;
+use super::diagnostic::Diagnostic;
+use super::source::Span;
+
+#[derive(pest_derive::Parser)]
+#[grammar = "../grammar/scene.pest"]
+struct SceneParser;
+
+/// Parses one file's text. `file` is its id in the source map, used in every span.
+pub fn parse_file(text: &str, file: u32) -> Result<Body, Diagnostic> {
+    let mut pairs =
+        SceneParser::parse(Rule::file, text).map_err(|e| syntax_error(e, text, file))?;
+    let file_pair = pairs.next().expect("the file rule always yields one pair");
+    let b = Builder { file };
+    b.elements(file_pair.into_inner().filter(|p| p.as_rule() != Rule::EOI))
+}
+
+/// Interns a reserved word: the set is small and fixed, so leaking each once is bounded.
+fn intern(word: &str) -> &'static str {
+    static WORDS: OnceLock<Mutex<HashSet<&'static str>>> = OnceLock::new();
+    let mut set = WORDS
+        .get_or_init(Default::default)
+        .lock()
+        .unwrap_or_else(|e| e.into_inner());
+    if let Some(w) = set.get(word) {
+        return w;
+    }
+    let leaked: &'static str = Box::leak(word.to_owned().into_boxed_str());
+    set.insert(leaked);
+    leaked
+}
+
+struct Builder {
+    file: u32,
+}
+
+type PResult<T> = Result<T, Diagnostic>;
+
+impl Builder {
+    fn span(&self, p: &Pair<Rule>) -> Span {
+        let s = p.as_span();
+        Span::new(self.file, s.start(), s.end())
+    }
+
+    fn elements<'a>(&self, pairs: impl Iterator<Item = Pair<'a, Rule>>) -> PResult<Body> {
+        let mut out = Vec::new();
+        for p in pairs {
+            out.push(self.element(p)?);
+        }
+        Ok(out.into())
+    }
+
+    fn element(&self, p: Pair<Rule>) -> PResult<Element> {
+        let span = self.span(&p);
+        Ok(match p.as_rule() {
+            Rule::block => Element::Block(Rc::new(self.block(p)?)),
+            Rule::keyword => Element::Keyword(Keyword {
+                name: intern(p.as_str()),
+                span,
+            }),
+            Rule::expr => Element::Expr(Rc::new(self.expr(p)?)),
+            Rule::comma => Element::Comma(span),
+            Rule::semicolon => Element::Semicolon(span),
+            Rule::bracket_group => Element::Bracket(Rc::new(Bracket {
+                body: self.elements(p.into_inner())?,
+                span,
+            })),
+            _ => Element::Directive(Rc::new(self.directive(p)?)),
+        })
+    }
+
+    fn block(&self, p: Pair<Rule>) -> PResult<Block> {
+        let span = self.span(&p);
+        let mut inner = p.into_inner();
+        let kw = inner.next().expect("block starts with its keyword");
+        Ok(Block {
+            keyword: Keyword {
+                name: intern(kw.as_str()),
+                span: self.span(&kw),
+            },
+            body: self.elements(inner)?,
+            span,
+        })
+    }
+
+    fn name(&self, p: &Pair<Rule>) -> Name {
+        Name {
+            text: p.as_str().into(),
+            span: self.span(p),
+            reserved: p.as_rule() == Rule::reserved_name,
+        }
+    }
+
+    fn lvalue(&self, p: Pair<Rule>) -> PResult<LValue> {
+        let mut inner = p.into_inner();
+        let name = self.name(&inner.next().expect("lvalue has a name"));
+        let indices = inner.map(|i| self.full_expr(i)).collect::<PResult<_>>()?;
+        Ok(LValue { name, indices })
+    }
+
+    fn body(&self, p: Pair<Rule>) -> PResult<Body> {
+        debug_assert_eq!(p.as_rule(), Rule::body);
+        self.elements(p.into_inner())
+    }
+
+    fn directive(&self, p: Pair<Rule>) -> PResult<Directive> {
+        let span = self.span(&p);
+        let rule = p.as_rule();
+        let mut inner = p.into_inner().peekable();
+        // `#` is a literal; the first inner pair is the directive's keyword.
+        let head_kw = inner.next().expect("directive has its keyword");
+        let head = Span::new(self.file, span.start as usize, head_kw.as_span().end());
+        let kind = match rule {
+            Rule::declare_dir | Rule::local_dir => {
+                let target = self.lvalue(inner.next().expect("declare target"))?;
+                let v = inner.next().expect("declare value");
+                let v = v.into_inner().next().expect("declare value inner");
+                let value = match v.as_rule() {
+                    Rule::block => DeclValue::Block(Rc::new(self.block(v)?)),
+                    Rule::array_decl => DeclValue::Array(self.array_decl(v)?),
+                    _ => DeclValue::Expr(self.expr(v)?),
+                };
+                DirectiveKind::Declare {
+                    local: rule == Rule::local_dir,
+                    target,
+                    value,
+                }
+            }
+            Rule::undef_dir => DirectiveKind::Undef(self.name(&inner.next().expect("undef name"))),
+            Rule::if_dir => {
+                let cond = self.full_expr(inner.next().expect("if condition"))?;
+                let body = self.body(inner.next().expect("if body"))?;
+                let mut branches = vec![(cond, body)];
+                let mut otherwise = None;
+                for clause in inner {
+                    match clause.as_rule() {
+                        Rule::elseif_clause => {
+                            let mut c = clause.into_inner();
+                            c.next();
+                            let cond = self.full_expr(c.next().expect("elseif condition"))?;
+                            let body = self.body(c.next().expect("elseif body"))?;
+                            branches.push((cond, body));
+                        }
+                        Rule::else_clause => otherwise = Some(self.else_body(clause)?),
+                        _ => {}
+                    }
+                }
+                DirectiveKind::If {
+                    branches,
+                    otherwise,
+                }
+            }
+            Rule::ifdef_dir | Rule::ifndef_dir => {
+                let name = self.lvalue(inner.next().expect("ifdef name"))?;
+                let then = self.body(inner.next().expect("ifdef body"))?;
+                let mut otherwise = None;
+                for clause in inner {
+                    if clause.as_rule() == Rule::else_clause {
+                        otherwise = Some(self.else_body(clause)?);
+                    }
+                }
+                DirectiveKind::IfDef {
+                    negate: rule == Rule::ifndef_dir,
+                    name,
+                    then,
+                    otherwise,
+                }
+            }
+            Rule::while_dir => {
+                let cond = self.full_expr(inner.next().expect("while condition"))?;
+                let body = self.body(inner.next().expect("while body"))?;
+                DirectiveKind::While { cond, body }
+            }
+            Rule::for_dir => {
+                let var = self.name(&inner.next().expect("for variable"));
+                let mut exprs = Vec::new();
+                let mut body = None;
+                for q in inner {
+                    match q.as_rule() {
+                        Rule::full_expr => exprs.push(self.full_expr(q)?),
+                        Rule::body => body = Some(self.body(q)?),
+                        _ => {}
+                    }
+                }
+                let mut exprs = exprs.into_iter();
+                let from = exprs.next().expect("for start");
+                let to = exprs.next().expect("for end");
+                DirectiveKind::For {
+                    var,
+                    from,
+                    to,
+                    step: exprs.next(),
+                    body: body.expect("for body"),
+                }
+            }
+            Rule::switch_dir => {
+                let value = self.full_expr(inner.next().expect("switch value"))?;
+                let mut clauses = Vec::new();
+                let mut otherwise = None;
+                for clause in inner {
+                    let cspan = self.span(&clause);
+                    match clause.as_rule() {
+                        Rule::case_clause => {
+                            let mut c = clause.into_inner();
+                            c.next();
+                            let e = self.full_expr(c.next().expect("case value"))?;
+                            let body = self.body(c.next().expect("case body"))?;
+                            clauses.push(SwitchClause {
+                                test: SwitchTest::Case(e),
+                                body,
+                                span: cspan,
+                            });
+                        }
+                        Rule::range_clause => {
+                            let mut c = clause.into_inner();
+                            c.next();
+                            let lo = self.full_expr(c.next().expect("range low"))?;
+                            let hi = self.full_expr(c.next().expect("range high"))?;
+                            let body = self.body(c.next().expect("range body"))?;
+                            clauses.push(SwitchClause {
+                                test: SwitchTest::Range(lo, hi),
+                                body,
+                                span: cspan,
+                            });
+                        }
+                        Rule::else_clause => otherwise = Some(self.else_body(clause)?),
+                        _ => {}
+                    }
+                }
+                DirectiveKind::Switch {
+                    value,
+                    clauses,
+                    otherwise,
+                }
+            }
+            Rule::macro_dir => {
+                let name = self.name(&inner.next().expect("macro name"));
+                let mut params = Vec::new();
+                let mut body = None;
+                for q in inner {
+                    match q.as_rule() {
+                        Rule::macro_param => {
+                            let mut m = q.into_inner();
+                            let first = m.next().expect("macro parameter");
+                            let (optional, id) = if first.as_rule() == Rule::kw_optional {
+                                (true, m.next().expect("parameter name"))
+                            } else {
+                                (false, first)
+                            };
+                            params.push(MacroParam {
+                                name: self.name(&id),
+                                optional,
+                            });
+                        }
+                        Rule::body => body = Some(self.body(q)?),
+                        _ => {}
+                    }
+                }
+                DirectiveKind::Macro(Rc::new(MacroDef {
+                    name,
+                    params,
+                    body: body.expect("macro body"),
+                    span,
+                }))
+            }
+            Rule::include_dir => {
+                DirectiveKind::Include(self.expr(inner.next().expect("include file"))?)
+            }
+            Rule::version_dir => {
+                DirectiveKind::Version(self.expr(inner.next().expect("version value"))?)
+            }
+            Rule::debug_dir | Rule::warning_dir | Rule::error_dir => DirectiveKind::Message {
+                level: match rule {
+                    Rule::debug_dir => MessageLevel::Debug,
+                    Rule::warning_dir => MessageLevel::Warning,
+                    _ => MessageLevel::Error,
+                },
+                text: self.expr(inner.next().expect("message"))?,
+            },
+            Rule::default_dir => DirectiveKind::Default(self.elements(inner)?),
+            Rule::break_dir => DirectiveKind::Break,
+            Rule::unknown_dir => DirectiveKind::Unknown(self.name(&head_kw)),
+            r => unreachable!("not a directive rule: {r:?}"),
+        };
+        Ok(Directive { kind, span, head })
+    }
+
+    fn else_body(&self, clause: Pair<Rule>) -> PResult<Body> {
+        let mut c = clause.into_inner();
+        c.next();
+        self.body(c.next().expect("else body"))
+    }
+
+    fn array_decl(&self, p: Pair<Rule>) -> PResult<ArrayDecl> {
+        let span = self.span(&p);
+        let mut dims = Vec::new();
+        let mut items = None;
+        for q in p.into_inner() {
+            match q.as_rule() {
+                Rule::full_expr => dims.push(self.full_expr(q)?),
+                Rule::array_items => items = Some(self.array_items(q)?),
+                _ => {}
+            }
+        }
+        Ok(ArrayDecl { dims, items, span })
+    }
+
+    fn array_items(&self, p: Pair<Rule>) -> PResult<Vec<ArrayItem>> {
+        p.into_inner()
+            .map(|q| {
+                let span = self.span(&q);
+                Ok(match q.as_rule() {
+                    Rule::array_nested => ArrayItem::Nested(
+                        match q.into_inner().next() {
+                            Some(items) => self.array_items(items)?,
+                            None => Vec::new(),
+                        },
+                        span,
+                    ),
+                    Rule::block => ArrayItem::Block(Rc::new(self.block(q)?)),
+                    _ => ArrayItem::Expr(self.expr(q)?),
+                })
+            })
+            .collect()
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Expressions
+    // ---------------------------------------------------------------------------------------
+
+    /// `expr` (arithmetic only) or `logic_expr`: operands and operators, by precedence.
+    fn expr(&self, p: Pair<Rule>) -> PResult<Expr> {
+        debug_assert!(matches!(p.as_rule(), Rule::expr | Rule::logic_expr));
+        let mut operands = Vec::new();
+        let mut ops = Vec::new();
+        for q in p.into_inner() {
+            match q.as_rule() {
+                Rule::operand => operands.push(self.operand(q)?),
+                Rule::arith_op | Rule::any_op => ops.push(binary_op(q.as_str())),
+                r => unreachable!("unexpected rule in expression: {r:?}"),
+            }
+        }
+        Ok(climb(operands, ops))
+    }
+
+    fn full_expr(&self, p: Pair<Rule>) -> PResult<Expr> {
+        debug_assert_eq!(p.as_rule(), Rule::full_expr);
+        let span = self.span(&p);
+        let mut inner = p.into_inner();
+        let cond = self.expr(inner.next().expect("condition"))?;
+        match (inner.next(), inner.next()) {
+            (Some(a), Some(b)) => Ok(Expr::Ternary(
+                Box::new(cond),
+                Box::new(self.full_expr(a)?),
+                Box::new(self.full_expr(b)?),
+                span,
+            )),
+            _ => Ok(cond),
+        }
+    }
+
+    fn operand(&self, p: Pair<Rule>) -> PResult<Expr> {
+        let mut prefixes = Vec::new();
+        let mut value = None;
+        for q in p.into_inner() {
+            match q.as_rule() {
+                Rule::prefix_op => prefixes.push((q.as_str(), self.span(&q))),
+                Rule::member => {
+                    let base = value.take().expect("member follows a primary");
+                    let name_pair = q.clone().into_inner().next().expect("member name");
+                    let span = expr_span(&base).to(self.span(&q));
+                    value = Some(Expr::Member(Box::new(base), self.name(&name_pair), span));
+                }
+                _ => value = Some(self.primary(q)?),
+            }
+        }
+        let mut e = value.expect("operand has a primary");
+        for (op, span) in prefixes.into_iter().rev() {
+            let op = match op {
+                "-" => UnaryOp::Neg,
+                "+" => UnaryOp::Plus,
+                _ => UnaryOp::Not,
+            };
+            let s = span.to(e.span());
+            e = Expr::Unary(op, Box::new(e), s);
+        }
+        Ok(e)
+    }
+
+    fn primary(&self, p: Pair<Rule>) -> PResult<Expr> {
+        let span = self.span(&p);
+        Ok(match p.as_rule() {
+            Rule::number => Expr::Number(parse_number(p.as_str()), span),
+            Rule::string => {
+                let inner = p.into_inner().next().expect("string content");
+                Expr::Str(unescape(inner.as_str()).into(), span)
+            }
+            Rule::literal_vector => {
+                let mut values = [0.0; 5];
+                let mut len = 0usize;
+                for n in p.into_inner() {
+                    if len == 5 {
+                        return Err(Diagnostic::error(
+                            "prism::parse::vector_too_long",
+                            "a vector has at most 5 components",
+                        )
+                        .at(span, "this vector")
+                        .help("vectors are <x, y, z>; colours may have 4 or 5 components"));
+                    }
+                    values[len] = parse_number(n.as_str());
+                    len += 1;
+                }
+                if len < 2 {
+                    Expr::Number(values[0], span)
+                } else {
+                    Expr::Literal(
+                        LiteralVector {
+                            len: len as u8,
+                            values,
+                        },
+                        span,
+                    )
+                }
+            }
+            Rule::vector => {
+                let comps = p
+                    .into_inner()
+                    .map(|q| self.expr(q))
+                    .collect::<PResult<Vec<_>>>()?;
+                if comps.len() > 5 {
+                    return Err(Diagnostic::error(
+                        "prism::parse::vector_too_long",
+                        "a vector has at most 5 components",
+                    )
+                    .at(span, "this vector")
+                    .help(
+                        "POV-Ray reads `<1 -2 3>` as `<1-2, 3>`: write commas between components",
+                    ));
+                }
+                if comps.len() == 1 {
+                    // `<a>` is just `a`.
+                    comps.into_iter().next().expect("one component")
+                } else {
+                    Expr::Vector(comps, span)
+                }
+            }
+            Rule::colour_lit => Expr::Colour(self.colour_parts(p)?, span),
+            Rule::fn_call => {
+                let mut inner = p.into_inner();
+                let name = intern(inner.next().expect("function name").as_str());
+                Expr::Builtin(name, self.args(inner)?, span)
+            }
+            Rule::macro_call => {
+                let mut inner = p.into_inner();
+                let name = self.name(&inner.next().expect("macro name"));
+                Expr::Call(name, self.args(inner)?, span)
+            }
+            Rule::constant => Expr::Const(constant(p.as_str()), span),
+            Rule::ident_ref => {
+                let mut inner = p.into_inner();
+                let name = self.name(&inner.next().expect("identifier"));
+                let indices = inner.map(|i| self.full_expr(i)).collect::<PResult<_>>()?;
+                Expr::Ident(name, indices, span)
+            }
+            Rule::paren => self.full_expr(p.into_inner().next().expect("parenthesised"))?,
+            Rule::misplaced_directive => {
+                let d = p.into_inner().next().expect("directive");
+                Expr::Misplaced(Rc::new(self.directive(d)?))
+            }
+            r => unreachable!("not a primary: {r:?}"),
+        })
+    }
+
+    fn args<'a>(&self, pairs: impl Iterator<Item = Pair<'a, Rule>>) -> PResult<Vec<Arg>> {
+        pairs
+            .map(|a| {
+                let q = a.into_inner().next().expect("argument");
+                Ok(match q.as_rule() {
+                    Rule::block => Arg::Block(Rc::new(self.block(q)?)),
+                    _ => Arg::Expr(self.full_expr(q)?),
+                })
+            })
+            .collect()
+    }
+
+    fn colour_parts(&self, p: Pair<Rule>) -> PResult<Vec<ColourPart>> {
+        let mut parts = Vec::new();
+        for q in p.into_inner() {
+            match q.as_rule() {
+                Rule::colour_kw => {}
+                Rule::colour_spec => parts.push(self.colour_spec(q)?),
+                Rule::colour_mod => {
+                    let span = self.span(&q);
+                    let mut inner = q.into_inner();
+                    let first = inner.next().expect("colour modifier");
+                    if first.as_rule() == Rule::colour_spec {
+                        parts.push(self.colour_spec(first)?);
+                    } else {
+                        let comp = match first.as_str() {
+                            "red" => Component::Red,
+                            "green" => Component::Green,
+                            "blue" => Component::Blue,
+                            "filter" => Component::Filter,
+                            _ => Component::Transmit,
+                        };
+                        let e = self.expr(inner.next().expect("component value"))?;
+                        parts.push(ColourPart::Component(comp, e, span));
+                    }
+                }
+                Rule::expr => parts.push(ColourPart::Base(self.expr(q)?)),
+                r => unreachable!("unexpected rule in colour: {r:?}"),
+            }
+        }
+        Ok(parts)
+    }
+
+    fn colour_spec(&self, q: Pair<Rule>) -> PResult<ColourPart> {
+        let span = self.span(&q);
+        let mut inner = q.into_inner();
+        let kw = inner.next().expect("rgb keyword").as_str();
+        let e = self.expr(inner.next().expect("rgb value"))?;
+        let rest = kw.strip_prefix('s').unwrap_or(kw);
+        let suffix = &rest[3..];
+        Ok(ColourPart::Spec(
+            RgbKind {
+                srgb: kw.starts_with('s'),
+                filter: suffix.contains('f'),
+                transmit: suffix.contains('t'),
+            },
+            e,
+            span,
+        ))
+    }
+}
+
+fn expr_span(e: &Expr) -> Span {
+    e.span()
+}
+
+fn parse_number(s: &str) -> f64 {
+    // The grammar admits only decimal literals, which Rust's parser reads exactly.
+    s.parse().unwrap_or(f64::NAN)
+}
+
+fn unescape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    let mut chars = s.chars();
+    while let Some(c) = chars.next() {
+        if c != '\\' {
+            out.push(c);
+            continue;
+        }
+        match chars.next() {
+            Some('n') => out.push('\n'),
+            Some('t') => out.push('\t'),
+            Some('r') => out.push('\r'),
+            Some('\\') => out.push('\\'),
+            Some('"') => out.push('"'),
+            Some('\'') => out.push('\''),
+            Some(other) => {
+                // POV-Ray keeps unknown escapes (Windows paths): so do we.
+                out.push('\\');
+                out.push(other);
+            }
+            None => out.push('\\'),
+        }
+    }
+    out
+}
+
+fn constant(s: &str) -> Constant {
+    match s {
+        "pi" => Constant::Pi,
+        "tau" => Constant::Tau,
+        "true" | "yes" | "on" => Constant::True,
+        "false" | "no" | "off" => Constant::False,
+        "x" => Constant::X,
+        "y" => Constant::Y,
+        "z" => Constant::Z,
+        "t" => Constant::T,
+        "u" => Constant::U,
+        "v" => Constant::V,
+        "clock" => Constant::Clock,
+        "clock_delta" => Constant::ClockDelta,
+        "clock_on" => Constant::ClockOn,
+        "frame_number" => Constant::FrameNumber,
+        "initial_clock" => Constant::InitialClock,
+        "final_clock" => Constant::FinalClock,
+        "initial_frame" => Constant::InitialFrame,
+        "final_frame" => Constant::FinalFrame,
+        "image_width" => Constant::ImageWidth,
+        "image_height" => Constant::ImageHeight,
+        "version" => Constant::Version,
+        other => unreachable!("grammar constant without a meaning: {other}"),
+    }
+}
+
+fn binary_op(s: &str) -> BinaryOp {
+    match s {
+        "+" => BinaryOp::Add,
+        "-" => BinaryOp::Sub,
+        "*" => BinaryOp::Mul,
+        "/" => BinaryOp::Div,
+        "<" => BinaryOp::Lt,
+        "<=" => BinaryOp::Le,
+        ">" => BinaryOp::Gt,
+        ">=" => BinaryOp::Ge,
+        "=" => BinaryOp::Eq,
+        "!=" => BinaryOp::Ne,
+        "&" => BinaryOp::And,
+        "|" => BinaryOp::Or,
+        other => unreachable!("grammar operator without a meaning: {other}"),
+    }
+}
+
+/// POV-Ray's precedence, loosest first: `&` and `|` together, comparisons, `+ -`, `* /`.
+fn precedence(op: BinaryOp) -> u8 {
+    match op {
+        BinaryOp::Or | BinaryOp::And => 2,
+        BinaryOp::Lt | BinaryOp::Le | BinaryOp::Gt | BinaryOp::Ge | BinaryOp::Eq | BinaryOp::Ne => {
+            3
+        }
+        BinaryOp::Add | BinaryOp::Sub => 4,
+        BinaryOp::Mul | BinaryOp::Div => 5,
+    }
+}
+
+/// Operator-precedence climbing over `a op b op c ...`, all operators left-associative.
+fn climb(operands: Vec<Expr>, ops: Vec<BinaryOp>) -> Expr {
+    let mut values: Vec<Expr> = Vec::with_capacity(operands.len());
+    let mut stack: Vec<BinaryOp> = Vec::with_capacity(ops.len());
+    let mut operands = operands.into_iter();
+    values.push(operands.next().expect("at least one operand"));
+    fn reduce(values: &mut Vec<Expr>, op: BinaryOp) {
+        let b = values.pop().expect("right operand");
+        let a = values.pop().expect("left operand");
+        let span = a.span().to(b.span());
+        values.push(Expr::Binary(op, Box::new(a), Box::new(b), span));
+    }
+    for (op, rhs) in ops.into_iter().zip(operands) {
+        while let Some(&top) = stack.last() {
+            if precedence(top) >= precedence(op) {
+                stack.pop();
+                reduce(&mut values, top);
+            } else {
+                break;
+            }
+        }
+        stack.push(op);
+        values.push(rhs);
+    }
+    while let Some(op) = stack.pop() {
+        reduce(&mut values, op);
+    }
+    values.pop().expect("one value remains")
+}
+
+// ---------------------------------------------------------------------------------------------
+// Syntax errors in words
+// ---------------------------------------------------------------------------------------------
+
+fn syntax_error(e: pest::error::Error<Rule>, text: &str, file: u32) -> Diagnostic {
+    let pos = match e.location {
+        pest::error::InputLocation::Pos(p) => p,
+        pest::error::InputLocation::Span((s, _)) => s,
+    };
+    let positives: Vec<Rule> = match &e.variant {
+        pest::error::ErrorVariant::ParsingError { positives, .. } => positives.clone(),
+        _ => Vec::new(),
+    };
+    describe_syntax_error(text, pos, &positives, file)
+}
+
+/// The token at `pos`, as a short piece of text, and its span.
+fn token_at(text: &str, pos: usize, file: u32) -> (String, Span) {
+    let rest = &text[pos.min(text.len())..];
+    let len = match rest.chars().next() {
+        None => 0,
+        Some(c) if c.is_ascii_alphanumeric() || c == '_' || c == '#' => rest
+            .char_indices()
+            .skip(1)
+            .find(|&(_, c)| !(c.is_ascii_alphanumeric() || c == '_' || c == '.'))
+            .map_or(rest.len(), |(i, _)| i),
+        Some(c) => c.len_utf8(),
+    };
+    (rest[..len].to_string(), Span::new(file, pos, pos + len))
+}
+
+fn describe_syntax_error(text: &str, pos: usize, positives: &[Rule], file: u32) -> Diagnostic {
+    // pest may stop just after the `#` of a directive: report the whole `#word`.
+    let before = text[..pos.min(text.len())].trim_end();
+    let pos = if before.ends_with('#') {
+        before.len() - 1
+    } else {
+        pos
+    };
+    let (tok, span) = token_at(text, pos, file);
+    let code = "prism::parse::syntax";
+    if tok.is_empty() {
+        let open = unclosed_brace(text, pos);
+        let mut d = Diagnostic::error(code, "unexpected end of file");
+        if let Some(open) = open {
+            d = d
+                .at(Span::new(file, open, open + 1), "this `{` is never closed")
+                .help("add the missing `}`");
+        } else {
+            let at = text.trim_end().len();
+            d = d
+                .at(Span::new(file, at, at), "the file ends here")
+                .help("a directive (`#if`, `#while`, `#macro`, ...) is missing its `#end`, or a value is incomplete");
+        }
+        return d;
+    }
+    let wants = |r: Rule| positives.contains(&r);
+    if let Some(word) = tok.strip_prefix('#') {
+        let word = word.trim();
+        if matches!(word, "end" | "else" | "elseif" | "case" | "range") {
+            return Diagnostic::error(code, format!("`#{word}` without an open directive"))
+                .at(span, "nothing to end or continue here")
+                .help("`#else`, `#elseif` and `#end` close an `#if`, `#ifdef`, `#while`, `#for`, `#switch` or `#macro`");
+        }
+    }
+    if tok == "}" {
+        return Diagnostic::error(code, "unexpected `}`")
+            .at(span, "this closes nothing")
+            .help("remove it, or look for a missing `{` before it");
+    }
+    if wants(Rule::expr)
+        || wants(Rule::full_expr)
+        || wants(Rule::operand)
+        || wants(Rule::logic_expr)
+    {
+        let after_declare = wants(Rule::decl_value);
+        return Diagnostic::error(code, format!("expected a value, found `{tok}`"))
+            .at(span, "a value is expected here")
+            .help(if after_declare {
+                "`#declare Name = ` takes a value: a number, a vector like <1, 2, 3>, a colour or a block such as `pigment { .. }`"
+            } else {
+                "a value is a number, a vector like <1, 2, 3>, a colour like `rgb <1, 0, 0>` or a declared name"
+            });
+    }
+    if wants(Rule::identifier) || wants(Rule::lvalue) {
+        let reserved = positives.contains(&Rule::reserved_name);
+        let _ = reserved;
+        return Diagnostic::error(code, format!("expected a name, found `{tok}`"))
+            .at(span, "a name is expected here")
+            .help("names start with a letter or `_` and are not reserved words");
+    }
+    let expected: Vec<String> = positives.iter().map(|r| rule_words(*r)).collect();
+    let list = if expected.is_empty() {
+        "something else".to_string()
+    } else {
+        let mut uniq = expected.clone();
+        uniq.dedup();
+        uniq.join(" or ")
+    };
+    Diagnostic::error(code, format!("unexpected `{tok}`"))
+        .at(span, format!("expected {list}"))
+        .help(
+            "check the syntax just before this point: a missing `,`, `}` or `)` is the usual cause",
+        )
+}
+
+fn rule_words(r: Rule) -> String {
+    match r {
+        Rule::comma => "`,`".into(),
+        Rule::semicolon => "`;`".into(),
+        Rule::end_dir => "`#end`".into(),
+        Rule::block => "a block".into(),
+        Rule::keyword => "a keyword".into(),
+        Rule::body => "a statement".into(),
+        Rule::EOI => "the end of the file".into(),
+        Rule::element => "a statement or a value".into(),
+        Rule::call_arg => "an argument".into(),
+        Rule::arith_op | Rule::any_op => "an operator".into(),
+        Rule::member => "`.x`".into(),
+        other => format!("{other:?}").replace('_', " "),
+    }
+}
+
+/// The offset of the last `{` before `pos` that has no matching `}` (comments and strings
+/// skipped), for "this `{` is never closed".
+fn unclosed_brace(text: &str, pos: usize) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let mut stack = Vec::new();
+    let mut i = 0;
+    let end = pos.min(bytes.len());
+    while i < end {
+        match bytes[i] {
+            b'/' if bytes.get(i + 1) == Some(&b'/') => {
+                while i < end && bytes[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if bytes.get(i + 1) == Some(&b'*') => {
+                let mut depth = 0;
+                while i < end {
+                    if bytes[i] == b'/' && bytes.get(i + 1) == Some(&b'*') {
+                        depth += 1;
+                        i += 2;
+                    } else if bytes[i] == b'*' && bytes.get(i + 1) == Some(&b'/') {
+                        depth -= 1;
+                        i += 2;
+                        if depth == 0 {
+                            break;
+                        }
+                    } else {
+                        i += 1;
+                    }
+                }
+                continue;
+            }
+            b'"' => {
+                i += 1;
+                while i < end && bytes[i] != b'"' && bytes[i] != b'\n' {
+                    if bytes[i] == b'\\' {
+                        i += 1;
+                    }
+                    i += 1;
+                }
+            }
+            b'{' => stack.push(i),
+            b'}' => {
+                stack.pop();
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    stack.pop()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(s: &str) -> Body {
+        parse_file(s, 0).unwrap_or_else(|d| panic!("{s}: {}", d.message))
+    }
+
+    fn only_expr(s: &str) -> Rc<Expr> {
+        let body = parse(&format!("#declare A = {s};"));
+        match &body[0] {
+            Element::Directive(d) => match &d.kind {
+                DirectiveKind::Declare {
+                    value: DeclValue::Expr(e),
+                    ..
+                } => Rc::new(clone_expr(e)),
+                other => panic!("{other:?}"),
+            },
+            other => panic!("{other:?}"),
+        }
+    }
+
+    fn clone_expr(e: &Expr) -> Expr {
+        // Tests only look at shapes of small trees; format-and-compare is enough.
+        match e {
+            Expr::Number(n, s) => Expr::Number(*n, *s),
+            _ => Expr::Str(format!("{e:?}").into(), e.span()),
+        }
+    }
+
+    #[test]
+    fn keywords_are_not_identifiers() {
+        let body = parse("sphere { <0,0,0>, 1 phong 0.5 phong_size 40 }");
+        let Element::Block(b) = &body[0] else {
+            panic!()
+        };
+        assert_eq!(b.keyword.name, "sphere");
+        let kinds: Vec<&str> = b
+            .body
+            .iter()
+            .map(|e| match e {
+                Element::Keyword(k) => k.name,
+                Element::Expr(_) => "expr",
+                Element::Comma(_) => ",",
+                _ => "?",
+            })
+            .collect();
+        assert_eq!(
+            kinds,
+            ["expr", ",", "expr", "phong", "expr", "phong_size", "expr"]
+        );
+    }
+
+    #[test]
+    fn prefix_words_are_not_shadowed() {
+        // "no" is a reserved word and a prefix of "noise_generator" and "no_shadow".
+        let body = parse("sphere { 0, 1 no_shadow noise_generator 2 }");
+        let Element::Block(b) = &body[0] else {
+            panic!()
+        };
+        let names: Vec<&str> = b
+            .body
+            .iter()
+            .filter_map(|e| match e {
+                Element::Keyword(k) => Some(k.name),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(names, ["no_shadow", "noise_generator"]);
+    }
+
+    #[test]
+    fn less_than_is_only_an_operator_inside_parentheses() {
+        // `box { <0,0,0> <1,1,1> }` is two vectors, not a comparison.
+        let body = parse("box { <0,0,0> <1,1,1> }");
+        let Element::Block(b) = &body[0] else {
+            panic!()
+        };
+        assert_eq!(b.body.len(), 2);
+        // Inside parentheses it compares.
+        let e = only_expr("(1 < 2)");
+        assert!(format!("{e:?}").contains("Lt"));
+    }
+
+    #[test]
+    fn multiplication_binds_tighter_than_addition() {
+        let e = only_expr("1 + 2 * 3 - 4");
+        let s = format!("{e:?}");
+        // ((1 + (2 * 3)) - 4)
+        assert!(
+            s.starts_with("Str(\"Binary(Sub, Binary(Add, Number(1.0"),
+            "{s}"
+        );
+    }
+
+    #[test]
+    fn colour_keyword_takes_a_whole_expression() {
+        let e = only_expr("rgb <1, 0, 0> * 0.5 filter 0.2");
+        let s = format!("{e:?}");
+        assert!(s.contains("Spec(RgbKind"), "{s}");
+        assert!(s.contains("Component(Filter"), "{s}");
+        assert!(s.contains("Binary(Mul"), "{s}");
+    }
+
+    #[test]
+    fn missing_commas_between_vector_components_are_accepted() {
+        let e = only_expr("<1 2 3>");
+        assert!(format!("{e:?}").contains("Vector(["));
+    }
+
+    #[test]
+    fn directives_nest_inside_blocks() {
+        let body = parse(
+            "union { #declare I = 0; #while (I < 3) sphere { x*I, 0.1 } #declare I = I + 1; #end }",
+        );
+        let Element::Block(b) = &body[0] else {
+            panic!()
+        };
+        assert!(matches!(b.body[0], Element::Directive(_)));
+        assert!(matches!(b.body[1], Element::Directive(_)));
+    }
+
+    #[test]
+    fn nested_block_comments_are_skipped() {
+        let body = parse("/* a /* b */ c */ sphere { 0, 1 } // tail");
+        assert_eq!(body.len(), 1);
+    }
+
+    #[test]
+    fn unclosed_brace_is_reported_where_it_opens() {
+        let d = parse_file("sphere { 0, 1\n", 0).unwrap_err();
+        assert_eq!(d.span.map(|s| s.start), Some(7));
+        assert!(d.label.contains("never closed"));
+    }
+
+    #[test]
+    fn stray_end_is_named() {
+        let d = parse_file("sphere { 0, 1 }\n#end\n", 0).unwrap_err();
+        assert!(d.message.contains("`#end` without"), "{}", d.message);
+    }
+}

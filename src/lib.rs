@@ -1,0 +1,19 @@
+//! Prism: a Whitted ray tracer for a POV-Ray-style scene language.
+//!
+//! Data flows one way: text → `lang` (syntax tree, then the interpreter) → `scene::Scene` →
+//! `render::prepare` (accelerators, render plan) → `render::render` (a `Film`) → `output`.
+#![forbid(unsafe_code)]
+
+pub mod accel;
+pub mod geometry;
+pub mod lang;
+pub mod math;
+pub mod output;
+pub mod render;
+pub mod scene;
+
+pub use lang::diagnostic::{Diagnostic, Report};
+pub use lang::eval::{Input, Limits, LoadFailure, LoadOptions, Loaded, load};
+pub use output::write_image;
+pub use render::{Film, Prepared, RenderOptions, Stats, prepare, render};
+pub use scene::Scene;

@@ -1,0 +1,338 @@
+//! The `prism` command: parses arguments, calls the library, prints reports. No rendering logic.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use clap::{Args, Parser, Subcommand};
+use prism::lang::diagnostic::Severity;
+use prism::lang::source::SourceMap;
+use prism::{Diagnostic, Input, Limits, LoadOptions, RenderOptions, Report};
+
+#[derive(Parser)]
+#[command(
+    name = "prism",
+    version,
+    about = "A ray tracer for POV-Ray-style scene files"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a scene to an image (.png, .ppm, .tga or .exr, by OUT's extension).
+    Render(RenderArgs),
+    /// Parse and evaluate a scene, print every error and warning; exit 0 if it is valid.
+    Check(SceneArgs),
+}
+
+#[derive(Args)]
+struct SceneArgs {
+    /// The scene file (.scn or .pov).
+    scene: PathBuf,
+    /// A folder to search for #include files, after the scene's own (repeatable).
+    #[arg(long = "include-path", value_name = "DIR")]
+    include_paths: Vec<PathBuf>,
+    /// A folder the scene may read files from, besides its own and the include paths (repeatable).
+    #[arg(long = "allow-path", value_name = "DIR")]
+    allow_paths: Vec<PathBuf>,
+    /// The value of `clock`, for animation.
+    #[arg(long, default_value_t = 0.0)]
+    clock: f64,
+    /// Most #while/#for iterations a scene may run.
+    #[arg(long, default_value_t = 10_000_000)]
+    max_iterations: u64,
+    /// Deepest nesting of macro calls and of include files.
+    #[arg(long, default_value_t = 200)]
+    max_depth: usize,
+    /// Most objects a scene may create.
+    #[arg(long, default_value_t = 10_000_000)]
+    max_objects: usize,
+}
+
+#[derive(Args)]
+struct RenderArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
+    /// The image to write (default: the scene's name with .png).
+    #[arg(short, long, value_name = "OUT")]
+    output: Option<PathBuf>,
+    #[arg(long, default_value_t = 800, value_parser = clap::value_parser!(u32).range(1..))]
+    width: u32,
+    #[arg(long, default_value_t = 600, value_parser = clap::value_parser!(u32).range(1..))]
+    height: u32,
+    /// Antialiasing: N x N regular supersamples per pixel besides its centre, averaged with it, as POV-Ray's +AM1 +A0.0 +RN -J (1: none).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=16))]
+    aa: u32,
+    /// Worker threads (default: one per core). The image is the same for any number.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    threads: Option<u32>,
+    /// Print nothing but errors.
+    #[arg(short, long)]
+    quiet: bool,
+    /// Print what was done: rays by kind, intersection tests, times.
+    #[arg(long)]
+    stats: bool,
+    /// Print which effects the scene calls for, before rendering.
+    #[arg(long)]
+    explain: bool,
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::SUCCESS
+            };
+        }
+    };
+    match cli.command {
+        Command::Check(args) => check(&args),
+        Command::Render(args) => render(&args),
+    }
+}
+
+fn load_options(a: &SceneArgs, size: (u32, u32)) -> LoadOptions {
+    LoadOptions {
+        include_paths: a.include_paths.clone(),
+        allow_paths: a.allow_paths.clone(),
+        clock: a.clock,
+        image_size: size,
+        limits: Limits {
+            max_iterations: a.max_iterations,
+            max_depth: a.max_depth,
+            max_objects: a.max_objects,
+        },
+        echo_debug: true,
+        ..LoadOptions::default()
+    }
+}
+
+fn print_diagnostics(diags: &[Diagnostic], sources: &SourceMap) {
+    for d in diags {
+        let report = miette::Report::new(Report::new(d, sources));
+        eprintln!("{report:?}");
+    }
+}
+
+fn summary(diags: &[Diagnostic]) -> String {
+    let errors = diags
+        .iter()
+        .filter(|d| d.severity == Severity::Error)
+        .count();
+    let warnings = diags.len() - errors;
+    let plural = |n: usize, w: &str| format!("{n} {w}{}", if n == 1 { "" } else { "s" });
+    format!(
+        "{}, {}",
+        plural(errors, "error"),
+        plural(warnings, "warning")
+    )
+}
+
+fn check(a: &SceneArgs) -> ExitCode {
+    match prism::load(Input::File(&a.scene), &load_options(a, (800, 600))) {
+        Ok(loaded) => {
+            print_diagnostics(&loaded.warnings, &loaded.sources);
+            eprintln!(
+                "{}: valid ({})",
+                a.scene.display(),
+                summary(&loaded.warnings)
+            );
+            ExitCode::SUCCESS
+        }
+        Err(fail) => {
+            print_diagnostics(&fail.diagnostics, &fail.sources);
+            eprintln!("{}: {}", a.scene.display(), summary(&fail.diagnostics));
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn fail(code: &'static str, message: String, help: &str) -> ExitCode {
+    let d = Diagnostic::error(code, message).help(help);
+    print_diagnostics(&[d], &SourceMap::new());
+    ExitCode::from(1)
+}
+
+/// Bytes available for the image, from /proc/meminfo where there is one.
+fn available_memory() -> u64 {
+    std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("MemAvailable:"))
+                .and_then(|l| l.split_whitespace().nth(1))
+                .and_then(|kb| kb.parse::<u64>().ok())
+        })
+        .map_or(16 << 30, |kb| kb * 1024)
+}
+
+fn render(a: &RenderArgs) -> ExitCode {
+    let start = Instant::now();
+    let out = a
+        .output
+        .clone()
+        .unwrap_or_else(|| a.scene.scene.with_extension("png"));
+    if let Err(e) = prism::output::format_for(&out) {
+        eprintln!("error: {}\n  help: {}", e.message, e.help);
+        return ExitCode::from(2);
+    }
+    // The film, the 8-bit copy and the encoder's buffers: about 32 bytes a pixel.
+    let need = a.width as u64 * a.height as u64 * 32;
+    let have = available_memory();
+    if need > have / 10 * 8 {
+        return fail(
+            "prism::render::too_large",
+            format!(
+                "a {}×{} image needs about {} MiB, more than this machine has free ({} MiB)",
+                a.width,
+                a.height,
+                need >> 20,
+                have >> 20
+            ),
+            "render a smaller image",
+        );
+    }
+    let loaded = match prism::load(
+        Input::File(&a.scene.scene),
+        &load_options(&a.scene, (a.width, a.height)),
+    ) {
+        Ok(l) => l,
+        Err(fail) => {
+            print_diagnostics(&fail.diagnostics, &fail.sources);
+            eprintln!(
+                "{}: {}",
+                a.scene.scene.display(),
+                summary(&fail.diagnostics)
+            );
+            return ExitCode::from(1);
+        }
+    };
+    if !a.quiet {
+        print_diagnostics(&loaded.warnings, &loaded.sources);
+    }
+    let parsed = Instant::now();
+    let prepared = match prism::prepare(&loaded.scene, a.aa) {
+        Ok(p) => p,
+        Err(e) => {
+            let d =
+                Diagnostic::error("prism::render::unsupported", e.message).at(e.source.0, "here");
+            print_diagnostics(&[d], &loaded.sources);
+            return ExitCode::from(1);
+        }
+    };
+    let built = Instant::now();
+    if a.explain {
+        eprint!("{}", prepared.plan.explain());
+    }
+    let cancel = Arc::new(AtomicBool::new(false));
+    {
+        let c = cancel.clone();
+        let _ = ctrlc::set_handler(move || c.store(true, Ordering::Relaxed));
+    }
+    let opts = RenderOptions {
+        width: a.width,
+        height: a.height,
+        aa: a.aa,
+    };
+    let bar = (!a.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
+        let b = indicatif::ProgressBar::new(1);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {percent:>3}% {elapsed} (eta {eta})")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    });
+    let progress = |done: usize, total: usize| {
+        if let Some(b) = &bar {
+            b.set_length(total as u64);
+            b.set_position(done as u64);
+        }
+    };
+    let pool = match rayon::ThreadPoolBuilder::new()
+        .num_threads(a.threads.unwrap_or(0) as usize)
+        .build()
+    {
+        Ok(p) => p,
+        Err(e) => {
+            return fail(
+                "prism::render::threads",
+                format!("cannot start worker threads: {e}"),
+                "try fewer --threads",
+            );
+        }
+    };
+    let result = pool.install(|| prism::render(&prepared, &opts, Some(&progress), Some(&cancel)));
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let (film, stats) = match result {
+        Ok(r) => r,
+        Err(_) => {
+            eprintln!("interrupted: nothing was written");
+            return ExitCode::from(130);
+        }
+    };
+    let rendered = Instant::now();
+    if let Err(e) = prism::write_image(&film, loaded.scene.settings.output_gamma(), &out) {
+        return fail("prism::io::write", e.message, &e.help);
+    }
+    if !a.quiet {
+        let secs = |a: Instant, b: Instant| (b - a).as_secs_f64();
+        eprintln!(
+            "{}: {}×{} in {:.2} s, {} rays",
+            out.display(),
+            a.width,
+            a.height,
+            secs(start, Instant::now()),
+            group(stats.total_rays())
+        );
+        if a.stats {
+            eprintln!("  parse   {:>9.3} s", secs(start, parsed));
+            eprintln!("  prepare {:>9.3} s", secs(parsed, built));
+            eprintln!("  render  {:>9.3} s", secs(built, rendered));
+            eprintln!(
+                "  rays: camera {}, shadow {}, reflected {}, refracted {}, transmitted {}",
+                group(stats.camera_rays),
+                group(stats.shadow_rays),
+                group(stats.reflected_rays),
+                group(stats.refracted_rays),
+                group(stats.transmitted_rays)
+            );
+            eprintln!("  supersamples {}", group(stats.supersamples));
+            eprintln!(
+                "  intersection tests: sphere {}, plane {}, other {}",
+                group(stats.tests_sphere),
+                group(stats.tests_plane),
+                group(stats.tests_other)
+            );
+            eprintln!(
+                "  cut off by max_trace_level or adc_bailout: {}",
+                group(stats.depth_cutoffs)
+            );
+        }
+    }
+    let _ = Path::new("");
+    ExitCode::SUCCESS
+}
+
+/// 1234567 as "1,234,567".
+fn group(n: u64) -> String {
+    let s = n.to_string();
+    let mut out = String::new();
+    for (i, c) in s.chars().enumerate() {
+        if i > 0 && (s.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}

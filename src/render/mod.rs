@@ -1,0 +1,128 @@
+//! Rendering: `prepare` turns a scene into flat, render-ready data (primitives in world space with
+//! their inverse transforms and bounds, a BVH over them, materials, the render plan); `render`
+//! traces every pixel in parallel over tiles into a `Film`.
+
+pub mod film;
+pub mod optics;
+pub mod plan;
+mod prepare;
+mod sampling;
+mod shading;
+pub mod stats;
+mod tracer;
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use glam::{DVec3, Vec3};
+use rayon::prelude::*;
+
+pub use film::Film;
+pub use plan::Plan;
+pub use prepare::{Prepared, prepare};
+pub use stats::Stats;
+
+/// What to render.
+#[derive(Clone, Debug)]
+pub struct RenderOptions {
+    pub width: u32,
+    pub height: u32,
+    /// Supersamples per pixel side: `aa` x `aa` on a regular grid, averaged with the centre
+    /// sample (1: none).
+    pub aa: u32,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        RenderOptions {
+            width: 800,
+            height: 600,
+            aa: 1,
+        }
+    }
+}
+
+/// Rendering stopped because it was asked to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Cancelled;
+
+const TILE: u32 = 32;
+
+/// A finished tile: its position, its pixels row by row, and what tracing it counted.
+type TileResult = (u32, u32, Vec<Vec3>, Stats);
+
+/// Renders on the current rayon pool. `progress(done, total)` is called as tiles finish;
+/// `cancel` is polled between tiles.
+pub fn render(
+    p: &Prepared,
+    opts: &RenderOptions,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    cancel: Option<&AtomicBool>,
+) -> Result<(Film, Stats), Cancelled> {
+    let (w, h) = (opts.width, opts.height);
+    let tiles_x = w.div_ceil(TILE);
+    let tiles_y = h.div_ceil(TILE);
+    let total = (tiles_x * tiles_y) as usize;
+    let done = AtomicUsize::new(0);
+    let n = opts.aa.max(1);
+    let tiles: Vec<(u32, u32)> = (0..tiles_y)
+        .flat_map(|ty| (0..tiles_x).map(move |tx| (tx, ty)))
+        .collect();
+    let results: Vec<Option<TileResult>> = tiles
+        .par_iter()
+        .map(|&(tx, ty)| {
+            if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return None;
+            }
+            let mut tracer = tracer::Tracer::new(p);
+            let x0 = tx * TILE;
+            let y0 = ty * TILE;
+            let x1 = (x0 + TILE).min(w);
+            let y1 = (y0 + TILE).min(h);
+            let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
+            for y in y0..y1 {
+                for x in x0..x1 {
+                    let c = sampling::pixel(&mut tracer, x, y, w, h, n);
+                    out.push(c.as_vec3());
+                }
+            }
+            let d = done.fetch_add(1, Ordering::Relaxed) + 1;
+            if let Some(f) = progress {
+                f(d, total);
+            }
+            Some((tx, ty, out, tracer.stats))
+        })
+        .collect();
+    let mut film = Film::new(w, h);
+    let mut stats = Stats::default();
+    for r in results {
+        let Some((tx, ty, out, s)) = r else {
+            return Err(Cancelled);
+        };
+        stats += s;
+        let x0 = tx * TILE;
+        let y0 = ty * TILE;
+        let x1 = (x0 + TILE).min(w);
+        let mut i = 0;
+        for y in y0..(y0 + TILE).min(h) {
+            for x in x0..x1 {
+                film.set(x, y, out[i]);
+                i += 1;
+            }
+        }
+    }
+    Ok((film, stats))
+}
+
+/// The colour of one primary ray through screen point (`sx`, `sy`) in -0.5..0.5: for tests
+/// and tools that probe a scene.
+pub fn trace_screen_point(p: &Prepared, sx: f64, sy: f64) -> DVec3 {
+    let mut t = tracer::Tracer::new(p);
+    t.camera_ray(sx, sy)
+}
+
+/// The counters of tracing one primary ray, for tests of what the plan switches off.
+pub fn trace_screen_point_stats(p: &Prepared, sx: f64, sy: f64) -> (DVec3, Stats) {
+    let mut t = tracer::Tracer::new(p);
+    let c = t.camera_ray(sx, sy);
+    (c, t.stats)
+}

@@ -1,0 +1,120 @@
+//! The render plan: which effects this scene calls for, decided once before rendering. The
+//! tracer asks the plan; it never rediscovers effects per ray. What nothing asks for (shadow rays,
+//! reflection, refraction, supersampling) is never computed.
+
+use std::fmt::Write as _;
+
+/// Effects and their reasons.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    /// Per light: whether it casts shadow rays (not `shadowless`, and some object casts shadows).
+    pub shadow_lights: Vec<bool>,
+    /// Some object casts shadows and may be transparent: shadow rays must look for every
+    /// crossing, not just the first.
+    pub transparent_shadows: bool,
+    /// Some material reflects.
+    pub reflection: bool,
+    /// Some material lets light through (filter or transmit).
+    pub transmission: bool,
+    /// Some transparent material has an index of refraction other than 1.
+    pub refraction: bool,
+    /// Some finish has a highlight (phong or specular).
+    pub highlights: bool,
+    /// Samples per pixel side (1: one ray through each pixel centre).
+    pub supersample: u32,
+    /// Facts for the explanation.
+    pub light_count: usize,
+    pub shadowless_lights: usize,
+    pub object_count: usize,
+    pub no_shadow_objects: usize,
+}
+
+impl Plan {
+    pub fn shadows(&self) -> bool {
+        self.shadow_lights.iter().any(|&s| s)
+    }
+
+    /// The plan in words, one line per effect: `prism render --explain`.
+    pub fn explain(&self) -> String {
+        let mut s = String::new();
+        let on_off = |b: bool| if b { "on " } else { "off" };
+        let shadow_reason = if self.light_count == 0 {
+            "no light sources".to_string()
+        } else if self.shadowless_lights == self.light_count {
+            "every light is shadowless".to_string()
+        } else if self.no_shadow_objects == self.object_count {
+            "every object is no_shadow".to_string()
+        } else {
+            let n = self.shadow_lights.iter().filter(|&&b| b).count();
+            format!("{n} of {} lights cast shadows", self.light_count)
+        };
+        let _ = writeln!(
+            s,
+            "shadow rays:      {} — {shadow_reason}",
+            on_off(self.shadows())
+        );
+        if self.shadows() {
+            let _ = writeln!(
+                s,
+                "  transparent:    {} — {}",
+                on_off(self.transparent_shadows),
+                if self.transparent_shadows {
+                    "a shadow-casting object lets light through: shadow rays collect every crossing"
+                } else {
+                    "every shadow-casting object is opaque: a shadow ray stops at its first hit"
+                }
+            );
+        }
+        let _ = writeln!(
+            s,
+            "reflection:       {} — {}",
+            on_off(self.reflection),
+            if self.reflection {
+                "a finish has reflection"
+            } else {
+                "no finish has reflection"
+            }
+        );
+        let _ = writeln!(
+            s,
+            "transmission:     {} — {}",
+            on_off(self.transmission),
+            if self.transmission {
+                "a pigment has filter or transmit"
+            } else {
+                "no pigment has filter or transmit"
+            }
+        );
+        let _ = writeln!(
+            s,
+            "refraction:       {} — {}",
+            on_off(self.refraction),
+            if self.refraction {
+                "a transparent material has ior ≠ 1"
+            } else {
+                "no material has ior ≠ 1 with filter/transmit"
+            }
+        );
+        let _ = writeln!(
+            s,
+            "highlights:       {} — {}",
+            on_off(self.highlights),
+            if self.highlights {
+                "a finish has phong or specular"
+            } else {
+                "no finish has phong or specular"
+            }
+        );
+        let _ = writeln!(
+            s,
+            "supersampling:    {} — {}",
+            on_off(self.supersample > 1),
+            if self.supersample > 1 {
+                format!("{0}×{0} samples per pixel (--aa {0})", self.supersample)
+            } else {
+                "one ray per pixel (--aa 1)".to_string()
+            }
+        );
+        s
+    }
+}

@@ -1,0 +1,565 @@
+//! The recursive (Whitted) trace, as POV-Ray 3.7 defines it: nearest hit, local lighting with a
+//! shadow ray per light, then transmitted (refracted, or straight on through ior 1) and reflected
+//! rays, to `max_trace_level`, pruned by `adc_bailout`. The plan says which of these exist.
+
+use glam::DVec3;
+
+use super::optics::{fresnel, reflect, refract};
+use super::prepare::{Prepared, Prim};
+use super::shading;
+use super::stats::Stats;
+use crate::accel::bvh::Visit;
+use crate::geometry::Shape;
+use crate::math::{Ray, offset_distance, offset_point};
+use crate::scene::colour::grey;
+use crate::scene::light::LightKind;
+use crate::scene::{Light, Reflection, Rgbft};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RayKind {
+    Camera,
+    Reflected,
+    Refracted,
+    Shadow,
+}
+
+/// A hit in world space.
+#[derive(Clone, Copy, Debug)]
+pub struct Hit {
+    pub t: f64,
+    pub point: DVec3,
+    /// Geometric normal, unit, pointing out of the primitive.
+    pub normal: DVec3,
+    pub prim: u32,
+}
+
+/// The interiors a ray is inside, innermost last (POV-Ray's per-ray container list).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Interiors {
+    ids: [u32; 8],
+    len: u8,
+}
+
+impl Interiors {
+    pub fn from_slice(ids: &[u32]) -> Interiors {
+        let mut s = Interiors::default();
+        for &i in ids.iter().take(8) {
+            s.ids[s.len as usize] = i;
+            s.len += 1;
+        }
+        s
+    }
+
+    fn top(&self) -> Option<u32> {
+        (self.len > 0).then(|| self.ids[self.len as usize - 1])
+    }
+
+    /// Crossing the surface of an object with interior `id`: the ratio n_from / n_to and the
+    /// container list after the crossing.
+    fn cross(&self, id: u32, iors: &[crate::scene::Interior]) -> (f64, Interiors) {
+        let ior = |i: u32| iors[i as usize].ior;
+        let mut next = *self;
+        let pos = self.ids[..self.len as usize].iter().rposition(|&x| x == id);
+        match pos {
+            None => {
+                let from = self.top().map_or(1.0, ior);
+                if (next.len as usize) < next.ids.len() {
+                    next.ids[next.len as usize] = id;
+                    next.len += 1;
+                }
+                (from / ior(id), next)
+            }
+            Some(p) if p + 1 == self.len as usize => {
+                next.len -= 1;
+                let to = next.top().map_or(1.0, ior);
+                (ior(id) / to, next)
+            }
+            Some(p) => {
+                // Leaving an object that is not the innermost (overlapping objects).
+                next.ids.copy_within(p + 1..self.len as usize, p);
+                next.len -= 1;
+                (1.0, next)
+            }
+        }
+    }
+}
+
+pub struct Tracer<'a> {
+    pub p: &'a Prepared,
+    pub stats: Stats,
+}
+
+impl<'a> Tracer<'a> {
+    pub fn new(p: &'a Prepared) -> Tracer<'a> {
+        Tracer {
+            p,
+            stats: Stats::default(),
+        }
+    }
+
+    /// The colour seen through screen point (`sx`, `sy`).
+    pub fn camera_ray(&mut self, sx: f64, sy: f64) -> DVec3 {
+        let ray = self.p.camera.ray(sx, sy);
+        self.stats.camera_rays += 1;
+        let inside = Interiors::from_slice(&self.p.camera_interiors);
+        self.trace(&ray, 0, 1.0, inside, RayKind::Camera, false).0
+    }
+
+    fn visible(prim: &Prim, kind: RayKind) -> bool {
+        match kind {
+            RayKind::Camera => !prim.flags.no_image,
+            RayKind::Reflected => !prim.flags.no_reflection,
+            RayKind::Shadow => !prim.flags.no_shadow,
+            RayKind::Refracted => true,
+        }
+    }
+
+    fn count_test(stats: &mut Stats, shape: &Shape) {
+        match shape {
+            Shape::Sphere(_) => stats.tests_sphere += 1,
+            Shape::Plane(_) => stats.tests_plane += 1,
+        }
+    }
+
+    fn hit_prim(stats: &mut Stats, prim: &Prim, index: u32, ray: &Ray, tmax: f64) -> Option<Hit> {
+        Self::count_test(stats, &prim.shape);
+        match &prim.xform {
+            None => {
+                let h = prim.shape.intersect(ray, 0.0, tmax)?;
+                Some(Hit {
+                    t: h.t,
+                    point: h.point,
+                    normal: h.normal,
+                    prim: index,
+                })
+            }
+            Some(x) => {
+                let local = x.inv_ray(ray);
+                let scale = local.dir.length();
+                let local = Ray::new(local.origin, local.dir / scale);
+                let h = prim.shape.intersect(&local, 0.0, tmax * scale)?;
+                Some(Hit {
+                    t: h.t / scale,
+                    point: x.point(h.point),
+                    normal: x.normal(h.normal).normalize(),
+                    prim: index,
+                })
+            }
+        }
+    }
+
+    /// The nearest hit before `tmax` among primitives visible to rays of `kind`.
+    pub fn closest(&mut self, ray: &Ray, tmax: f64, kind: RayKind) -> Option<Hit> {
+        let p = self.p;
+        let stats = &mut self.stats;
+        let mut best: Option<Hit> = None;
+        let mut tmax = tmax;
+        for &i in &p.infinite {
+            let prim = &p.prims[i as usize];
+            if !Self::visible(prim, kind) {
+                continue;
+            }
+            if let Some(h) = Self::hit_prim(stats, prim, i, ray, tmax) {
+                tmax = h.t;
+                best = Some(h);
+            }
+        }
+        p.bvh
+            .traverse(ray.origin, ray.dir, 0.0, tmax, |item, tmax| {
+                let i = p.finite[item as usize];
+                let prim = &p.prims[i as usize];
+                if !Self::visible(prim, kind) {
+                    return Visit::Continue;
+                }
+                match Self::hit_prim(stats, prim, i, ray, tmax) {
+                    Some(h) => {
+                        let t = h.t;
+                        best = Some(h);
+                        Visit::Closer(t)
+                    }
+                    None => Visit::Continue,
+                }
+            });
+        best
+    }
+
+    /// Whether anything casting shadows lies on the ray before `tmax`.
+    fn occluded(&mut self, ray: &Ray, tmax: f64) -> bool {
+        let p = self.p;
+        let stats = &mut self.stats;
+        for &i in &p.infinite {
+            let prim = &p.prims[i as usize];
+            if Self::visible(prim, RayKind::Shadow)
+                && Self::hit_prim(stats, prim, i, ray, tmax).is_some()
+            {
+                return true;
+            }
+        }
+        let mut hit = false;
+        p.bvh
+            .traverse(ray.origin, ray.dir, 0.0, tmax, |item, tmax| {
+                let i = p.finite[item as usize];
+                let prim = &p.prims[i as usize];
+                if Self::visible(prim, RayKind::Shadow)
+                    && Self::hit_prim(stats, prim, i, ray, tmax).is_some()
+                {
+                    hit = true;
+                    return Visit::Stop;
+                }
+                Visit::Continue
+            });
+        hit
+    }
+
+    /// Traces a ray. `level` is the trace level before this ray (0 for camera rays);
+    /// `continued` rays (straight through an ior-1 surface) do not count a new level.
+    /// Returns the colour and the distance to the hit (infinite on a miss).
+    pub fn trace(
+        &mut self,
+        ray: &Ray,
+        level: u32,
+        weight: f64,
+        inside: Interiors,
+        kind: RayKind,
+        continued: bool,
+    ) -> (DVec3, f64) {
+        let settings = &self.p.settings;
+        if level >= settings.max_trace_level || weight < settings.adc_bailout {
+            self.stats.depth_cutoffs += 1;
+            return (DVec3::ZERO, f64::INFINITY);
+        }
+        let level = if continued { level } else { level + 1 };
+        match self.closest(ray, f64::INFINITY, kind) {
+            None => (self.p.background, f64::INFINITY),
+            Some(h) => (self.shade(ray, &h, level, weight, inside), h.t),
+        }
+    }
+
+    fn shade(&mut self, ray: &Ray, hit: &Hit, level: u32, weight: f64, inside: Interiors) -> DVec3 {
+        let p = self.p;
+        let prim = &p.prims[hit.prim as usize];
+        let tex = &p.materials[prim.material as usize].texture;
+        let fin = &tex.finish;
+        let plan = &p.plan;
+        // POV-Ray turns the normal to face the incoming ray.
+        let mut n = if prim.flags.inverse {
+            -hit.normal
+        } else {
+            hit.normal
+        };
+        if n.dot(ray.dir) > 0.0 {
+            n = -n;
+        }
+        let c = tex.pigment.colour_at(hit.point);
+        let att = shading::opacity(&c, p.legacy_opacity);
+        let mut col = shading::ambient(&c, fin, p.settings.ambient_light, att);
+
+        // Direct light.
+        if fin.diffuse != 0.0 || fin.phong != 0.0 || fin.specular != 0.0 {
+            let origin = offset_point(hit.point, n, n, ray.origin);
+            for (li, light) in p.lights.iter().enumerate() {
+                let Some((l, dist, mut lc)) = light_at(light, hit.point) else {
+                    continue;
+                };
+                let cos_l = n.dot(l);
+                if cos_l < 1e-10 {
+                    continue;
+                }
+                if plan.shadow_lights[li] {
+                    let tmax = dist * (1.0 - 1e-9) - offset_distance(light.position, DVec3::ZERO);
+                    lc *= self.shadow(origin, l, tmax);
+                    if lc.max_element() <= 0.0 {
+                        continue;
+                    }
+                }
+                if fin.diffuse != 0.0 {
+                    col += shading::diffuse(&c, fin, cos_l, att, lc);
+                }
+                if plan.highlights {
+                    let h =
+                        shading::phong(fin, ray.dir, n, l) + shading::specular(fin, ray.dir, n, l);
+                    if h != 0.0 {
+                        col += lc * shading::metallic_tint(fin.metallic, c.rgb, cos_l) * h;
+                    }
+                }
+            }
+        }
+
+        let cos_i = -ray.dir.dot(n);
+        let needs_eta = (plan.transmission && c.is_transparent()) || fin.reflection.fresnel;
+        let crossing = needs_eta.then(|| inside.cross(prim.interior, &p.interiors));
+
+        // How much reflects, and the weight of the reflected ray.
+        let (reflec, reflect_weight) = if plan.reflection && !fin.reflection.is_none() {
+            reflectivity(
+                &fin.reflection,
+                cos_i,
+                crossing.map(|(eta, _)| 1.0 / eta),
+                c.rgb,
+                weight,
+            )
+        } else {
+            (DVec3::ZERO, 0.0)
+        };
+
+        // Transmitted light: through the surface, bent by Snell's law unless ior is 1.
+        let mut tir = false;
+        if let Some((eta, after)) = crossing.filter(|_| plan.transmission && c.is_transparent()) {
+            let mut fil = c.transmitted();
+            if fin.conserve_energy {
+                fil *= (DVec3::ONE - reflec).min(DVec3::ONE);
+            }
+            let trans = grey(fil).abs().min(1.0);
+            if trans > p.settings.adc_bailout {
+                let w = weight * fil.abs().max_element();
+                if (eta - 1.0).abs() < 1e-10 {
+                    let o = offset_point(hit.point, n, ray.dir, ray.origin);
+                    self.stats.transmitted_rays += 1;
+                    let (rc, d) = self.trace(
+                        &Ray::new(o, ray.dir),
+                        level,
+                        w,
+                        after,
+                        RayKind::Refracted,
+                        true,
+                    );
+                    col += fade(p, after, d) * rc * fil;
+                } else {
+                    match refract(ray.dir, n, eta) {
+                        Some(t) => {
+                            let o = offset_point(hit.point, n, t, ray.origin);
+                            self.stats.refracted_rays += 1;
+                            let (rc, d) = self.trace(
+                                &Ray::new(o, t),
+                                level,
+                                w,
+                                after,
+                                RayKind::Refracted,
+                                false,
+                            );
+                            col += fade(p, after, d) * rc * fil;
+                        }
+                        None => {
+                            // Total internal reflection: POV-Ray adds the reflected light at
+                            // full strength (not filtered) and skips the finish's reflection.
+                            tir = true;
+                            let r = reflect(ray.dir, n);
+                            let o = offset_point(hit.point, n, r, ray.origin);
+                            self.stats.reflected_rays += 1;
+                            let (rc, d) = self.trace(
+                                &Ray::new(o, r),
+                                level,
+                                w,
+                                inside,
+                                RayKind::Reflected,
+                                false,
+                            );
+                            col += fade(p, inside, d) * rc;
+                        }
+                    }
+                }
+            }
+        }
+
+        // Mirror reflection.
+        if !tir && reflec != DVec3::ZERO {
+            let r = reflect(ray.dir, n);
+            let o = offset_point(hit.point, n, r, ray.origin);
+            self.stats.reflected_rays += 1;
+            let (rc, _) = self.trace(
+                &Ray::new(o, r),
+                level,
+                reflect_weight,
+                inside,
+                RayKind::Reflected,
+                false,
+            );
+            let e = fin.reflection.exponent;
+            let rc = if e == 1.0 {
+                rc
+            } else {
+                rc.max(DVec3::ZERO).powf(1.0 / e)
+            };
+            col += reflec * rc;
+        }
+        col
+    }
+
+    /// The light reaching along a shadow ray from `origin` toward a light `tmax` away: 1 when
+    /// nothing is in the way, 0 behind anything opaque, tinted by every transparent surface
+    /// crossed (POV-Ray ignores refraction for shadows).
+    fn shadow(&mut self, origin: DVec3, dir: DVec3, tmax: f64) -> DVec3 {
+        self.stats.shadow_rays += 1;
+        if tmax <= 0.0 {
+            return DVec3::ONE;
+        }
+        let mut ray = Ray::new(origin, dir);
+        if !self.p.plan.transparent_shadows {
+            return if self.occluded(&ray, tmax) {
+                DVec3::ZERO
+            } else {
+                DVec3::ONE
+            };
+        }
+        let mut filter = DVec3::ONE;
+        let mut remaining = tmax;
+        for _ in 0..64 {
+            let Some(h) = self.closest(&ray, remaining, RayKind::Shadow) else {
+                return filter;
+            };
+            let prim = &self.p.prims[h.prim as usize];
+            let mat = &self.p.materials[prim.material as usize];
+            if mat.opaque {
+                return DVec3::ZERO;
+            }
+            let c: Rgbft = mat.texture.pigment.colour_at(h.point);
+            filter *= c.transmitted();
+            if filter.max_element() < 1e-10 {
+                return DVec3::ZERO;
+            }
+            let next = offset_point(h.point, h.normal, dir, ray.origin);
+            remaining -= (next - ray.origin).dot(dir);
+            if remaining <= 0.0 {
+                return filter;
+            }
+            ray = Ray::new(next, dir);
+        }
+        filter
+    }
+}
+
+/// The direction to a light, its distance and its colour at `p` (fade and spot cone applied);
+/// `None` if no light arrives.
+fn light_at(light: &Light, p: DVec3) -> Option<(DVec3, f64, DVec3)> {
+    let (l, dist) = match light.kind {
+        LightKind::Parallel { point_at } => {
+            let axis = (point_at - light.position).normalize_or_zero();
+            let l = -axis;
+            (l, (light.position - p).dot(l).max(0.0))
+        }
+        _ => {
+            let to = light.position - p;
+            let d = to.length();
+            if d == 0.0 {
+                return None;
+            }
+            (to / d, d)
+        }
+    };
+    let mut lc = light.colour * light.fade(dist);
+    if let LightKind::Spot(s) = &light.kind {
+        let axis = (s.point_at - light.position).normalize_or_zero();
+        let cos = (-l).dot(axis);
+        if cos <= 0.0 {
+            return None;
+        }
+        let mut k = if s.tightness == 0.0 {
+            1.0
+        } else {
+            cos.powf(s.tightness)
+        };
+        let cos_r = s.radius.to_radians().cos();
+        let cos_f = s.falloff.to_radians().cos();
+        if cos < cos_r {
+            if cos <= cos_f {
+                return None;
+            }
+            let t = ((cos - cos_f) / (cos_r - cos_f)).clamp(0.0, 1.0);
+            k *= (3.0 - 2.0 * t) * t * t;
+        }
+        lc *= k;
+    }
+    (lc.max_element() > 0.0).then_some((l, dist, lc))
+}
+
+/// The interior fade over a distance travelled inside the innermost container of `inside`.
+fn fade(p: &Prepared, inside: Interiors, d: f64) -> DVec3 {
+    match inside.top() {
+        Some(i) => p.interiors[i as usize].fade(d),
+        None => DVec3::ONE,
+    }
+}
+
+/// POV-Ray's reflectivity: the amount reflected (per channel) and the weight of the reflected
+/// ray. `relative_ior` is n_inside / n_outside for `fresnel`.
+fn reflectivity(
+    r: &Reflection,
+    cos_i: f64,
+    relative_ior: Option<f64>,
+    colour: DVec3,
+    weight: f64,
+) -> (DVec3, f64) {
+    let (mut amount, w) = if r.fresnel {
+        let f = fresnel(cos_i, relative_ior.unwrap_or(1.0));
+        let a = r.max * f + r.min * (1.0 - f);
+        (a, weight * a.max_element())
+    } else {
+        let frac = if r.falloff == 1.0 {
+            1.0 - cos_i
+        } else {
+            (1.0 - cos_i).max(0.0).powf(r.falloff)
+        };
+        let a = if frac.abs() < 1e-10 {
+            r.min
+        } else if (frac - 1.0).abs() < 1e-10 {
+            r.max
+        } else {
+            r.max * frac + r.min * (1.0 - frac)
+        };
+        (a, weight * r.max.max_element().max(r.min.max_element()))
+    };
+    if r.metallic != 0.0 {
+        amount *= shading::metallic_tint(r.metallic, colour, cos_i);
+    }
+    (amount, w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::Interior;
+
+    fn iors(v: &[f64]) -> Vec<Interior> {
+        v.iter()
+            .map(|&ior| Interior {
+                ior,
+                ..Interior::default()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn entering_and_leaving_glass_inverts_the_ratio() {
+        let i = iors(&[1.5]);
+        let (eta_in, inside) = Interiors::default().cross(0, &i);
+        assert!((eta_in - 1.0 / 1.5).abs() < 1e-15);
+        let (eta_out, outside) = inside.cross(0, &i);
+        assert!((eta_out - 1.5).abs() < 1e-15);
+        assert_eq!(outside.len, 0);
+    }
+
+    #[test]
+    fn an_air_bubble_in_glass_goes_from_glass_to_air() {
+        let i = iors(&[1.5, 1.0]);
+        let (_, in_glass) = Interiors::default().cross(0, &i);
+        let (eta, in_bubble) = in_glass.cross(1, &i);
+        assert!((eta - 1.5).abs() < 1e-15);
+        let (eta, back) = in_bubble.cross(1, &i);
+        assert!((eta - 1.0 / 1.5).abs() < 1e-15);
+        assert_eq!(back.top(), Some(0));
+    }
+
+    #[test]
+    fn standard_reflection_is_constant_without_falloff_or_fresnel() {
+        let r = Reflection {
+            min: DVec3::splat(0.3),
+            max: DVec3::splat(0.3),
+            ..Reflection::default()
+        };
+        for cos in [1.0, 0.5, 0.01] {
+            let (a, w) = reflectivity(&r, cos, None, DVec3::ONE, 1.0);
+            assert!((a - DVec3::splat(0.3)).length() < 1e-15);
+            assert!((w - 0.3).abs() < 1e-15);
+        }
+    }
+}

@@ -1,0 +1,57 @@
+//! Light sources: point lights (and the spot and area variants POV-Ray has).
+
+use glam::DVec3;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    pub position: DVec3,
+    /// Linear colour; POV-Ray's default for a light without one is black.
+    pub colour: DVec3,
+    pub shadowless: bool,
+    /// `fade_distance`, `fade_power`: none by default (no falloff with distance).
+    pub fade_distance: f64,
+    pub fade_power: f64,
+    pub kind: LightKind,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LightKind {
+    Point,
+    Spot(Spot),
+    Parallel { point_at: DVec3 },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spot {
+    pub point_at: DVec3,
+    /// Degrees: full intensity inside `radius`, none beyond `falloff`.
+    pub radius: f64,
+    pub falloff: f64,
+    pub tightness: f64,
+}
+
+impl Default for Light {
+    fn default() -> Self {
+        Light {
+            position: DVec3::ZERO,
+            colour: DVec3::ZERO,
+            shadowless: false,
+            fade_distance: 0.0,
+            fade_power: 0.0,
+            kind: LightKind::Point,
+        }
+    }
+}
+
+impl Light {
+    /// POV-Ray's distance attenuation: with `fade_power` set, `2 / (1 + (d / fade_distance)^p)`.
+    pub fn fade(&self, distance: f64) -> f64 {
+        if self.fade_power <= 0.0 {
+            1.0
+        } else if self.fade_distance != 0.0 {
+            2.0 / (1.0 + (distance / self.fade_distance).powf(self.fade_power))
+        } else {
+            distance.powf(-self.fade_power)
+        }
+    }
+}

@@ -1,0 +1,79 @@
+//! What a scene is, independent of how it was written: camera, lights, objects with their shape,
+//! transform and material, and the global settings. The evaluator builds it; `render::prepare`
+//! reads it. Holds no syntax nodes; `SourceRef`s only where a later stage must point at the text.
+
+pub mod camera;
+pub mod colour;
+pub mod light;
+pub mod material;
+pub mod object;
+pub mod texture;
+
+pub use camera::Camera;
+pub use colour::Rgbft;
+pub use light::Light;
+pub use material::{Finish, Interior, Reflection};
+pub use object::{CsgOp, Geometry, Object, ObjectFlags};
+pub use texture::{Pattern, Pigment, Texture};
+
+use glam::DVec3;
+
+/// `global_settings { ... }` and what POV-Ray derives from `#version`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    /// `assumed_gamma`; `None` when the scene gives none.
+    pub assumed_gamma: Option<f64>,
+    pub ambient_light: DVec3,
+    pub max_trace_level: u32,
+    pub adc_bailout: f64,
+    /// The `#version` in force at the end of the scene; `None` if it never says.
+    pub language_version: Option<f64>,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            assumed_gamma: None,
+            ambient_light: DVec3::ONE,
+            max_trace_level: 5,
+            adc_bailout: 1.0 / 255.0,
+            language_version: None,
+        }
+    }
+}
+
+impl Settings {
+    /// POV-Ray 3.7: a scene that declares `#version 3.7` (or later) or sets `assumed_gamma`
+    /// gets gamma handling; a legacy scene with neither is written without any encoding.
+    pub fn output_gamma(&self) -> OutputEncoding {
+        match (self.assumed_gamma, self.language_version) {
+            (Some(g), _) => OutputEncoding::Srgb { assumed_gamma: g },
+            (None, Some(v)) if v >= 3.7 => OutputEncoding::Srgb { assumed_gamma: 1.0 },
+            _ => OutputEncoding::Linear,
+        }
+    }
+
+    /// Scenes before 3.7 (or without `#version`) attenuate diffuse light through a filtering
+    /// pigment by `1 - (filter * max(colour) + transmit)` instead of `1 - filter - transmit`.
+    pub fn legacy_opacity(&self) -> bool {
+        self.language_version.is_none_or(|v| v < 3.7)
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum OutputEncoding {
+    /// `floor(255 * srgb(clamp(c)^assumed_gamma) + 0.5)`
+    Srgb { assumed_gamma: f64 },
+    /// `floor(255 * clamp(c) + 0.5)`
+    Linear,
+}
+
+/// A whole scene, ready to be prepared for rendering.
+#[derive(Clone, Debug, Default)]
+pub struct Scene {
+    pub camera: Camera,
+    pub lights: Vec<Light>,
+    pub objects: Vec<Object>,
+    pub background: Rgbft,
+    pub settings: Settings,
+}

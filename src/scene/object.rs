@@ -1,0 +1,81 @@
+//! Objects: a geometry (a primitive shape, or solid geometry over child objects), the transform
+//! from object to world space, the texture and interior, and POV-Ray's object flags.
+
+use std::sync::Arc;
+
+use super::material::Interior;
+use super::texture::Texture;
+use crate::geometry::Shape;
+use crate::geometry::transform::Transform;
+use crate::lang::source::SourceRef;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CsgOp {
+    Union,
+    Merge,
+    Intersection,
+    Difference,
+}
+
+#[derive(Clone, Debug)]
+pub enum Geometry {
+    Shape(Shape),
+    Csg(CsgOp, Vec<Object>),
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ObjectFlags {
+    pub no_shadow: bool,
+    pub no_image: bool,
+    pub no_reflection: bool,
+    pub inverse: bool,
+    pub hollow: bool,
+    pub double_illuminate: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Object {
+    pub geometry: Geometry,
+    /// Object space to world space. For CSG, the children carry it already (see `transform`).
+    pub transform: Transform,
+    /// `None`: inherit from the enclosing CSG, or the default texture.
+    pub texture: Option<Arc<Texture>>,
+    pub interior: Option<Interior>,
+    pub flags: ObjectFlags,
+    pub source: SourceRef,
+}
+
+impl Object {
+    pub fn new(geometry: Geometry, source: SourceRef) -> Object {
+        Object {
+            geometry,
+            transform: Transform::IDENTITY,
+            texture: None,
+            interior: None,
+            flags: ObjectFlags::default(),
+            source,
+        }
+    }
+
+    /// Applies `t` after everything so far: to the shape, to the textures already attached
+    /// (POV-Ray: a pattern follows the transforms written after it) and to CSG children.
+    pub fn transform(&mut self, t: &Transform) {
+        self.transform = self.transform.then(t);
+        if let Some(tex) = &mut self.texture {
+            Arc::make_mut(tex).transform(t);
+        }
+        if let Geometry::Csg(_, children) = &mut self.geometry {
+            for c in children {
+                c.transform(t);
+            }
+        }
+    }
+
+    /// The number of primitives below this object (1 for a shape).
+    pub fn primitive_count(&self) -> usize {
+        match &self.geometry {
+            Geometry::Shape(_) => 1,
+            Geometry::Csg(_, children) => children.iter().map(Object::primitive_count).sum(),
+        }
+    }
+}

@@ -1,0 +1,68 @@
+//! Cross-check against POV-Ray: every scene in tests/povray/ rendered by Prism, unmodified, must
+//! match the image POV-Ray 3.7 rendered from it within the stated tolerance (RMSE ≤ 0.02 and at
+//! most 1% of pixels more than 8/255 off). The measured figures are printed for every scene.
+
+mod common;
+
+use common::*;
+
+/// (scene, reference, width, height, supersamples)
+const SCENES: &[(&str, &str, u32, u32, u32)] = &[
+    ("01_spheres_phong", "01_spheres_phong", 320, 240, 1),
+    ("02_lights_shadows", "02_lights_shadows", 320, 240, 1),
+    ("03_mirrors", "03_mirrors", 320, 240, 1),
+    ("04_glass", "04_glass", 320, 240, 1),
+    ("05_camera", "05_camera", 240, 240, 1),
+    ("06_transforms", "06_transforms", 320, 240, 1),
+    ("07_defaults", "07_defaults", 320, 240, 1),
+    ("08_antialias", "08_antialias", 320, 240, 1),
+    ("08_antialias", "08_antialias_aa", 320, 240, 3),
+];
+
+fn check(scene: &str, reference: &str, w: u32, h: u32, aa: u32) -> (f64, f64) {
+    let dir = root().join("tests/povray");
+    let img = render_file(&dir.join(format!("{scene}.pov")), w, h, aa, &[]);
+    let reference_img = image::open(dir.join("refs").join(format!("{reference}.png")))
+        .unwrap_or_else(|e| panic!("reference {reference}: {e}"))
+        .to_rgb8();
+    compare(&img, &reference_img)
+}
+
+#[test]
+fn every_reference_scene_matches_pov_ray() {
+    let mut failures = Vec::new();
+    println!("{:<22} {:>3} {:>8} {:>10}", "scene", "aa", "RMSE", ">8/255");
+    for &(scene, reference, w, h, aa) in SCENES {
+        let m = check(scene, reference, w, h, aa);
+        println!("{reference:<22} {aa:>3} {:>8.5} {:>9.3}%", m.0, m.1 * 100.0);
+        if !within_tolerance(m) {
+            failures.push(format!(
+                "{reference}: RMSE {:.5}, {:.3}% of pixels off",
+                m.0,
+                m.1 * 100.0
+            ));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "outside tolerance:\n{}",
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn the_comparison_detects_a_wrong_image() {
+    // The tolerance is not vacuous: scene 03 without supersampling is not scene 08's reference,
+    // and a black image is not scene 01.
+    let dir = root().join("tests/povray");
+    let r01 = image::open(dir.join("refs/01_spheres_phong.png"))
+        .unwrap()
+        .to_rgb8();
+    let black = image::RgbImage::new(r01.width(), r01.height());
+    assert!(!within_tolerance(compare(&black, &r01)));
+    let m = check("08_antialias", "08_antialias_aa", 320, 240, 1);
+    assert!(
+        !within_tolerance(m),
+        "unantialiased render passed as antialiased: {m:?}"
+    );
+}

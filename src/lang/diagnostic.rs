@@ -152,11 +152,11 @@ impl Report {
         let (source, labels) = match diag.span {
             Some(span) if (span.file as usize) < sources.files().len() => {
                 let file = sources.file(span.file);
-                let (line, col) = file.line_col(span.start);
+                // miette's header names file:line:col; the label says what is wrong there.
                 let label = if diag.label.is_empty() {
-                    format!("{}:{line}:{col}", file.name)
+                    "here".to_string()
                 } else {
-                    format!("{} ({}:{line}:{col})", diag.label, file.name)
+                    diag.label.clone()
                 };
                 (
                     Some(NamedSource::new(file.name.clone(), file.text.clone())),

@@ -165,6 +165,18 @@ const PIGMENT_KEYWORDS: &[&str] = &[
     "quick_color",
 ];
 
+const TEXTURE_KEYWORDS: &[&str] = &[
+    "pigment",
+    "finish",
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
+];
+
+const INTERIOR_KEYWORDS: &[&str] = &["ior", "fade_distance", "fade_power", "fade_color"];
+
 const GLOBAL_KEYWORDS: &[&str] = &[
     "assumed_gamma",
     "ambient_light",
@@ -216,14 +228,15 @@ impl CameraSpec {
             return Err("the camera's direction is <0, 0, 0>".into());
         }
         if let Some(angle) = self.angle
-            && self.projection == Projection::Perspective {
-                if !(angle > 0.0 && angle < 180.0) {
-                    return Err(format!(
-                        "a perspective camera's angle must be between 0 and 180, found {angle}"
-                    ));
-                }
-                d = d.normalize() * (r.length() / (2.0 * (angle.to_radians() / 2.0).tan()));
+            && self.projection == Projection::Perspective
+        {
+            if !(angle > 0.0 && angle < 180.0) {
+                return Err(format!(
+                    "a perspective camera's angle must be between 0 and 180, found {angle}"
+                ));
             }
+            d = d.normalize() * (r.length() / (2.0 * (angle.to_radians() / 2.0).tan()));
+        }
         if let Some(target) = self.look_at {
             let (dl, ul, rl) = (d.length(), u.length(), r.length());
             let handed = u.cross(d).dot(r);
@@ -489,6 +502,11 @@ impl Evaluator<'_> {
         }
     }
 
+    /// A bare name that nothing declared: most likely a misspelt keyword.
+    fn is_undeclared(&self, e: &Expr) -> bool {
+        matches!(e, Expr::Ident(name, _, _) if !self.scopes.is_defined(&name.text))
+    }
+
     /// An element a block's builder does not accept: names the likely intent.
     fn unexpected(&self, el: &Element, block: &str, valid: &[&str]) -> Diagnostic {
         match el {
@@ -680,6 +698,9 @@ impl Evaluator<'_> {
             while let Some(el) = ev.next()? {
                 let was_first = std::mem::replace(&mut first, false);
                 match &el {
+                    Element::Expr(e) if ev.is_undeclared(e) => {
+                        return Err(ev.unexpected(&el, "camera", CAMERA_KEYWORDS));
+                    }
                     Element::Expr(e) if was_first => match ev.eval(e)? {
                         Value::Camera(spec) => c = (*spec).clone(),
                         other => return Err(type_error("a camera", &other, e.span())),
@@ -1033,9 +1054,10 @@ impl Evaluator<'_> {
                             self.in_block(&b.body, |ev| {
                                 while let Some(el) = ev.next()? {
                                     if let Element::Block(inner) = &el
-                                        && is_object_keyword(inner.keyword.name) {
-                                            ev.object_or_light(inner)?;
-                                        }
+                                        && is_object_keyword(inner.keyword.name)
+                                    {
+                                        ev.object_or_light(inner)?;
+                                    }
                                 }
                                 Ok(())
                             })?;
@@ -1148,6 +1170,9 @@ impl Evaluator<'_> {
             while let Some(el) = ev.next()? {
                 let was_first = std::mem::replace(&mut first, false);
                 match &el {
+                    Element::Expr(e) if ev.is_undeclared(e) => {
+                        return Err(ev.unexpected(&el, "texture", TEXTURE_KEYWORDS));
+                    }
                     Element::Expr(e) if was_first => match ev.eval(e)? {
                         Value::Texture(tex) => t = (*tex).clone(),
                         other => return Err(type_error("a texture", &other, e.span())),
@@ -1159,7 +1184,7 @@ impl Evaluator<'_> {
                             return Err(ev.unexpected(
                                 &Element::Keyword(bb.keyword),
                                 "texture",
-                                &["pigment", "finish", "translate", "rotate", "scale"],
+                                TEXTURE_KEYWORDS,
                             ));
                         }
                     },
@@ -1210,6 +1235,9 @@ impl Evaluator<'_> {
             while let Some(el) = ev.next()? {
                 let was_first = std::mem::replace(&mut first, false);
                 match &el {
+                    Element::Expr(e) if ev.is_undeclared(e) => {
+                        return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS));
+                    }
                     Element::Expr(e) if was_first => match ev.eval(e)? {
                         Value::Pigment(pg) => p = (*pg).clone(),
                         v @ (Value::Colour(_) | Value::Vector(_) | Value::Float(_)) => {
@@ -1330,6 +1358,9 @@ impl Evaluator<'_> {
             while let Some(el) = ev.next()? {
                 let was_first = std::mem::replace(&mut first, false);
                 match &el {
+                    Element::Expr(e) if ev.is_undeclared(e) => {
+                        return Err(ev.unexpected(&el, "finish", FINISH_KEYWORDS));
+                    }
                     Element::Expr(e) if was_first => match ev.eval(e)? {
                         Value::Finish(fin) => f = *fin,
                         other => return Err(type_error("a finish", &other, e.span())),
@@ -1454,6 +1485,9 @@ impl Evaluator<'_> {
             while let Some(el) = ev.next()? {
                 let was_first = std::mem::replace(&mut first, false);
                 match &el {
+                    Element::Expr(e) if ev.is_undeclared(e) => {
+                        return Err(ev.unexpected(&el, "interior", INTERIOR_KEYWORDS));
+                    }
                     Element::Expr(e) if was_first => match ev.eval(e)? {
                         Value::Interior(int) => i = *int,
                         other => return Err(type_error("an interior", &other, e.span())),
@@ -1489,22 +1523,14 @@ impl Evaluator<'_> {
                             );
                         }
                         _ => {
-                            return Err(ev.unexpected(
-                                &el,
-                                "interior",
-                                &["ior", "fade_distance", "fade_power", "fade_color"],
-                            ));
+                            return Err(ev.unexpected(&el, "interior", INTERIOR_KEYWORDS));
                         }
                     },
                     Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
                         return Err(unsupported(&bb.keyword));
                     }
                     _ => {
-                        return Err(ev.unexpected(
-                            &el,
-                            "interior",
-                            &["ior", "fade_distance", "fade_power", "fade_color"],
-                        ));
+                        return Err(ev.unexpected(&el, "interior", INTERIOR_KEYWORDS));
                     }
                 }
             }
@@ -1552,5 +1578,79 @@ fn describe(el: &Element) -> String {
         Element::Semicolon(_) => "`;`".into(),
         Element::Bracket(_) => "a `[ ... ]` entry".into(),
         Element::Directive(_) => "a directive".into(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: DVec3, b: DVec3) -> bool {
+        (a - b).length() < 1e-12
+    }
+
+    #[test]
+    fn the_default_camera_looks_along_z_with_right_1_33() {
+        let c = CameraSpec::default().resolve().unwrap();
+        assert!(close(c.direction, DVec3::Z));
+        assert!(close(c.right, DVec3::new(1.33, 0.0, 0.0)));
+        assert!(close(c.up, DVec3::Y));
+    }
+
+    #[test]
+    fn angle_sets_the_direction_length_from_the_right_vector() {
+        // 90 degrees horizontally: |d| = |r| / (2 tan 45) = |r| / 2.
+        let spec = CameraSpec {
+            angle: Some(90.0),
+            right: DVec3::new(4.0 / 3.0, 0.0, 0.0),
+            ..CameraSpec::default()
+        };
+        let c = spec.resolve().unwrap();
+        assert!((c.direction.length() - 2.0 / 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn look_at_turns_the_frame_keeping_lengths_and_handedness() {
+        let spec = CameraSpec {
+            location: DVec3::new(0.0, 0.0, 0.0),
+            look_at: Some(DVec3::new(5.0, 0.0, 0.0)),
+            ..CameraSpec::default()
+        };
+        let c = spec.resolve().unwrap();
+        assert!(close(c.direction, DVec3::X));
+        // Left-handed: looking along +x with y up, right is -z.
+        assert!(close(c.right, DVec3::new(0.0, 0.0, -1.33)));
+        assert!(close(c.up, DVec3::Y));
+        // A right-handed camera (right -x) stays mirrored.
+        let spec = CameraSpec {
+            right: DVec3::new(-1.33, 0.0, 0.0),
+            look_at: Some(DVec3::new(5.0, 0.0, 0.0)),
+            ..CameraSpec::default()
+        };
+        assert!(close(
+            spec.resolve().unwrap().right,
+            DVec3::new(0.0, 0.0, 1.33)
+        ));
+    }
+
+    #[test]
+    fn sky_tilts_the_up_vector() {
+        let spec = CameraSpec {
+            location: DVec3::new(0.0, 0.0, -5.0),
+            look_at: Some(DVec3::ZERO),
+            sky: DVec3::X,
+            ..CameraSpec::default()
+        };
+        let c = spec.resolve().unwrap();
+        assert!(close(c.up, DVec3::X));
+    }
+
+    #[test]
+    fn look_at_the_location_is_refused() {
+        let spec = CameraSpec {
+            look_at: Some(DVec3::ZERO),
+            ..CameraSpec::default()
+        };
+        assert!(spec.resolve().is_err());
     }
 }

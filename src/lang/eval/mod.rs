@@ -436,11 +436,12 @@ impl<'s> Evaluator<'s> {
                     }
                     Element::Expr(e) => {
                         if let Expr::Call(name, args, span) = &**e
-                            && let Some(Value::Macro(def)) = self.scopes.get(&name.text) {
-                                frame.pos += 1;
-                                self.invoke_macro_inline(&def, args, *span)?;
-                                continue;
-                            }
+                            && let Some(Value::Macro(def)) = self.scopes.get(&name.text)
+                        {
+                            frame.pos += 1;
+                            self.invoke_macro_inline(&def, args, *span)?;
+                            continue;
+                        }
                         return Ok(Some(el));
                     }
                     _ => return Ok(Some(el)),

@@ -1,0 +1,109 @@
+//! Properties of whole renders: the image does not depend on the thread count, the plan turns
+//! off what a scene does not ask for, and a scene renders the same at any scale.
+
+mod common;
+
+use common::*;
+use prism::{Input, LoadOptions, RenderOptions};
+
+fn prepared(path: &str) -> prism::Prepared {
+    let loaded = prism::load(Input::File(&root().join(path)), &LoadOptions::default()).unwrap();
+    prism::prepare(&loaded.scene, 1).unwrap()
+}
+
+#[test]
+fn the_image_is_identical_for_any_thread_count() {
+    let p = prepared("scenes/showcase.scn");
+    let opts = RenderOptions {
+        width: 160,
+        height: 120,
+        aa: 2,
+    };
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| prism::render(&p, &opts, None, None).unwrap())
+    };
+    let (one, s1) = run(1);
+    let (three, s3) = run(3);
+    assert_eq!(one, three);
+    assert_eq!(s1, s3);
+}
+
+fn stats_of(text: &str) -> prism::Stats {
+    let loaded = load_text(text, &root()).unwrap();
+    let p = prism::prepare(&loaded.scene, 1).unwrap();
+    let opts = RenderOptions {
+        width: 40,
+        height: 30,
+        aa: 1,
+    };
+    prism::render(&p, &opts, None, None).unwrap().1
+}
+
+const BASE: &str =
+    "camera { location <0, 2, -5> look_at <0, 0.5, 0> }\nplane { y, 0 pigment { color rgb 1 } }\n";
+
+#[test]
+fn a_scene_without_reflective_materials_traces_no_reflected_rays() {
+    let s = stats_of(&format!(
+        "{BASE}light_source {{ <2, 5, -3> color rgb 1 }}\nsphere {{ <0, 1, 0>, 1 pigment {{ color rgb <1, 0, 0> }} finish {{ phong 1 }} }}"
+    ));
+    assert_eq!(s.reflected_rays, 0);
+    assert!(s.shadow_rays > 0);
+    // One mirror is enough to turn reflection on.
+    let s = stats_of(&format!(
+        "{BASE}light_source {{ <2, 5, -3> color rgb 1 }}\nsphere {{ <0, 1, 0>, 1 pigment {{ color rgb <1, 0, 0> }} finish {{ reflection 0.5 }} }}"
+    ));
+    assert!(s.reflected_rays > 0);
+}
+
+#[test]
+fn a_scene_with_only_shadowless_lights_traces_no_shadow_rays() {
+    let s = stats_of(&format!(
+        "{BASE}light_source {{ <2, 5, -3> color rgb 1 shadowless }}\nsphere {{ <0, 1, 0>, 1 pigment {{ color rgb <1, 0, 0> }} }}"
+    ));
+    assert_eq!(s.shadow_rays, 0);
+    assert_eq!(s.refracted_rays + s.transmitted_rays, 0);
+    assert_eq!(s.camera_rays, 40 * 30);
+}
+
+#[test]
+fn without_supersampling_there_is_one_camera_ray_per_pixel() {
+    let s = stats_of(&format!("{BASE}light_source {{ <2, 5, -3> color rgb 1 }}"));
+    assert_eq!(s.camera_rays, 1200);
+    assert_eq!(s.supersamples, 0);
+}
+
+/// The same scene with every length multiplied by `k` (camera too).
+fn scaled_scene(k: f64) -> String {
+    format!(
+        "#declare K = {k:e};
+global_settings {{ assumed_gamma 1.0 max_trace_level 6 }}
+camera {{ location <0, 2, -6>*K look_at <0, 0.8, 0>*K angle 55 }}
+light_source {{ <4, 8, -5>*K color rgb 1 }}
+plane {{ y, 0 pigment {{ checker color rgb 0.9 color rgb 0.2 scale K }} }}
+sphere {{ <-1.2, 1, 0>*K, K pigment {{ color rgb <0.8, 0.2, 0.1> }} finish {{ phong 0.8 }} }}
+sphere {{ <1.2, 1, 0.5>*K, K pigment {{ color rgb 0.3 }} finish {{ reflection 0.7 }} }}
+sphere {{ <0, 0.5, -1.5>*K, 0.5*K pigment {{ color rgbf <1, 1, 1, 0.9> }} interior {{ ior 1.5 }} }}
+"
+    )
+}
+
+#[test]
+fn a_scene_renders_the_same_at_scale_1e_minus_4_and_1e5() {
+    let base = render_text(&scaled_scene(1.0), 160, 120);
+    // The scene is not blank: the comparison below has something to compare.
+    let mut colours: Vec<[u8; 3]> = base.pixels().map(|p| p.0).collect();
+    colours.sort();
+    colours.dedup();
+    assert!(colours.len() > 200, "only {} colours", colours.len());
+    for k in [1e-4, 1e-3, 1e5] {
+        let img = render_text(&scaled_scene(k), 160, 120);
+        let m = compare(&img, &base);
+        println!("scale {k:e}: RMSE {:.5}, {:.3}% off", m.0, m.1 * 100.0);
+        assert!(within_tolerance(m), "scale {k}: {m:?}");
+    }
+}

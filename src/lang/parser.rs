@@ -19,12 +19,95 @@ struct SceneParser;
 
 /// Parses one file's text. `file` is its id in the source map, used in every span.
 pub fn parse_file(text: &str, file: u32) -> Result<Body, Diagnostic> {
+    check_nesting(text, file)?;
     let mut pairs =
         SceneParser::parse(Rule::file, text).map_err(|e| syntax_error(e, text, file))?;
     let file_pair = pairs.next().expect("the file rule always yields one pair");
     let b = Builder { file };
     b.elements(file_pair.into_inner().filter(|p| p.as_rule() != Rule::EOI))
 }
+
+/// Deepest nesting of brackets a file may have. Real scenes stay far below; the limit keeps the
+/// recursive-descent parser (and everything that walks the tree) within its stack.
+pub const MAX_NESTING: usize = 1000;
+
+/// Rejects text nested deeper than `MAX_NESTING` before pest recurses into it.
+fn check_nesting(text: &str, file: u32) -> Result<(), Diagnostic> {
+    let bytes = text.as_bytes();
+    let mut stack: Vec<(u8, usize)> = Vec::new();
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'/' if bytes.get(i + 1) == Some(&b'/') => {
+                while i < bytes.len() && bytes[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if bytes.get(i + 1) == Some(&b'*') => {
+                let mut depth = 0usize;
+                while i < bytes.len() {
+                    if bytes[i] == b'/' && bytes.get(i + 1) == Some(&b'*') {
+                        depth += 1;
+                        i += 2;
+                    } else if bytes[i] == b'*' && bytes.get(i + 1) == Some(&b'/') {
+                        depth -= 1;
+                        i += 2;
+                        if depth == 0 {
+                            break;
+                        }
+                    } else {
+                        i += 1;
+                    }
+                }
+                continue;
+            }
+            b'"' => {
+                i += 1;
+                while i < bytes.len() && bytes[i] != b'"' && bytes[i] != b'\n' {
+                    if bytes[i] == b'\\' {
+                        i += 1;
+                    }
+                    i += 1;
+                }
+            }
+            c @ (b'(' | b'{' | b'[' | b'<') => {
+                stack.push((c, i));
+                if stack.len() > MAX_NESTING {
+                    return Err(Diagnostic::error(
+                        "prism::parse::too_deep",
+                        format!("brackets nest more than {MAX_NESTING} levels deep"),
+                    )
+                    .at(Span::new(file, i, i + 1), "too deep here")
+                    .help("no scene needs this much nesting; look for a runaway bracket or a generated file gone wrong"));
+                }
+            }
+            b'>' => {
+                if stack.last().is_some_and(|&(c, _)| c == b'<') {
+                    stack.pop();
+                }
+            }
+            c @ (b')' | b'}' | b']') => {
+                let open = match c {
+                    b')' => b'(',
+                    b'}' => b'{',
+                    _ => b'[',
+                };
+                // Pops the comparisons (`<` never closed) inside the group too.
+                while let Some((o, _)) = stack.pop() {
+                    if o == open {
+                        break;
+                    }
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    Ok(())
+}
+
+/// Most operators in one expression (a left-deep tree that deep is walked recursively).
+const MAX_OPERATORS: usize = 100_000;
 
 /// Interns a reserved word: the set is small and fixed, so leaking each once is bounded.
 fn intern(word: &str) -> &'static str {
@@ -351,6 +434,15 @@ impl Builder {
                 r => unreachable!("unexpected rule in expression: {r:?}"),
             }
         }
+        if ops.len() > MAX_OPERATORS {
+            let span = operands.first().map(Expr::span).unwrap_or_default();
+            return Err(Diagnostic::error(
+                "prism::parse::too_long",
+                format!("an expression with more than {MAX_OPERATORS} operators"),
+            )
+            .at(span, "this expression")
+            .help("split it with #declare"));
+        }
         Ok(climb(operands, ops))
     }
 
@@ -375,7 +467,16 @@ impl Builder {
         let mut value = None;
         for q in p.into_inner() {
             match q.as_rule() {
-                Rule::prefix_op => prefixes.push((q.as_str(), self.span(&q))),
+                Rule::prefix_op => {
+                    if prefixes.len() >= MAX_NESTING {
+                        return Err(Diagnostic::error(
+                            "prism::parse::too_deep",
+                            format!("more than {MAX_NESTING} signs in a row"),
+                        )
+                        .at(self.span(&q), "here"));
+                    }
+                    prefixes.push((q.as_str(), self.span(&q)))
+                }
                 Rule::member => {
                     let base = value.take().expect("member follows a primary");
                     let name_pair = q.clone().into_inner().next().expect("member name");
@@ -974,6 +1075,16 @@ mod tests {
         let d = parse_file("sphere { 0, 1\n", 0).unwrap_err();
         assert_eq!(d.span.map(|s| s.start), Some(7));
         assert!(d.label.contains("never closed"));
+    }
+
+    #[test]
+    fn runaway_nesting_is_an_error_not_a_stack_overflow() {
+        let deep = "(".repeat(100_000);
+        let d = parse_file(&format!("#declare A = {deep}1;"), 0).unwrap_err();
+        assert_eq!(d.code, "prism::parse::too_deep");
+        // Comparisons inside parentheses do not count as open vectors.
+        let many = "#if (1 < 2) #end\n".repeat(5000);
+        assert!(parse_file(&many, 0).is_ok());
     }
 
     #[test]

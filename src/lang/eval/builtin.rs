@@ -1,8 +1,6 @@
 //! Built-in functions: maths, vectors, strings, arrays. Each checks its argument count and types
 //! and reports at the argument that is wrong.
 
-use std::rc::Rc;
-
 use glam::DVec3;
 
 use super::value::{Value, VecN};
@@ -247,6 +245,9 @@ impl Evaluator<'_> {
                 let mut s = String::new();
                 for i in 0..args.len() {
                     s.push_str(&self.sarg(args, i)?);
+                    if s.len() > MAX_STRING {
+                        return Err(long_string(span));
+                    }
                 }
                 Value::Str(s.into())
             }
@@ -376,6 +377,18 @@ impl Evaluator<'_> {
     }
 }
 
+/// The longest string a scene may build.
+const MAX_STRING: usize = 1 << 24;
+
+fn long_string(span: Span) -> Diagnostic {
+    Diagnostic::error(
+        "prism::limit::string",
+        format!("a string longer than {} MiB", MAX_STRING >> 20),
+    )
+    .at(span, "this call")
+    .help("strings are for names and messages; is a loop doubling one?")
+}
+
 fn vec3(v: DVec3) -> Value {
     Value::Vector(VecN::from3(v))
 }
@@ -396,6 +409,9 @@ fn domain(name: &str, x: f64, arg: &Arg, wants: &str) -> Diagnostic {
 /// POV-Ray's `str(value, width, precision)`: at least `|width|` characters (zero-padded when
 /// `width` is negative), `precision` decimals (a negative precision: as many as needed, up to 6).
 pub fn format_number(x: f64, width: i64, prec: i64) -> String {
+    // Bounded so a scene cannot ask for a gigabyte of padding.
+    let width = width.clamp(-1000, 1000);
+    let prec = prec.min(50);
     let body = if prec >= 0 {
         format!("{:.*}", prec as usize, x)
     } else {
@@ -432,11 +448,6 @@ fn leading_number(s: &str) -> f64 {
     } else {
         s[..end].parse().unwrap_or(0.0)
     }
-}
-
-#[allow(dead_code)]
-fn rc_str(s: String) -> Rc<str> {
-    s.into()
 }
 
 #[cfg(test)]

@@ -11,6 +11,9 @@ use crate::lang::ast::*;
 use crate::lang::diagnostic::Diagnostic;
 use crate::lang::source::Span;
 
+/// The most elements an array may hold (each takes 48 bytes).
+const MAX_ARRAY: usize = 4_000_000;
+
 /// Directives POV-Ray has that Prism does not.
 const UNSUPPORTED_DIRECTIVES: &[&str] =
     &["fopen", "fclose", "read", "write", "statistics", "render"];

@@ -1,0 +1,175 @@
+//! No input may make Prism panic: thousands of scenes mutated at random (cut, repeated, spliced
+//! with stray tokens) must load to a scene or to diagnostics, and what loads must render.
+
+mod common;
+
+use common::*;
+use prism::{Input, LoadOptions, RenderOptions};
+
+/// A small deterministic generator (xorshift64*), so a failure reproduces.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+const TOKENS: &[&str] = &[
+    "{",
+    "}",
+    "(",
+    ")",
+    "<",
+    ">",
+    "[",
+    "]",
+    ",",
+    ";",
+    "-",
+    "/0",
+    "*1e308",
+    "1e308",
+    "-1e-308",
+    "0",
+    "\"",
+    "#if (1)",
+    "#else",
+    "#end",
+    "#while (1)",
+    "#declare X = ",
+    "#local Y = 2;",
+    "#macro M(A)",
+    "M(1)",
+    "#include \"nope.inc\"",
+    "#break",
+    "x",
+    "rgb",
+    "color",
+    "sphere { 0, 1 }",
+    "pigment {",
+    "finish {",
+    "scale 0",
+    "rotate 1e308",
+    "translate <1,2>",
+    "matrix <0,0,0,0,0,0,0,0,0,0,0,0>",
+    "plane { 0, 0 }",
+    "interior { ior 0 }",
+    "/*",
+    "*/",
+    "//",
+    "#switch (1) #case (1)",
+    "#for (I, 0, 1e9)",
+    "camera { location 0 look_at 0 }",
+    "light_source { 0 }",
+    "checker",
+    "#undef X",
+    "X",
+    "union {",
+    "object { X }",
+    "#version 3.7;",
+    "str(1, 1e9, 1e9)",
+    "array[1e9]",
+    "substr(\"a\", 0, 9)",
+];
+
+fn mutate(text: &str, rng: &mut Rng) -> String {
+    let mut s: Vec<char> = text.chars().collect();
+    for _ in 0..1 + rng.below(4) {
+        let n = s.len();
+        match rng.below(4) {
+            0 if n > 0 => {
+                let a = rng.below(n);
+                let b = (a + 1 + rng.below(40)).min(n);
+                s.drain(a..b);
+            }
+            1 if n > 0 => {
+                let a = rng.below(n);
+                let b = (a + 1 + rng.below(60)).min(n);
+                let piece: Vec<char> = s[a..b].to_vec();
+                let at = rng.below(n);
+                s.splice(at..at, piece);
+            }
+            _ => {
+                let t = TOKENS[rng.below(TOKENS.len())];
+                let at = rng.below(n + 1);
+                s.splice(at..at, format!(" {t} ").chars());
+            }
+        }
+    }
+    s.into_iter().collect()
+}
+
+#[test]
+fn mutated_scenes_never_panic() {
+    let mut sources = Vec::new();
+    for dir in ["tests/povray", "scenes"] {
+        for e in std::fs::read_dir(root().join(dir)).unwrap() {
+            let p = e.unwrap().path();
+            if matches!(p.extension().and_then(|x| x.to_str()), Some("pov" | "scn")) {
+                sources.push(std::fs::read_to_string(&p).unwrap());
+            }
+        }
+    }
+    let mut rng = Rng(0x5EED_1234_ABCD_0001);
+    let options = LoadOptions {
+        limits: prism::Limits {
+            max_iterations: 20_000,
+            ..prism::Limits::default()
+        },
+        ..LoadOptions::default()
+    };
+    let dir = root().join("tests/povray");
+    let mut loaded_ok = 0;
+    let runs: usize = std::env::var("PRISM_FUZZ_RUNS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(2500);
+    for i in 0..runs {
+        let text = mutate(&sources[i % sources.len()], &mut rng);
+        match prism::load(
+            Input::Text {
+                name: "fuzz.scn",
+                text: &text,
+                dir: &dir,
+            },
+            &options,
+        ) {
+            Ok(l) => {
+                loaded_ok += 1;
+                let r = std::panic::catch_unwind(|| {
+                    if let Ok(p) = prism::prepare(&l.scene, 1) {
+                        let opts = RenderOptions {
+                            width: 8,
+                            height: 6,
+                            aa: 1,
+                        };
+                        prism::render(&p, &opts, None, None).unwrap();
+                    }
+                });
+                assert!(r.is_ok(), "render panicked on:\n{text}");
+            }
+            Err(f) => {
+                assert!(!f.diagnostics.is_empty());
+                for d in &f.diagnostics {
+                    assert_ne!(
+                        d.code, "prism::internal",
+                        "the interpreter panicked on:\n{text}"
+                    );
+                    // Every error points somewhere, except a file that could not be read at all.
+                    if d.is_error() && d.code != "prism::io::read_scene" {
+                        assert!(d.span.is_some(), "{} has no span on:\n{text}", d.code);
+                    }
+                }
+            }
+        }
+    }
+    // The mutations are not all fatal: some scenes still load and render.
+    assert!(loaded_ok > 100, "only {loaded_ok} mutated scenes loaded");
+}

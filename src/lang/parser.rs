@@ -81,10 +81,8 @@ fn check_nesting(text: &str, file: u32) -> Result<(), Diagnostic> {
                     .help("no scene needs this much nesting; look for a runaway bracket or a generated file gone wrong"));
                 }
             }
-            b'>' => {
-                if stack.last().is_some_and(|&(c, _)| c == b'<') {
-                    stack.pop();
-                }
+            b'>' if stack.last().is_some_and(|&(c, _)| c == b'<') => {
+                stack.pop();
             }
             c @ (b')' | b'}' | b']') => {
                 let open = match c {

@@ -210,7 +210,7 @@ impl Evaluator<'_> {
         let mut dims = Vec::new();
         for d in &a.dims {
             let n = self.float(d, "the array's size")?;
-            if !(1.0..=1e8).contains(&n) {
+            if !(1.0..=MAX_ARRAY as f64).contains(&n) {
                 return Err(Diagnostic::error(
                     "prism::eval::array_size",
                     format!("an array size must be at least 1, found {n}"),
@@ -219,14 +219,17 @@ impl Evaluator<'_> {
             }
             dims.push(n as usize);
         }
-        let total: usize = dims.iter().product();
-        if total > 100_000_000 {
+        let total = dims
+            .iter()
+            .try_fold(1usize, |acc, &d| acc.checked_mul(d))
+            .filter(|&t| t <= MAX_ARRAY);
+        let Some(total) = total else {
             return Err(
                 Diagnostic::error("prism::eval::array_size", "this array is too large")
                     .at(a.span, "this array")
-                    .help("arrays hold at most 100 million elements"),
+                    .help(format!("arrays hold at most {MAX_ARRAY} elements")),
             );
-        }
+        };
         let mut items = vec![None; total];
         if let Some(init) = &a.items {
             let mut flat = Vec::new();

@@ -131,6 +131,27 @@ impl Transform {
         Ray::new(self.inv_point(r.origin), self.inv_vector(r.dir))
     }
 
+    /// The world box of an object-space box: the box of its eight transformed corners, widened
+    /// by the rounding of the transform.
+    pub fn bounds(&self, b: &crate::math::Aabb) -> crate::math::Aabb {
+        use crate::math::Aabb;
+        if !b.is_finite() {
+            return Aabb::new(DVec3::NEG_INFINITY, DVec3::INFINITY);
+        }
+        let mut out = Aabb::EMPTY;
+        for i in 0..8 {
+            let p = DVec3::new(
+                if i & 1 == 0 { b.min.x } else { b.max.x },
+                if i & 2 == 0 { b.min.y } else { b.max.y },
+                if i & 4 == 0 { b.min.z } else { b.max.z },
+            );
+            let q = self.point(p);
+            out = out.union(Aabb::new(q, q));
+        }
+        let pad = out.min.abs().max(out.max.abs()).max_element() * 1e-12;
+        Aabb::new(out.min - DVec3::splat(pad), out.max + DVec3::splat(pad))
+    }
+
     /// True when the linear part is a rotation times a uniform scale (angles are preserved).
     pub fn is_similarity(&self) -> bool {
         let m = self.fwd.matrix3;

@@ -110,6 +110,8 @@ pub enum DirectiveKind {
     Break,
     /// `#word` that is no directive Prism knows.
     Unknown(Name),
+    /// POV-Ray's `#fopen`, `#fclose`, `#read`, `#write`: parsed, refused when run.
+    FileIo(Name),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -166,6 +168,15 @@ pub enum DeclValue {
     Block(Rc<Block>),
     Expr(Expr),
     Array(ArrayDecl),
+    Function(Rc<FunctionDef>),
+}
+
+/// `function(a, b) { body }`; without parameters the body reads `x`, `y`, `z`.
+#[derive(Debug)]
+pub struct FunctionDef {
+    pub params: Vec<Name>,
+    pub body: Body,
+    pub span: Span,
 }
 
 #[derive(Debug)]
@@ -203,6 +214,8 @@ pub enum BinaryOp {
     Ne,
     And,
     Or,
+    /// `^`, POV-Ray's power operator of function bodies.
+    Pow,
 }
 
 impl BinaryOp {
@@ -220,6 +233,7 @@ impl BinaryOp {
             BinaryOp::Ne => "!=",
             BinaryOp::And => "&",
             BinaryOp::Or => "|",
+            BinaryOp::Pow => "^",
         }
     }
 }

@@ -18,10 +18,16 @@ pub enum Severity {
 /// One step of the path to an error: the call or include it happened in.
 #[derive(Clone, Debug, PartialEq)]
 pub enum TraceStep {
-    /// Inside macro `name`, called at `span`.
-    Macro { name: String, call: Span },
-    /// Inside a file included at `span`.
+    /// Inside macro `name`, called at `call`, `times` times in a row (recursion).
+    Macro {
+        name: String,
+        call: Span,
+        times: usize,
+    },
+    /// Inside a file included at `directive`.
     Include { directive: Span },
+    /// Steps left out of a long trace.
+    Elided(usize),
 }
 
 /// A diagnostic: boxed, so the `Result`s that carry one stay small on the happy path.
@@ -118,20 +124,57 @@ impl Diagnostic {
 impl TraceStep {
     pub fn describe(&self, sources: &SourceMap) -> String {
         match self {
-            TraceStep::Macro { name, call } => {
+            TraceStep::Macro { name, call, times } if *times > 1 => format!(
+                "in macro {name} called from {} ({times} times, recursively)",
+                sources.location(*call)
+            ),
+            TraceStep::Macro { name, call, .. } => {
                 format!("in macro {name} called from {}", sources.location(*call))
             }
             TraceStep::Include { directive } => {
                 format!("included from {}", sources.location(*directive))
             }
+            TraceStep::Elided(n) => format!("... and {n} more calls"),
         }
     }
 
-    pub fn span(&self) -> Span {
+    pub fn span(&self) -> Option<Span> {
         match self {
-            TraceStep::Macro { call, .. } => *call,
-            TraceStep::Include { directive } => *directive,
+            TraceStep::Macro { call, .. } => Some(*call),
+            TraceStep::Include { directive } => Some(*directive),
+            TraceStep::Elided(_) => None,
         }
+    }
+
+    /// Folds repeated calls from the same place into one step and keeps a long trace to its
+    /// innermost and outermost steps.
+    pub fn compress(steps: Vec<TraceStep>) -> Vec<TraceStep> {
+        let mut out: Vec<TraceStep> = Vec::new();
+        for s in steps {
+            if let (
+                Some(TraceStep::Macro {
+                    call: last_call,
+                    times,
+                    ..
+                }),
+                TraceStep::Macro { call, .. },
+            ) = (out.last_mut(), &s)
+                && last_call == call
+            {
+                *times += 1;
+                continue;
+            }
+            out.push(s);
+        }
+        const KEEP: usize = 8;
+        if out.len() > 2 * KEEP {
+            let hidden = out.len() - 2 * KEEP;
+            let tail = out.split_off(out.len() - KEEP);
+            out.truncate(KEEP);
+            out.push(TraceStep::Elided(hidden));
+            out.extend(tail);
+        }
+        out
     }
 }
 
@@ -172,13 +215,16 @@ impl Report {
             .trace
             .iter()
             .map(|step| {
-                let note = Diagnostic::warning("prism::trace", step.describe(sources)).at(
-                    step.span(),
-                    match step {
-                        TraceStep::Macro { .. } => "called here",
-                        TraceStep::Include { .. } => "included here",
-                    },
-                );
+                let mut note = Diagnostic::warning("prism::trace", step.describe(sources));
+                if let Some(span) = step.span() {
+                    note = note.at(
+                        span,
+                        match step {
+                            TraceStep::Include { .. } => "included here",
+                            _ => "called here",
+                        },
+                    );
+                }
                 let mut r = Report::new(&note, sources);
                 r.code = "";
                 r

@@ -17,14 +17,127 @@ use super::source::Span;
 #[grammar = "../grammar/scene.pest"]
 struct SceneParser;
 
-/// Parses one file's text. `file` is its id in the source map, used in every span.
-pub fn parse_file(text: &str, file: u32) -> Result<Body, Diagnostic> {
-    check_nesting(text, file)?;
-    let mut pairs =
-        SceneParser::parse(Rule::file, text).map_err(|e| syntax_error(e, text, file))?;
-    let file_pair = pairs.next().expect("the file rule always yields one pair");
-    let b = Builder { file };
-    b.elements(file_pair.into_inner().filter(|p| p.as_rule() != Rule::EOI))
+/// The most syntax errors reported from one file.
+pub const MAX_SYNTAX_ERRORS: usize = 20;
+
+/// Parses one file's text. `file` is its id in the source map, used in every span. On syntax
+/// errors the parser resumes at the next statement and reports every error it found.
+pub fn parse_file(text: &str, file: u32) -> Result<Body, Vec<Diagnostic>> {
+    check_nesting(text, file).map_err(|d| vec![d])?;
+    let mut out = Vec::new();
+    let mut errors = Vec::new();
+    let mut start = 0usize;
+    while start <= text.len() && errors.len() < MAX_SYNTAX_ERRORS {
+        let rest = &text[start..];
+        match SceneParser::parse(Rule::next_element, rest) {
+            Ok(mut pairs) => {
+                let outer = pairs.next().expect("next_element yields one pair");
+                let Some(p) = outer.into_inner().next() else {
+                    break;
+                };
+                if p.as_rule() == Rule::EOI {
+                    break;
+                }
+                let end = p.as_span().end();
+                match (Builder { file, base: start }).element(p) {
+                    Ok(el) => out.push(el),
+                    Err(d) => errors.push(d),
+                }
+                start += end.max(1);
+            }
+            Err(e) => {
+                let d = syntax_error(e, text, start, file);
+                let at = d.span.map_or(start, |s| s.start as usize);
+                errors.push(d);
+                match recovery_point(text, start, at) {
+                    Some(next) if next > start => start = next,
+                    _ => break,
+                }
+            }
+        }
+    }
+    if errors.is_empty() {
+        Ok(out.into())
+    } else {
+        Err(errors)
+    }
+}
+
+/// Where to resume after a syntax error at `at` in the statement starting at `start`: just after
+/// the `}` that closes the statement's outermost block, if it closes after the error; else the
+/// next line that starts with a statement or a directive.
+fn recovery_point(text: &str, start: usize, at: usize) -> Option<usize> {
+    let bytes = text.as_bytes();
+    let mut depth = 0usize;
+    let mut i = start;
+    let mut line_start = true;
+    while i < bytes.len() {
+        let c = bytes[i];
+        if line_start && i > at && !c.is_ascii_whitespace() {
+            let word: String = text[i..]
+                .chars()
+                .take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == '#')
+                .collect();
+            if starts_statement(&word) {
+                return Some(i);
+            }
+        }
+        if !c.is_ascii_whitespace() {
+            line_start = false;
+        }
+        match c {
+            b'\n' => line_start = true,
+            b'/' if bytes.get(i + 1) == Some(&b'/') => {
+                while i < bytes.len() && bytes[i] != b'\n' {
+                    i += 1;
+                }
+                continue;
+            }
+            b'"' => {
+                i += 1;
+                while i < bytes.len() && bytes[i] != b'"' && bytes[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'{' => depth += 1,
+            b'}' => {
+                if depth == 1 && i >= at {
+                    return Some(i + 1);
+                }
+                depth = depth.saturating_sub(1);
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    None
+}
+
+fn starts_statement(word: &str) -> bool {
+    word.starts_with('#')
+        || matches!(
+            word,
+            "camera"
+                | "light_source"
+                | "background"
+                | "global_settings"
+                | "sphere"
+                | "plane"
+                | "box"
+                | "cylinder"
+                | "cone"
+                | "torus"
+                | "disc"
+                | "triangle"
+                | "smooth_triangle"
+                | "mesh"
+                | "mesh2"
+                | "object"
+                | "union"
+                | "merge"
+                | "intersection"
+                | "difference"
+        )
 }
 
 /// Deepest nesting of brackets a file may have. Real scenes stay far below; the limit keeps the
@@ -124,6 +237,8 @@ fn intern(word: &str) -> &'static str {
 
 struct Builder {
     file: u32,
+    /// Where the text this builder's pairs come from starts in the file.
+    base: usize,
 }
 
 type PResult<T> = Result<T, Diagnostic>;
@@ -131,7 +246,7 @@ type PResult<T> = Result<T, Diagnostic>;
 impl Builder {
     fn span(&self, p: &Pair<Rule>) -> Span {
         let s = p.as_span();
-        Span::new(self.file, s.start(), s.end())
+        Span::new(self.file, self.base + s.start(), self.base + s.end())
     }
 
     fn elements<'a>(&self, pairs: impl Iterator<Item = Pair<'a, Rule>>) -> PResult<Body> {
@@ -201,15 +316,42 @@ impl Builder {
         let mut inner = p.into_inner().peekable();
         // `#` is a literal; the first inner pair is the directive's keyword.
         let head_kw = inner.next().expect("directive has its keyword");
-        let head = Span::new(self.file, span.start as usize, head_kw.as_span().end());
+        let head = Span::new(
+            self.file,
+            span.start as usize,
+            self.base + head_kw.as_span().end(),
+        );
         let kind = match rule {
             Rule::declare_dir | Rule::local_dir => {
+                if inner
+                    .peek()
+                    .is_some_and(|p| p.as_rule() == Rule::deprecation)
+                {
+                    inner.next();
+                }
                 let target = self.lvalue(inner.next().expect("declare target"))?;
                 let v = inner.next().expect("declare value");
                 let v = v.into_inner().next().expect("declare value inner");
                 let value = match v.as_rule() {
                     Rule::block => DeclValue::Block(Rc::new(self.block(v)?)),
                     Rule::array_decl => DeclValue::Array(self.array_decl(v)?),
+                    Rule::function_decl => {
+                        let fspan = self.span(&v);
+                        let mut params = Vec::new();
+                        let mut body = Vec::new();
+                        for q in v.into_inner() {
+                            match q.as_rule() {
+                                Rule::kw_function => {}
+                                Rule::fn_param => params.push(self.name(&q)),
+                                _ => body.push(self.element(q)?),
+                            }
+                        }
+                        DeclValue::Function(Rc::new(FunctionDef {
+                            params,
+                            body: body.into(),
+                            span: fspan,
+                        }))
+                    }
                     _ => DeclValue::Expr(self.expr(v)?),
                 };
                 DirectiveKind::Declare {
@@ -372,6 +514,7 @@ impl Builder {
             Rule::default_dir => DirectiveKind::Default(self.elements(inner)?),
             Rule::break_dir => DirectiveKind::Break,
             Rule::unknown_dir => DirectiveKind::Unknown(self.name(&head_kw)),
+            Rule::file_dir => DirectiveKind::FileIo(self.name(&head_kw)),
             r => unreachable!("not a directive rule: {r:?}"),
         };
         Ok(Directive { kind, span, head })
@@ -509,16 +652,11 @@ impl Builder {
                 let mut values = [0.0; 5];
                 let mut len = 0usize;
                 for n in p.into_inner() {
-                    if len == 5 {
-                        return Err(Diagnostic::error(
-                            "prism::parse::vector_too_long",
-                            "a vector has at most 5 components",
-                        )
-                        .at(span, "this vector")
-                        .help("vectors are <x, y, z>; colours may have 4 or 5 components"));
+                    // The grammar admits at most five; longer ones take the general path.
+                    if let Some(slot) = values.get_mut(len) {
+                        *slot = parse_number(n.as_str());
+                        len += 1;
                     }
-                    values[len] = parse_number(n.as_str());
-                    len += 1;
                 }
                 if len < 2 {
                     Expr::Number(values[0], span)
@@ -537,7 +675,8 @@ impl Builder {
                     .into_inner()
                     .map(|q| self.expr(q))
                     .collect::<PResult<Vec<_>>>()?;
-                if comps.len() > 5 {
+                // A `matrix` is written as a vector of 12; the evaluator limits others to 5.
+                if comps.len() > 64 {
                     return Err(Diagnostic::error(
                         "prism::parse::vector_too_long",
                         "a vector has at most 5 components",
@@ -719,6 +858,7 @@ fn binary_op(s: &str) -> BinaryOp {
         "!=" => BinaryOp::Ne,
         "&" => BinaryOp::And,
         "|" => BinaryOp::Or,
+        "^" => BinaryOp::Pow,
         other => unreachable!("grammar operator without a meaning: {other}"),
     }
 }
@@ -732,6 +872,7 @@ fn precedence(op: BinaryOp) -> u8 {
         }
         BinaryOp::Add | BinaryOp::Sub => 4,
         BinaryOp::Mul | BinaryOp::Div => 5,
+        BinaryOp::Pow => 6,
     }
 }
 
@@ -769,11 +910,12 @@ fn climb(operands: Vec<Expr>, ops: Vec<BinaryOp>) -> Expr {
 // Syntax errors in words
 // ---------------------------------------------------------------------------------------------
 
-fn syntax_error(e: pest::error::Error<Rule>, text: &str, file: u32) -> Diagnostic {
-    let pos = match e.location {
-        pest::error::InputLocation::Pos(p) => p,
-        pest::error::InputLocation::Span((s, _)) => s,
-    };
+fn syntax_error(e: pest::error::Error<Rule>, text: &str, base: usize, file: u32) -> Diagnostic {
+    let pos = base
+        + match e.location {
+            pest::error::InputLocation::Pos(p) => p,
+            pest::error::InputLocation::Span((s, _)) => s,
+        };
     let positives: Vec<Rule> = match &e.variant {
         pest::error::ErrorVariant::ParsingError { positives, .. } => positives.clone(),
         _ => Vec::new(),
@@ -825,6 +967,15 @@ fn describe_syntax_error(text: &str, pos: usize, positives: &[Rule], file: u32) 
     if let Some(word) = tok.strip_prefix('#') {
         let word = word.trim();
         if matches!(word, "end" | "else" | "elseif" | "case" | "range") {
+            if let Some(open) = unclosed_brace(text, pos) {
+                let (line, _) = line_of(text, open);
+                return Diagnostic::error(
+                    code,
+                    format!("`#{word}` inside a block that is still open"),
+                )
+                .at(span, format!("the `{{` on line {line} is not closed before this"))
+                .help("POV-Ray lets a directive's branch open a block that closes after `#end` (`#if (A) merge { #else union { #end`); Prism needs every block to open and close within one branch: repeat the block's contents in each branch, or close the block before the directive");
+            }
             return Diagnostic::error(code, format!("`#{word}` without an open directive"))
                 .at(span, "nothing to end or continue here")
                 .help("`#else`, `#elseif` and `#end` close an `#if`, `#ifdef`, `#while`, `#for`, `#switch` or `#macro`");
@@ -888,6 +1039,14 @@ fn rule_words(r: Rule) -> String {
     }
 }
 
+/// The 1-based line of a byte offset.
+fn line_of(text: &str, pos: usize) -> (usize, usize) {
+    let before = &text[..pos.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rfind('\n').map_or(pos, |i| pos - i - 1) + 1;
+    (line, col)
+}
+
 /// The offset of the last `{` before `pos` that has no matching `}` (comments and strings
 /// skipped), for "this `{` is never closed".
 fn unclosed_brace(text: &str, pos: usize) -> Option<usize> {
@@ -945,7 +1104,7 @@ mod tests {
     use super::*;
 
     fn parse(s: &str) -> Body {
-        parse_file(s, 0).unwrap_or_else(|d| panic!("{s}: {}", d.message))
+        parse_file(s, 0).unwrap_or_else(|d| panic!("{s}: {}", d[0].message))
     }
 
     fn only_expr(s: &str) -> Rc<Expr> {
@@ -1070,7 +1229,7 @@ mod tests {
 
     #[test]
     fn unclosed_brace_is_reported_where_it_opens() {
-        let d = parse_file("sphere { 0, 1\n", 0).unwrap_err();
+        let d = &parse_file("sphere { 0, 1\n", 0).unwrap_err()[0];
         assert_eq!(d.span.map(|s| s.start), Some(7));
         assert!(d.label.contains("never closed"));
     }
@@ -1078,7 +1237,7 @@ mod tests {
     #[test]
     fn runaway_nesting_is_an_error_not_a_stack_overflow() {
         let deep = "(".repeat(100_000);
-        let d = parse_file(&format!("#declare A = {deep}1;"), 0).unwrap_err();
+        let d = &parse_file(&format!("#declare A = {deep}1;"), 0).unwrap_err()[0];
         assert_eq!(d.code, "prism::parse::too_deep");
         // Comparisons inside parentheses do not count as open vectors.
         let many = "#if (1 < 2) #end\n".repeat(5000);
@@ -1086,8 +1245,18 @@ mod tests {
     }
 
     #[test]
+    fn after_a_syntax_error_parsing_resumes_at_the_next_statement() {
+        let text = "sphere { 0, 1 pigment { rgb < } }\nsphere { 0, 1 }\nsphere { <1, 2 3, 1 }\nplane { y, 0 }\n";
+        let errors = parse_file(text, 0).unwrap_err();
+        assert_eq!(errors.len(), 2, "{errors:?}");
+        assert_eq!(errors[0].span.map(|s| s.start), Some(30));
+        // The second error is on line 3.
+        assert!(errors[1].span.unwrap().start > 46);
+    }
+
+    #[test]
     fn stray_end_is_named() {
-        let d = parse_file("sphere { 0, 1 }\n#end\n", 0).unwrap_err();
+        let d = &parse_file("sphere { 0, 1 }\n#end\n", 0).unwrap_err()[0];
         assert!(d.message.contains("`#end` without"), "{}", d.message);
     }
 }

@@ -123,8 +123,7 @@ impl Builder {
                 let xform = (!obj.transform.is_identity()).then_some(obj.transform);
                 let local = shape.bounds();
                 let bounds = match &xform {
-                    Some(t) if local.is_finite() => transform_bounds(&local, t),
-                    Some(_) => Aabb::new(DVec3::NEG_INFINITY, DVec3::INFINITY),
+                    Some(t) => t.bounds(&local),
                     None => local,
                 };
                 self.prims.push(Prim {
@@ -161,26 +160,6 @@ fn csg_name(op: CsgOp) -> &'static str {
         CsgOp::Intersection => "intersection",
         CsgOp::Difference => "difference",
     }
-}
-
-/// The world box of an object-space box under `t`: the box of its eight transformed corners.
-pub fn transform_bounds(b: &Aabb, t: &Transform) -> Aabb {
-    let mut out = Aabb::EMPTY;
-    for i in 0..8 {
-        let p = DVec3::new(
-            if i & 1 == 0 { b.min.x } else { b.max.x },
-            if i & 2 == 0 { b.min.y } else { b.max.y },
-            if i & 4 == 0 { b.min.z } else { b.max.z },
-        );
-        let q = t.point(p);
-        out = out.union(Aabb::new(q, q));
-    }
-    // Cover the rounding of the corner transforms.
-    let pad = (out.max - out.min)
-        .abs()
-        .max(out.min.abs().max(out.max.abs()))
-        * 1e-12;
-    Aabb::new(out.min - pad, out.max + pad)
 }
 
 /// Prepares a scene for rendering with `supersample` x `supersample` samples per pixel.

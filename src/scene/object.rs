@@ -3,11 +3,14 @@
 
 use std::sync::Arc;
 
+use glam::DVec3;
+
 use super::material::Interior;
 use super::texture::Texture;
 use crate::geometry::Shape;
 use crate::geometry::transform::Transform;
 use crate::lang::source::SourceRef;
+use crate::math::Aabb;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CsgOp {
@@ -69,6 +72,38 @@ impl Object {
                 c.transform(t);
             }
         }
+    }
+
+    /// The world-space bounds (infinite for unbounded shapes).
+    pub fn bounds(&self) -> Aabb {
+        match &self.geometry {
+            Geometry::Shape(s) => self.transform.bounds(&s.bounds()),
+            Geometry::Csg(op, children) => {
+                let mut it = children.iter().map(Object::bounds);
+                let first = it.next().unwrap_or(Aabb::EMPTY);
+                match op {
+                    CsgOp::Union | CsgOp::Merge => it.fold(first, Aabb::union),
+                    CsgOp::Intersection => it.fold(first, Aabb::intersect),
+                    CsgOp::Difference => first,
+                }
+            }
+        }
+    }
+
+    /// Whether world point `p` is inside the object.
+    pub fn inside(&self, p: DVec3) -> bool {
+        let inside = match &self.geometry {
+            Geometry::Shape(s) => s.inside(self.transform.inv_point(p)),
+            Geometry::Csg(op, children) => match op {
+                CsgOp::Union | CsgOp::Merge => children.iter().any(|c| c.inside(p)),
+                CsgOp::Intersection => children.iter().all(|c| c.inside(p)),
+                CsgOp::Difference => {
+                    children.first().is_some_and(|c| c.inside(p))
+                        && !children[1..].iter().any(|c| c.inside(p))
+                }
+            },
+        };
+        inside != self.flags.inverse
     }
 
     /// The number of primitives below this object (1 for a shape).

@@ -27,6 +27,10 @@ fn arity(name: &str) -> (usize, usize) {
         "select" => (3, 4),
         "vaxis_rotate" | "str" | "substr" => (3, 3),
         "vstr" => (5, 5),
+        "min_extent" | "max_extent" => (1, 1),
+        "inside" => (2, 2),
+        "trace" => (3, 4),
+        "sum" | "prod" => (4, 4),
         "concat" => (1, usize::MAX),
         _ => (0, usize::MAX),
     }
@@ -68,6 +72,53 @@ impl Evaluator<'_> {
                     return Ok(Value::Float(bool_f(self.scopes.is_defined(&n.text))));
                 }
                 return Ok(Value::Float(bool_f(self.scopes.is_defined(&n.text))));
+            }
+            "sum" | "prod" => {
+                let Arg::Expr(Expr::Ident(var, idx, _)) = &args[0] else {
+                    return Err(Diagnostic::error(
+                        "prism::eval::function_arguments",
+                        format!("`{name}` takes a name first: {name}(I, start, end, expression)"),
+                    )
+                    .at(args[0].span(), "not a name"));
+                };
+                if !idx.is_empty() {
+                    return Err(Diagnostic::error(
+                        "prism::eval::function_arguments",
+                        format!("`{name}`'s counter is a plain name"),
+                    )
+                    .at(args[0].span(), "indexed"));
+                }
+                let (from, to) = (self.farg(args, 1)?, self.farg(args, 2)?);
+                let Arg::Expr(body) = &args[3] else {
+                    return Err(Diagnostic::error(
+                        "prism::eval::expected_float",
+                        "expected an expression",
+                    )
+                    .at(args[3].span(), "not an expression"));
+                };
+                let scope_depth = self.scopes.depth();
+                self.scopes.push();
+                let mut acc = if name == "sum" { 0.0 } else { 1.0 };
+                let mut i = from;
+                let mut result = Ok(());
+                while i <= to + 1e-10 {
+                    if let Err(d) = self.count_loop_step(span) {
+                        result = Err(d);
+                        break;
+                    }
+                    self.scopes.local(&var.text, Value::Float(i));
+                    match self.float(body, "the expression") {
+                        Ok(x) => acc = if name == "sum" { acc + x } else { acc * x },
+                        Err(d) => {
+                            result = Err(d);
+                            break;
+                        }
+                    }
+                    i += 1.0;
+                }
+                self.scopes.truncate(scope_depth);
+                result?;
+                return Ok(Value::Float(acc));
             }
             "seed" => {
                 let s = self.farg(args, 0)?;
@@ -317,6 +368,27 @@ impl Evaluator<'_> {
                         return Err(super::expr::type_error("an array", &other, args[0].span()));
                     }
                 }
+            }
+            "min_extent" | "max_extent" => {
+                let b = match self.arg_value(&args[0])? {
+                    Value::Object(o) => o.bounds(),
+                    other => {
+                        return Err(super::expr::type_error("an object", &other, args[0].span()));
+                    }
+                };
+                vec3(if name == "min_extent" { b.min } else { b.max })
+            }
+            "inside" => {
+                let inside = match self.arg_value(&args[0])? {
+                    Value::Object(o) => {
+                        let p = self.varg(args, 1)?;
+                        o.inside(p)
+                    }
+                    other => {
+                        return Err(super::expr::type_error("an object", &other, args[0].span()));
+                    }
+                };
+                Value::Float(bool_f(inside))
             }
             other => {
                 return Err(Diagnostic::error(

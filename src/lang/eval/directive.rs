@@ -156,6 +156,12 @@ impl Evaluator<'_> {
             DirectiveKind::Default(body) => self.default_directive(body),
             DirectiveKind::Break => self.break_out(d.head),
             DirectiveKind::Unknown(name) => Err(unknown_directive(name, d.head)),
+            DirectiveKind::FileIo(name) => Err(Diagnostic::error(
+                "prism::unsupported::directive",
+                format!("`#{}` is a POV-Ray directive Prism does not support", name.text),
+            )
+            .at(d.head, "file input and output are not supported")
+            .help("a scene cannot read or write files in Prism; declare the data in the scene or an #include file")),
         }
     }
 
@@ -164,6 +170,7 @@ impl Evaluator<'_> {
             DeclValue::Expr(e) => self.eval(e),
             DeclValue::Block(b) => self.block_value(b),
             DeclValue::Array(a) => self.array_value(a),
+            DeclValue::Function(f) => Ok(Value::Function(f.clone())),
         }
     }
 
@@ -319,6 +326,11 @@ impl Evaluator<'_> {
 
     pub(super) fn condition(&mut self, e: &Expr) -> EResult<bool> {
         Ok(truthy(self.float(e, "a condition")?))
+    }
+
+    /// One step of a counting built-in (`sum`, `prod`): it shares the loops' limit.
+    pub(super) fn count_loop_step(&mut self, span: Span) -> EResult<()> {
+        self.count_iteration(span)
     }
 
     fn count_iteration(&mut self, span: Span) -> EResult<()> {

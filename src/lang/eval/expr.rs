@@ -1,6 +1,8 @@
 //! Expressions: numbers, vectors, colours and strings, with POV-Ray's promotion rules, and the
 //! coercions the builders ask for ("expected a vector like <1, 2, 3>").
 
+use std::rc::Rc;
+
 use glam::DVec3;
 
 use super::value::{Value, VecN, truthy};
@@ -19,7 +21,15 @@ impl Evaluator<'_> {
                 len: l.len,
                 c: l.values,
             })),
-            Expr::Vector(comps, _) => {
+            Expr::Vector(comps, span) => {
+                if comps.len() > 5 {
+                    return Err(Diagnostic::error(
+                        "prism::eval::vector_too_long",
+                        format!("a vector has at most 5 components, found {}", comps.len()),
+                    )
+                    .at(*span, "this vector")
+                    .help("only `matrix` takes 12 numbers; POV-Ray reads `<1 -2 3>` as `<1-2, 3>`: write commas between components"));
+                }
                 let mut c = [0.0; 5];
                 for (slot, comp) in c.iter_mut().zip(comps) {
                     *slot = self.float(comp, "a vector component")?;
@@ -84,6 +94,7 @@ impl Evaluator<'_> {
             Expr::Builtin(name, args, span) => self.builtin(name, args, *span),
             Expr::Call(name, args, span) => match self.scopes.get(&name.text) {
                 Some(Value::Macro(def)) => self.invoke_macro_value(&def, args, *span),
+                Some(Value::Function(f)) => self.call_function(&name.text, &f, args, *span),
                 Some(other) => Err(Diagnostic::error(
                     "prism::eval::not_a_macro",
                     format!("`{}` is {}, not a macro", name.text, other.kind()),
@@ -129,6 +140,21 @@ impl Evaluator<'_> {
     }
 
     fn constant(&self, c: Constant) -> Value {
+        // Inside a function body, `x`, `y`, `z` (and `u`, `v`, `t`) are its parameters.
+        if let Some(frame) = self.function_args.last() {
+            let name = match c {
+                Constant::X => Some("x"),
+                Constant::Y => Some("y"),
+                Constant::Z => Some("z"),
+                Constant::U => Some("u"),
+                Constant::V => Some("v"),
+                Constant::T => Some("t"),
+                _ => None,
+            };
+            if let Some(&(_, v)) = name.and_then(|n| frame.iter().find(|(p, _)| &**p == n)) {
+                return Value::Float(v);
+            }
+        }
         let v3 = |x, y, z| Value::Vector(VecN::new(&[x, y, z]));
         match c {
             Constant::Pi => Value::Float(std::f64::consts::PI),
@@ -229,6 +255,93 @@ impl Evaluator<'_> {
             }
         }
         Ok(Rgbft::from_array(c))
+    }
+
+    /// A user-defined function: a float expression of float parameters.
+    fn call_function(
+        &mut self,
+        name: &str,
+        f: &FunctionDef,
+        args: &[Arg],
+        span: crate::lang::source::Span,
+    ) -> EResult<Value> {
+        let unsupported = |why: &str| {
+            Diagnostic::error(
+                "prism::unsupported::function",
+                format!("function `{name}` {why}, which Prism does not support"),
+            )
+            .at(span, "called here")
+            .help("Prism evaluates functions that are one float expression of their parameters")
+        };
+        let body = match &f.body[..] {
+            [Element::Expr(e)] => e.clone(),
+            els if els
+                .iter()
+                .any(|e| matches!(e, Element::Keyword(k) if k.name == "internal")) =>
+            {
+                return Err(unsupported("uses POV-Ray's internal functions"));
+            }
+            _ => {
+                return Err(unsupported(
+                    "is not a single float expression (patterns, pigments or vectors)",
+                ));
+            }
+        };
+        let names: Vec<Rc<str>> = if f.params.is_empty() {
+            ["x", "y", "z"].iter().map(|&n| Rc::from(n)).collect()
+        } else {
+            f.params.iter().map(|p| p.text.clone()).collect()
+        };
+        if args.len() > names.len() || (!f.params.is_empty() && args.len() < names.len()) {
+            return Err(Diagnostic::error(
+                "prism::eval::function_arguments",
+                format!(
+                    "function `{name}` takes {} argument(s), found {}",
+                    names.len(),
+                    args.len()
+                ),
+            )
+            .at(span, "this call"));
+        }
+        if self.function_args.len() >= self.options.limits.max_depth {
+            return Err(Diagnostic::error(
+                "prism::limit::depth",
+                format!(
+                    "function calls nest more than {} deep",
+                    self.options.limits.max_depth
+                ),
+            )
+            .at(span, "this call is one too many"));
+        }
+        let mut frame = Vec::with_capacity(names.len());
+        for (i, n) in names.iter().enumerate() {
+            let v = match args.get(i) {
+                Some(Arg::Expr(e)) => self.float(e, "a function argument")?,
+                Some(Arg::Block(b)) => {
+                    return Err(Diagnostic::error(
+                        "prism::eval::expected_float",
+                        "a function takes float arguments",
+                    )
+                    .at(b.span, "not a float"));
+                }
+                None => 0.0,
+            };
+            frame.push((n.clone(), v));
+        }
+        let scope_depth = self.scopes.depth();
+        self.scopes.push();
+        for (n, v) in &frame {
+            self.scopes.local(n, Value::Float(*v));
+        }
+        self.function_args.push(frame);
+        let result = self.eval(&body);
+        self.function_args.pop();
+        self.scopes.truncate(scope_depth);
+        match result? {
+            v @ Value::Float(_) => Ok(v),
+            other => Err(type_error("a float", &other, body.span())
+                .help("a function's body is a float expression")),
+        }
     }
 
     // -----------------------------------------------------------------------------------------
@@ -348,6 +461,7 @@ fn binary(
             BinaryOp::Ne => t((x - y).abs() > 1e-10),
             BinaryOp::And => t(truthy(x) && truthy(y)),
             BinaryOp::Or => t(truthy(x) || truthy(y)),
+            BinaryOp::Pow => x.powf(y),
         }
     };
     let _ = span;

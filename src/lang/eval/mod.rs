@@ -117,7 +117,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
     let (name, text, dir) = match input {
         Input::File(path) => {
             let name = path.display().to_string();
-            match std::fs::read_to_string(path) {
+            match read_text(path) {
                 Ok(t) => (
                     name,
                     t,
@@ -177,9 +177,9 @@ fn run(
     let file = sources.add(&path, name, text.into());
     let body = match parse_file(&sources.file(file).text.clone(), file) {
         Ok(b) => b,
-        Err(d) => {
+        Err(diagnostics) => {
             return Err(LoadFailure {
-                diagnostics: vec![d],
+                diagnostics,
                 sources,
             });
         }
@@ -272,6 +272,8 @@ pub(crate) struct Evaluator<'s> {
     objects_created: usize,
     debug_output: String,
     camera_seen: bool,
+    /// The parameters of the user-defined functions being evaluated, innermost last.
+    function_args: Vec<Vec<(Rc<str>, f64)>>,
 }
 
 impl<'s> Evaluator<'s> {
@@ -299,6 +301,7 @@ impl<'s> Evaluator<'s> {
             objects_created: 0,
             debug_output: String::new(),
             camera_seen: false,
+            function_args: Vec::new(),
         }
     }
 
@@ -361,20 +364,23 @@ impl<'s> Evaluator<'s> {
 
     /// The macro calls and includes the cursor is inside, innermost first.
     fn trace(&self) -> Vec<TraceStep> {
-        self.frames
+        let steps = self
+            .frames
             .iter()
             .rev()
             .filter_map(|f| match &f.kind {
                 FrameKind::Macro { name, call, .. } => Some(TraceStep::Macro {
                     name: name.to_string(),
                     call: *call,
+                    times: 1,
                 }),
                 FrameKind::Include { directive, .. } => Some(TraceStep::Include {
                     directive: *directive,
                 }),
                 _ => None,
             })
-            .collect()
+            .collect();
+        TraceStep::compress(steps)
     }
 
     /// Adds the current trace to an error that has none (before the frames it names unwind).
@@ -603,7 +609,7 @@ impl<'s> Evaluator<'s> {
     ) -> EResult<(u32, Body)> {
         let (path, text): (PathBuf, Arc<str>) = match resolved {
             Resolved::File(p) => {
-                let text = std::fs::read_to_string(&p).map_err(|e| {
+                let text = read_text(&p).map_err(|e| {
                     Diagnostic::error(
                         "prism::io::read",
                         format!("cannot read `{}`: {e}", p.display()),
@@ -619,13 +625,33 @@ impl<'s> Evaluator<'s> {
             ),
         };
         let id = self.sources.add(&path, name.to_string(), text.clone());
-        let body = parse_file(&text, id).map_err(|d| self.traced(d))?;
+        let body = match parse_file(&text, id) {
+            Ok(b) => b,
+            Err(mut errors) => {
+                // Report all but the last here; the last ends the include.
+                let last = errors.pop().expect("at least one error");
+                for d in errors {
+                    let d = self.traced(d);
+                    self.report(d);
+                }
+                return Err(self.traced(last));
+            }
+        };
         Ok((id, body))
     }
 
     pub(crate) fn source_text(&self, span: Span) -> &str {
         self.sources.text(span)
     }
+}
+
+/// A text file; bytes that are not UTF-8 (old POV-Ray files in Latin-1) become U+FFFD.
+pub(crate) fn read_text(p: &Path) -> std::io::Result<String> {
+    let bytes = std::fs::read(p)?;
+    Ok(match String::from_utf8(bytes) {
+        Ok(s) => s,
+        Err(e) => String::from_utf8_lossy(e.as_bytes()).into_owned(),
+    })
 }
 
 pub(crate) enum Resolved {

@@ -7,7 +7,7 @@ use std::rc::Rc;
 use glam::{DVec2, DVec3};
 
 use crate::geometry::transform::Transform;
-use crate::lang::ast::MacroDef;
+use crate::lang::ast::{FunctionDef, MacroDef};
 use crate::scene::{Finish, Interior, Light, Object, Pigment, Rgbft, Texture};
 
 use super::build::CameraSpec;
@@ -93,6 +93,8 @@ pub enum Value {
     Transform(Rc<Transform>),
     Array(Rc<Array>),
     Macro(Rc<MacroDef>),
+    /// A user-defined function: `#declare F = function(a) { a * a }`.
+    Function(Rc<FunctionDef>),
 }
 
 impl Value {
@@ -116,6 +118,7 @@ impl Value {
             Value::Transform(_) => "a transform",
             Value::Array(_) => "an array",
             Value::Macro(_) => "a macro",
+            Value::Function(_) => "a function",
         }
     }
 

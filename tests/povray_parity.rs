@@ -17,6 +17,7 @@ const SCENES: &[(&str, &str, u32, u32, u32)] = &[
     ("07_defaults", "07_defaults", 320, 240, 1),
     ("08_antialias", "08_antialias", 320, 240, 1),
     ("08_antialias", "08_antialias_aa", 320, 240, 3),
+    ("09_language", "09_language", 320, 240, 1),
 ];
 
 fn check(scene: &str, reference: &str, w: u32, h: u32, aa: u32) -> (f64, f64) {

@@ -135,6 +135,9 @@ impl Transform {
     /// by the rounding of the transform.
     pub fn bounds(&self, b: &crate::math::Aabb) -> crate::math::Aabb {
         use crate::math::Aabb;
+        if self.is_identity() {
+            return *b;
+        }
         if !b.is_finite() {
             return Aabb::new(DVec3::NEG_INFINITY, DVec3::INFINITY);
         }

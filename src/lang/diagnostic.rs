@@ -104,12 +104,20 @@ impl Diagnostic {
         };
         out.push_str(&format!("{kind}[{}]: {}\n", self.code, self.message));
         if let Some(span) = self.span {
-            out.push_str(&format!(
-                "  --> {}: {} `{}`\n",
-                sources.location(span),
-                self.label,
-                sources.text(span).lines().next().unwrap_or("")
-            ));
+            let text = sources.text(span).lines().next().unwrap_or("");
+            if text.is_empty() {
+                out.push_str(&format!(
+                    "  --> {}: {}\n",
+                    sources.location(span),
+                    self.label
+                ));
+            } else {
+                out.push_str(&format!(
+                    "  --> {}: {} `{text}`\n",
+                    sources.location(span),
+                    self.label
+                ));
+            }
         }
         for step in &self.trace {
             out.push_str(&format!("  {}\n", step.describe(sources)));

@@ -244,9 +244,15 @@ struct Builder {
 type PResult<T> = Result<T, Diagnostic>;
 
 impl Builder {
+    /// A pair's span without the whitespace pest may leave at its end.
     fn span(&self, p: &Pair<Rule>) -> Span {
         let s = p.as_span();
-        Span::new(self.file, self.base + s.start(), self.base + s.end())
+        let trimmed = s.as_str().trim_end().len();
+        Span::new(
+            self.file,
+            self.base + s.start(),
+            self.base + s.start() + trimmed,
+        )
     }
 
     fn elements<'a>(&self, pairs: impl Iterator<Item = Pair<'a, Rule>>) -> PResult<Body> {
@@ -981,10 +987,65 @@ fn describe_syntax_error(text: &str, pos: usize, positives: &[Rule], file: u32) 
                 .help("`#else`, `#elseif` and `#end` close an `#if`, `#ifdef`, `#while`, `#for`, `#switch` or `#macro`");
         }
     }
-    if tok == "}" {
+    if tok == "{" {
+        // `sphear {`: a name where a block's keyword should be.
+        let before = text[..pos].trim_end();
+        let word: String = before
+            .chars()
+            .rev()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect::<Vec<_>>()
+            .into_iter()
+            .rev()
+            .collect();
+        if !word.is_empty() && !word.starts_with(|c: char| c.is_ascii_digit()) {
+            let start = before.len() - word.len();
+            let wspan = Span::new(file, start, before.len());
+            let mut d = Diagnostic::error(
+                "prism::parse::unknown_block",
+                format!("`{word}` is not a keyword that opens a block"),
+            )
+            .at(wspan, "unknown block keyword");
+            if let Some(s) = crate::lang::eval::suggest(&word, BLOCK_KEYWORDS.iter().copied()) {
+                d = d.help(format!("did you mean `{s}`?"));
+            } else {
+                d = d.help(
+                    "a block starts with a keyword such as sphere, pigment, finish or texture",
+                );
+            }
+            return d;
+        }
+    }
+    if tok == "}" && unclosed_brace(text, pos).is_none() {
         return Diagnostic::error(code, "unexpected `}`")
             .at(span, "this closes nothing")
             .help("remove it, or look for a missing `{` before it");
+    }
+    // `#decalre A = 1;`: an unknown directive on this line explains what follows it.
+    let line_start = text[..pos].rfind('\n').map_or(0, |i| i + 1);
+    if let Some(hash) = text[line_start..pos].rfind('#') {
+        let at = line_start + hash;
+        let word: String = text[at + 1..]
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect();
+        if !word.is_empty() && !KNOWN_DIRECTIVES.contains(&word.as_str()) {
+            let mut d = Diagnostic::error(
+                "prism::parse::unknown_directive",
+                format!("unknown directive `#{word}`"),
+            )
+            .at(
+                Span::new(file, at, at + 1 + word.len()),
+                "no such directive",
+            );
+            d = match crate::lang::eval::suggest(&word, KNOWN_DIRECTIVES.iter().copied()) {
+                Some(s) => d.help(format!("did you mean `#{s}`?")),
+                None => d.help(
+                    "directives are #declare, #local, #if, #while, #for, #macro, #include, ...",
+                ),
+            };
+            return d;
+        }
     }
     if wants(Rule::expr)
         || wants(Rule::full_expr)
@@ -1038,6 +1099,88 @@ fn rule_words(r: Rule) -> String {
         other => format!("{other:?}").replace('_', " "),
     }
 }
+
+/// Every directive POV-Ray has, for "did you mean" on a misspelt one.
+const KNOWN_DIRECTIVES: &[&str] = &[
+    "declare",
+    "local",
+    "undef",
+    "if",
+    "ifdef",
+    "ifndef",
+    "elseif",
+    "else",
+    "end",
+    "while",
+    "for",
+    "switch",
+    "case",
+    "range",
+    "break",
+    "macro",
+    "include",
+    "version",
+    "debug",
+    "warning",
+    "error",
+    "default",
+    "fopen",
+    "fclose",
+    "read",
+    "write",
+    "statistics",
+    "render",
+];
+
+/// Keywords that open a block, for "did you mean" on a misspelt one.
+const BLOCK_KEYWORDS: &[&str] = &[
+    "camera",
+    "light_source",
+    "background",
+    "global_settings",
+    "sphere",
+    "plane",
+    "box",
+    "cylinder",
+    "cone",
+    "torus",
+    "disc",
+    "triangle",
+    "smooth_triangle",
+    "mesh",
+    "mesh2",
+    "object",
+    "union",
+    "merge",
+    "intersection",
+    "difference",
+    "pigment",
+    "finish",
+    "texture",
+    "interior",
+    "material",
+    "normal",
+    "color_map",
+    "colour_map",
+    "image_map",
+    "reflection",
+    "transform",
+    "vertex_vectors",
+    "normal_vectors",
+    "uv_vectors",
+    "face_indices",
+    "normal_indices",
+    "uv_indices",
+    "bounded_by",
+    "clipped_by",
+    "warp",
+    "sky_sphere",
+    "fog",
+    "media",
+    "radiosity",
+    "photons",
+    "isosurface",
+];
 
 /// The 1-based line of a byte offset.
 fn line_of(text: &str, pos: usize) -> (usize, usize) {

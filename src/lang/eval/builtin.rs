@@ -181,7 +181,8 @@ impl Evaluator<'_> {
                         "prism::eval::division_by_zero",
                         format!("`{name}` by zero"),
                     )
-                    .at(args[1].span(), "this is zero"));
+                    .at(args[1].span(), "this is zero")
+                    .help("POV-Ray answers a huge number here; Prism stops instead, so the mistake is seen"));
                 }
                 Value::Float(if name == "mod" {
                     a % b
@@ -479,18 +480,12 @@ fn domain(name: &str, x: f64, arg: &Arg, wants: &str) -> Diagnostic {
 }
 
 /// POV-Ray's `str(value, width, precision)`: at least `|width|` characters (zero-padded when
-/// `width` is negative), `precision` decimals (a negative precision: as many as needed, up to 6).
+/// `width` is negative), `precision` decimals (a negative precision: six).
 pub fn format_number(x: f64, width: i64, prec: i64) -> String {
     // Bounded so a scene cannot ask for a gigabyte of padding.
     let width = width.clamp(-1000, 1000);
     let prec = prec.min(50);
-    let body = if prec >= 0 {
-        format!("{:.*}", prec as usize, x)
-    } else {
-        let s = format!("{x:.6}");
-        let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
-        if s == "-0" { "0".into() } else { s }
-    };
+    let body = format!("{:.*}", if prec >= 0 { prec as usize } else { 6 }, x);
     let w = width.unsigned_abs() as usize;
     if body.len() >= w {
         return body;
@@ -531,7 +526,7 @@ mod tests {
         assert_eq!(format_number(1.0, -3, 0), "001");
         assert_eq!(format_number(1.23456, 0, 2), "1.23");
         assert_eq!(format_number(2.5, 6, 1), "   2.5");
-        assert_eq!(format_number(0.25, 0, -1), "0.25");
+        assert_eq!(format_number(0.25, 0, -1), "0.250000");
         assert_eq!(format_number(-4.0, -4, 0), "-004");
     }
 

@@ -443,7 +443,8 @@ fn binary(
     if op == BinaryOp::Div && nb.values().contains(&0.0) {
         return Err(
             Diagnostic::error("prism::eval::division_by_zero", "division by zero")
-                .at(sb, "this is zero"),
+                .at(sb, "this is zero")
+                .help("POV-Ray answers a huge number here; Prism stops instead, so the mistake is seen"),
         );
     }
     let f = |x: f64, y: f64| -> f64 {

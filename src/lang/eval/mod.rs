@@ -557,7 +557,6 @@ impl<'s> Evaluator<'s> {
             .parent()
             .map(Path::to_path_buf)
             .unwrap_or_else(|| PathBuf::from("."));
-        let mut tried = Vec::new();
         let candidates = std::iter::once(here).chain(self.options.include_paths.iter().cloned());
         for dir in candidates {
             let p = dir.join(name);
@@ -565,8 +564,14 @@ impl<'s> Evaluator<'s> {
                 self.check_allowed(&p, span)?;
                 return Ok(Resolved::File(p));
             }
-            tried.push(dir.display().to_string());
         }
+        let mut tried = vec![format!("beside {}", self.sources.file(span.file).name)];
+        tried.extend(
+            self.options
+                .include_paths
+                .iter()
+                .map(|p| p.display().to_string()),
+        );
         if let Some(text) = crate::lang::library::file(name) {
             return Ok(Resolved::Library(text));
         }

@@ -1,0 +1,2 @@
+#declare Fine = 1;
+#declare Broken = <1, 2> + "two";

@@ -1,0 +1,597 @@
+//! The interpreter, observed through `#debug`: every operator, function and directive against
+//! the value POV-Ray gives.
+
+mod common;
+
+use common::*;
+
+/// The text a scene writes with `#debug`.
+fn debug(text: &str) -> String {
+    match load_text(text, &root()) {
+        Ok(l) => l.debug_output,
+        Err(f) => {
+            let msgs: Vec<String> = f.diagnostics.iter().map(|d| d.plain(&f.sources)).collect();
+            panic!("scene did not load:\n{text}\n{}", msgs.join("\n"))
+        }
+    }
+}
+
+/// The value of a float expression, to 6 decimals.
+fn float(expr: &str) -> String {
+    debug(&format!("#declare V = {expr};\n#debug str(V, 0, 6)"))
+}
+
+/// The value of a vector expression, as "x y z" to 4 decimals.
+fn vector(expr: &str) -> String {
+    debug(&format!(
+        "#declare V = {expr};\n#debug vstr(3, V, \" \", 0, 4)"
+    ))
+}
+
+fn error_code(text: &str) -> &'static str {
+    match load_text(text, &root()) {
+        Ok(_) => panic!("scene loaded but should not:\n{text}"),
+        Err(f) => f.diagnostics[0].code,
+    }
+}
+
+#[test]
+fn arithmetic_and_precedence() {
+    assert_eq!(float("1 + 2 * 3"), "7.000000");
+    assert_eq!(float("(1 + 2) * 3"), "9.000000");
+    assert_eq!(float("10 - 4 - 3"), "3.000000");
+    assert_eq!(float("12 / 3 / 2"), "2.000000");
+    assert_eq!(float("-2 * 3"), "-6.000000");
+    assert_eq!(float("- -2"), "2.000000");
+    assert_eq!(float("+4"), "4.000000");
+    assert_eq!(float("2 ^ 10"), "1024.000000");
+}
+
+#[test]
+fn comparisons_and_logic_inside_parentheses() {
+    assert_eq!(float("(1 < 2)"), "1.000000");
+    assert_eq!(float("(2 < 1)"), "0.000000");
+    assert_eq!(float("(2 <= 2)"), "1.000000");
+    assert_eq!(float("(3 > 2)"), "1.000000");
+    assert_eq!(float("(2 >= 3)"), "0.000000");
+    assert_eq!(float("(1 = 1)"), "1.000000");
+    assert_eq!(float("(1 != 1)"), "0.000000");
+    // POV-Ray compares with a tolerance of 1e-10.
+    assert_eq!(float("(1 = 1 + 1e-11)"), "1.000000");
+    assert_eq!(float("(1 & 0)"), "0.000000");
+    assert_eq!(float("(1 | 0)"), "1.000000");
+    // & and | share one precedence, left to right.
+    assert_eq!(float("(1 | 0 & 0)"), "0.000000");
+    assert_eq!(float("(!0)"), "1.000000");
+    assert_eq!(float("(!3)"), "0.000000");
+    assert_eq!(float("(1 ? 5 : 6)"), "5.000000");
+    assert_eq!(float("(0 ? 5 : 6)"), "6.000000");
+    assert_eq!(float("(1 < 2 ? 3 < 4 ? 7 : 8 : 9)"), "7.000000");
+}
+
+#[test]
+fn vectors_promote_floats_and_take_components() {
+    assert_eq!(vector("<1, 2, 3> + 1"), "2.0000 3.0000 4.0000");
+    assert_eq!(vector("2 * <1, 2, 3>"), "2.0000 4.0000 6.0000");
+    assert_eq!(vector("<1, 2, 3> * <2, 2, 0.5>"), "2.0000 4.0000 1.5000");
+    assert_eq!(vector("x + y * 2 - z"), "1.0000 2.0000 -1.0000");
+    // Negating a zero gives -0, which prints as POV-Ray prints it.
+    assert_eq!(vector("-x"), "-1.0000 -0.0000 -0.0000");
+    assert_eq!(vector("<1 2 3>"), "1.0000 2.0000 3.0000");
+    // A missing comma before a minus subtracts, as in POV-Ray.
+    assert_eq!(vector("<1 -2 3>"), "-1.0000 3.0000 0.0000");
+    assert_eq!(float("<4, 5, 6>.y"), "5.000000");
+    assert_eq!(float("<4, 5, 6>.z"), "6.000000");
+    assert_eq!(float("<4, 5>.u + <4, 5>.v"), "9.000000");
+    assert_eq!(float("(rgb <0.2, 0.4, 0.6>).green"), "0.400000");
+    assert_eq!(float("(rgbft <0, 0, 0, 0.3, 0.7>).filter"), "0.300000");
+    assert_eq!(float("(rgbft <0, 0, 0, 0.3, 0.7>).transmit"), "0.700000");
+    assert_eq!(float("(rgb <1, 1, 1>).gray"), "1.000000");
+    assert_eq!(float("(t).t"), "1.000000");
+}
+
+#[test]
+fn colours_and_their_modifiers() {
+    let c = |e: &str| {
+        debug(&format!(
+            "#declare C = {e};\n#debug vstr(5, C, \" \", 0, 2)"
+        ))
+    };
+    assert_eq!(c("rgb <1, 0.5, 0>"), "1.00 0.50 0.00 0.00 0.00");
+    assert_eq!(c("rgb 0.5"), "0.50 0.50 0.50 0.00 0.00");
+    assert_eq!(c("rgbf <1, 1, 1, 0.9>"), "1.00 1.00 1.00 0.90 0.00");
+    assert_eq!(c("rgbt <1, 1, 1, 0.9>"), "1.00 1.00 1.00 0.00 0.90");
+    assert_eq!(c("rgbft <1, 1, 1, 0.2, 0.3>"), "1.00 1.00 1.00 0.20 0.30");
+    assert_eq!(c("color red 1 green 0.5"), "1.00 0.50 0.00 0.00 0.00");
+    assert_eq!(c("color rgb <1, 0, 0> green 1"), "1.00 1.00 0.00 0.00 0.00");
+    assert_eq!(
+        c("color rgb 1 filter 0.5 transmit 0.25"),
+        "1.00 1.00 1.00 0.50 0.25"
+    );
+    // A bare float after `color` fills all five channels, as POV-Ray does.
+    assert_eq!(c("color 0.5"), "0.50 0.50 0.50 0.50 0.50");
+    assert_eq!(
+        c("rgb <1, 0, 0> * 0.5 + rgb 0.25"),
+        "0.75 0.25 0.25 0.00 0.00"
+    );
+    assert_eq!(c("srgb 1"), "1.00 1.00 1.00 0.00 0.00");
+    assert_eq!(
+        debug("#declare C = srgb 0.5;\n#debug str(C.red, 0, 4)"),
+        "0.2140"
+    );
+}
+
+#[test]
+fn constants() {
+    assert_eq!(float("pi"), "3.141593");
+    assert_eq!(float("true + yes + on"), "3.000000");
+    assert_eq!(float("false + no + off"), "0.000000");
+    assert_eq!(vector("x + y + z"), "1.0000 1.0000 1.0000");
+    assert_eq!(float("clock"), "0.000000");
+    assert_eq!(float("image_width"), "800.000000");
+}
+
+#[test]
+fn clock_comes_from_the_options() {
+    let opts = prism::LoadOptions {
+        clock: 0.25,
+        ..prism::LoadOptions::default()
+    };
+    let l = prism::load(
+        prism::Input::Text {
+            name: "t.scn",
+            text: "#debug str(clock * 4, 0, 1)",
+            dir: &root(),
+        },
+        &opts,
+    )
+    .unwrap();
+    assert_eq!(l.debug_output, "1.0");
+}
+
+#[test]
+fn maths_functions() {
+    for (e, want) in [
+        ("abs(-3)", "3.000000"),
+        ("sqrt(16)", "4.000000"),
+        ("pow(2, 8)", "256.000000"),
+        ("exp(0)", "1.000000"),
+        ("ln(exp(2))", "2.000000"),
+        ("log(1000)", "3.000000"),
+        ("sin(pi / 2)", "1.000000"),
+        ("cos(pi)", "-1.000000"),
+        ("tan(pi / 4)", "1.000000"),
+        ("asin(1)", "1.570796"),
+        ("acos(0)", "1.570796"),
+        ("atan(1)", "0.785398"),
+        ("atan2(1, 1)", "0.785398"),
+        ("sinh(0) + cosh(0) + tanh(0)", "1.000000"),
+        ("radians(180)", "3.141593"),
+        ("degrees(pi)", "180.000000"),
+        ("min(3, 1, 2)", "1.000000"),
+        ("max(3, 1, 2)", "3.000000"),
+        ("mod(7, 3)", "1.000000"),
+        ("mod(-7, 3)", "-1.000000"),
+        ("div(7, 2)", "3.000000"),
+        ("div(-7, 2)", "-3.000000"),
+        ("floor(-1.5)", "-2.000000"),
+        ("ceil(1.2)", "2.000000"),
+        ("int(-1.7)", "-1.000000"),
+        ("select(-1, 10, 20)", "10.000000"),
+        ("select(0, 10, 20)", "20.000000"),
+        ("select(0, 10, 20, 30)", "20.000000"),
+        ("select(2, 10, 20, 30)", "30.000000"),
+        ("bitwise_and(12, 10)", "8.000000"),
+        ("bitwise_or(12, 10)", "14.000000"),
+        ("bitwise_xor(12, 10)", "6.000000"),
+        ("sum(I, 1, 4, I)", "10.000000"),
+        ("prod(I, 1, 4, I)", "24.000000"),
+    ] {
+        assert_eq!(float(e), want, "{e}");
+    }
+}
+
+#[test]
+fn vector_functions() {
+    assert_eq!(float("vlength(<3, 4, 0>)"), "5.000000");
+    assert_eq!(vector("vnormalize(<0, 3, 4>)"), "0.0000 0.6000 0.8000");
+    assert_eq!(float("vdot(<1, 2, 3>, <4, 5, 6>)"), "32.000000");
+    assert_eq!(vector("vcross(x, y)"), "0.0000 0.0000 1.0000");
+    // POV-Ray's rotation: 90 about y takes +x to -z.
+    assert_eq!(vector("vrotate(x, <0, 90, 0>)"), "0.0000 0.0000 -1.0000");
+    assert_eq!(vector("vaxis_rotate(x, y, 90)"), "0.0000 0.0000 -1.0000");
+    assert_eq!(
+        vector("min_extent(sphere { <1, 2, 3>, 1 })"),
+        "0.0000 1.0000 2.0000"
+    );
+    assert_eq!(
+        vector("max_extent(sphere { 0, 1 scale 2 })"),
+        "2.0000 2.0000 2.0000"
+    );
+    assert_eq!(float("inside(sphere { 0, 1 }, <0.5, 0, 0>)"), "1.000000");
+    assert_eq!(float("inside(sphere { 0, 1 }, <1.5, 0, 0>)"), "0.000000");
+}
+
+#[test]
+fn string_functions() {
+    assert_eq!(debug("#debug concat(\"a\", \"b\", \"c\")"), "abc");
+    assert_eq!(debug("#debug str(3.14159, 0, 2)"), "3.14");
+    assert_eq!(debug("#debug str(7, -3, 0)"), "007");
+    // A negative precision means POV-Ray's default of six decimals.
+    assert_eq!(debug("#debug str(1, 0, -1)"), "1.000000");
+    assert_eq!(debug("#debug str(12, 5, 1)"), " 12.0");
+    assert_eq!(debug("#debug chr(65)"), "A");
+    assert_eq!(debug("#debug str(asc(\"A\"), 0, 0)"), "65");
+    assert_eq!(debug("#debug substr(\"prism\", 2, 3)"), "ris");
+    assert_eq!(debug("#debug strupr(\"ab\")"), "AB");
+    assert_eq!(debug("#debug strlwr(\"AB\")"), "ab");
+    assert_eq!(debug("#debug str(strlen(\"prism\"), 0, 0)"), "5");
+    assert_eq!(debug("#debug str(strcmp(\"a\", \"b\"), 0, 0)"), "-1");
+    assert_eq!(debug("#debug str(val(\"2.5\") * 2, 0, 1)"), "5.0");
+    assert_eq!(debug("#debug vstr(2, <1, 2>, \"/\", 0, 1)"), "1.0/2.0");
+    assert_eq!(debug("#debug \"line\\n\""), "line\n");
+}
+
+#[test]
+fn declare_local_and_scopes() {
+    // #declare changes the innermost visible variable, even a local one; #local is private
+    // to the macro.
+    let out = debug(
+        "#declare A = 1;
+         #macro M()
+           #local A = 2;
+           #declare A = 3;
+           #debug str(A, 0, 0)
+           #local Hidden = 5;
+           #declare Global = 6;
+         #end
+         M()
+         #debug str(A, 0, 0)
+         #ifdef (Hidden) #debug \"leak\" #end
+         #debug str(Global, 0, 0)",
+    );
+    assert_eq!(out, "316");
+    // Redeclaration with another type is allowed.
+    assert_eq!(debug("#declare A = 1; #declare A = \"s\"; #debug A"), "s");
+    // #undef removes it.
+    assert_eq!(
+        debug("#declare A = 1; #undef A #ifndef (A) #debug \"gone\" #end"),
+        "gone"
+    );
+}
+
+#[test]
+fn macro_scoping_is_dynamic() {
+    // A macro sees the locals of its caller, as POV-Ray's macros do.
+    let out = debug(
+        "#macro Inner() #debug str(B, 0, 0) #end
+         #macro Outer() #local B = 7; Inner() #end
+         Outer()",
+    );
+    assert_eq!(out, "7");
+}
+
+#[test]
+fn include_files_have_private_locals() {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(
+        d.path().join("part.inc"),
+        "#local Private = 1;\n#declare Public = 2;\n",
+    )
+    .unwrap();
+    let l = prism::load(
+        prism::Input::Text {
+            name: "t.scn",
+            text: "#include \"part.inc\"\n#ifdef (Private) #debug \"leak\" #end\n#debug str(Public, 0, 0)",
+            dir: d.path(),
+        },
+        &prism::LoadOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(l.debug_output, "2");
+}
+
+#[test]
+fn macro_arguments_by_reference_and_by_value() {
+    // A bare identifier is passed by reference; an expression by value.
+    let out = debug(
+        "#macro Inc(X) #declare X = X + 1; #end
+         #declare V = 1;
+         Inc(V)
+         #debug str(V, 0, 0)
+         Inc(V + 0)
+         #debug str(V, 0, 0)",
+    );
+    assert_eq!(out, "22");
+}
+
+#[test]
+fn macros_return_values_and_recurse() {
+    let out = debug(
+        "#macro Fact(N) #if (N <= 1) 1 #else N * Fact(N - 1) #end #end
+         #debug str(Fact(5), 0, 0)",
+    );
+    // `N * Fact(N - 1)` is one value: POV-Ray evaluates it the same way.
+    assert_eq!(out, "120");
+    let out = debug("#macro Twice(A) (A * 2) #end #debug str(Twice(3) + 1, 0, 0)");
+    assert_eq!(out, "7");
+    // Optional parameters may be left out.
+    let out = debug(
+        "#macro O(A, optional B) #ifdef (B) #debug \"b\" #else #debug \"-\" #end #end O(1) O(1, 2)",
+    );
+    assert_eq!(out, "-b");
+}
+
+#[test]
+fn if_elseif_else() {
+    let t = |v: &str| {
+        debug(&format!(
+            "#declare A = {v};
+             #if (A < 0) #debug \"neg\" #elseif (A = 0) #debug \"zero\" #else #debug \"pos\" #end"
+        ))
+    };
+    assert_eq!(t("-1"), "neg");
+    assert_eq!(t("0"), "zero");
+    assert_eq!(t("1"), "pos");
+}
+
+#[test]
+fn while_and_for_loops() {
+    assert_eq!(
+        debug("#declare I = 0; #while (I < 4) #debug str(I, 0, 0) #declare I = I + 1; #end"),
+        "0123"
+    );
+    assert_eq!(debug("#for (I, 1, 3) #debug str(I, 0, 0) #end"), "123");
+    assert_eq!(
+        debug("#for (I, 0, 1, 0.25) #debug str(I, 0, 2) #end"),
+        "0.000.250.500.751.00"
+    );
+    assert_eq!(
+        debug("#for (I, 3, 0, -1.5) #debug str(I, 0, 1) #end"),
+        "3.01.50.0"
+    );
+    assert_eq!(debug("#for (I, 5, 1) #debug \"x\" #end"), "");
+    // The variable stays defined, one step past the end.
+    assert_eq!(debug("#for (I, 1, 3) #end #debug str(I, 0, 0)"), "4");
+    // #break leaves the innermost loop.
+    assert_eq!(
+        debug("#for (I, 1, 10) #if (I = 3) #break #end #debug str(I, 0, 0) #end"),
+        "12"
+    );
+}
+
+#[test]
+fn switch_falls_through_until_break() {
+    let t = |v: &str| {
+        debug(&format!(
+            "#switch ({v})
+               #case (1) #debug \"one \"
+               #case (2) #debug \"two \" #break
+               #range (3, 5) #debug \"range \"
+               #else #debug \"else\"
+             #end"
+        ))
+    };
+    assert_eq!(t("1"), "one two ");
+    assert_eq!(t("2"), "two ");
+    assert_eq!(t("4"), "range else");
+    assert_eq!(t("7"), "else");
+}
+
+#[test]
+fn arrays() {
+    assert_eq!(
+        debug("#declare A = array[3] { 1, 2, 3 }; #debug str(A[0] + A[2], 0, 0)"),
+        "4"
+    );
+    assert_eq!(
+        debug(
+            "#declare A = array[2][2] { {1, 2}, {3, 4} }; #declare A[1][0] = 9; #debug str(A[1][0] + A[0][1], 0, 0)"
+        ),
+        "11"
+    );
+    assert_eq!(
+        debug(
+            "#declare A = array[4]; #debug str(dimensions(A), 0, 0) #debug str(dimension_size(A, 1), 0, 0)"
+        ),
+        "14"
+    );
+    assert_eq!(
+        error_code("#declare A = array[2]; #declare B = A[5];"),
+        "prism::eval::array_index"
+    );
+    assert_eq!(
+        error_code("#declare A = array[2]; #declare B = A[1];"),
+        "prism::eval::array_unset"
+    );
+}
+
+#[test]
+fn user_functions() {
+    assert_eq!(
+        debug("#declare F = function(a, b) { a * b + 1 }; #debug str(F(2, 3), 0, 0)"),
+        "7"
+    );
+    assert_eq!(
+        debug("#declare G = function { x * 10 + y }; #debug str(G(1, 2, 0), 0, 0)"),
+        "12"
+    );
+}
+
+#[test]
+fn version_and_messages() {
+    assert_eq!(debug("#version 3.7; #debug str(version, 0, 1)"), "3.7");
+    let l = load_text("#warning \"careful\"", &root()).unwrap();
+    assert_eq!(l.warnings.len(), 1);
+    assert_eq!(l.warnings[0].message, "careful");
+    assert_eq!(
+        error_code("#error \"stop here\""),
+        "prism::directive::error_directive"
+    );
+}
+
+#[test]
+fn default_changes_the_finish_of_later_objects() {
+    let l = load_text(
+        "#default { finish { ambient 0.4 } }\nsphere { 0, 1 pigment { rgb 1 } }",
+        &root(),
+    )
+    .unwrap();
+    let t = l.scene.objects[0].texture.as_ref().unwrap();
+    assert_eq!(t.finish.ambient.x, 0.4);
+}
+
+#[test]
+fn declared_items_take_modifiers() {
+    let l = load_text(
+        "#declare P = pigment { checker color rgb 1 color rgb 0 }
+         #declare F = finish { phong 0.5 }
+         #declare T = texture { pigment { P scale 2 } finish { F phong_size 10 } }
+         #declare S = sphere { 0, 1 texture { T } }
+         object { S translate x }
+         #declare C = camera { location <0, 0, -5> look_at 0 }
+         camera { C translate y }
+         #declare L = light_source { <1, 2, 3> color rgb 1 }
+         light_source { L translate x }",
+        &root(),
+    )
+    .unwrap();
+    let o = &l.scene.objects[0];
+    assert_eq!(o.transform.point(glam::DVec3::ZERO), glam::DVec3::X);
+    let t = o.texture.as_ref().unwrap();
+    assert_eq!((t.finish.phong, t.finish.phong_size), (0.5, 10.0));
+    assert_eq!(l.scene.camera.location, glam::DVec3::new(0.0, 1.0, -5.0));
+    assert_eq!(l.scene.lights[0].position, glam::DVec3::new(2.0, 2.0, 3.0));
+}
+
+#[test]
+fn directives_stand_between_any_two_items() {
+    let l = load_text(
+        "#declare Big = 1;
+         sphere { 0,
+           #if (Big) 2 #else 1 #end
+           #declare Shade = 0.5;
+           pigment { rgb Shade }
+           #for (I, 1, 3) translate x #end
+         }",
+        &root(),
+    )
+    .unwrap();
+    let o = &l.scene.objects[0];
+    assert_eq!(
+        o.transform.point(glam::DVec3::ZERO),
+        glam::DVec3::new(3.0, 0.0, 0.0)
+    );
+    // A directive inside an expression is an error that says so.
+    assert_eq!(
+        error_code("#declare A = <1, #if (1) 2 #end, 3>;"),
+        "prism::parse::misplaced_directive"
+    );
+}
+
+#[test]
+fn limits_end_runaway_scenes_quickly() {
+    let t = std::time::Instant::now();
+    assert_eq!(error_code("#while (true) #end"), "prism::limit::iterations");
+    assert_eq!(
+        error_code("#macro R(N) R(N + 1) #end R(0)"),
+        "prism::limit::depth"
+    );
+    assert_eq!(
+        error_code("#macro R(N) R(N + 1) #end #declare A = R(0);"),
+        "prism::limit::depth"
+    );
+    assert_eq!(
+        error_code("#declare F = function(a) { F(a) }; #declare A = F(1);"),
+        "prism::limit::depth"
+    );
+    assert!(t.elapsed().as_secs_f64() < 1.0, "{:?}", t.elapsed());
+}
+
+#[test]
+fn an_include_that_includes_itself_hits_the_depth_limit() {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(d.path().join("self.inc"), "#include \"self.inc\"\n").unwrap();
+    let f = prism::load(
+        prism::Input::Text {
+            name: "t.scn",
+            text: "#include \"self.inc\"",
+            dir: d.path(),
+        },
+        &prism::LoadOptions::default(),
+    )
+    .unwrap_err();
+    assert_eq!(f.diagnostics[0].code, "prism::limit::depth");
+}
+
+#[test]
+fn reads_outside_the_allowed_folders_are_refused() {
+    let outside = tempfile::tempdir().unwrap();
+    std::fs::write(outside.path().join("secret.inc"), "#declare S = 1;").unwrap();
+    let scene_dir = tempfile::tempdir().unwrap();
+    let text = format!(
+        "#include \"{}\"",
+        outside.path().join("secret.inc").display()
+    );
+    let load = |allow: Vec<std::path::PathBuf>| {
+        prism::load(
+            prism::Input::Text {
+                name: "t.scn",
+                text: &text,
+                dir: scene_dir.path(),
+            },
+            &prism::LoadOptions {
+                allow_paths: allow,
+                ..prism::LoadOptions::default()
+            },
+        )
+    };
+    let f = load(vec![]).unwrap_err();
+    assert_eq!(f.diagnostics[0].code, "prism::io::refused_path");
+    assert!(
+        f.diagnostics[0]
+            .help
+            .as_deref()
+            .unwrap()
+            .contains("--allow-path")
+    );
+    assert!(load(vec![outside.path().to_path_buf()]).is_ok());
+}
+
+#[test]
+fn includes_search_the_include_paths_then_the_library() {
+    let lib = tempfile::tempdir().unwrap();
+    std::fs::write(lib.path().join("mine.inc"), "#declare Mine = 3;").unwrap();
+    let scene_dir = tempfile::tempdir().unwrap();
+    let l = prism::load(
+        prism::Input::Text {
+            name: "t.scn",
+            text: "#include \"mine.inc\"\n#include \"colors.inc\"\n#debug str(Mine + Red.red, 0, 0)",
+            dir: scene_dir.path(),
+        },
+        &prism::LoadOptions {
+            include_paths: vec![lib.path().to_path_buf()],
+            ..prism::LoadOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(l.debug_output, "4");
+}
+
+#[test]
+fn up_to_twenty_independent_errors_are_reported() {
+    let text: String = (0..30)
+        .map(|i| format!("sphere {{ 0, Undeclared{i} }}\n"))
+        .collect();
+    let f = load_text(&text, &root()).unwrap_err();
+    let errors = f.diagnostics.iter().filter(|d| d.is_error()).count();
+    assert_eq!(errors, 20);
+    // Each on its own line.
+    let lines: std::collections::BTreeSet<u32> = f
+        .diagnostics
+        .iter()
+        .filter_map(|d| d.span)
+        .map(|s| s.start)
+        .collect();
+    assert_eq!(lines.len(), 20);
+}

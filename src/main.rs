@@ -308,11 +308,19 @@ fn render(a: &RenderArgs) -> ExitCode {
                 group(stats.transmitted_rays)
             );
             eprintln!("  supersamples {}", group(stats.supersamples));
+            let tests: Vec<String> = prism::render::stats::SHAPE_NAMES
+                .iter()
+                .zip(stats.tests)
+                .filter(|&(_, n)| n > 0)
+                .map(|(name, n)| format!("{name} {}", group(n)))
+                .collect();
             eprintln!(
-                "  intersection tests: sphere {}, plane {}, other {}",
-                group(stats.tests_sphere),
-                group(stats.tests_plane),
-                group(stats.tests_other)
+                "  intersection tests: {}",
+                if tests.is_empty() {
+                    "none".to_string()
+                } else {
+                    tests.join(", ")
+                }
             );
             eprintln!(
                 "  cut off by max_trace_level or adc_bailout: {}",

@@ -18,11 +18,28 @@ const SCENES: &[(&str, &str, u32, u32, u32)] = &[
     ("08_antialias", "08_antialias", 320, 240, 1),
     ("08_antialias", "08_antialias_aa", 320, 240, 3),
     ("09_language", "09_language", 320, 240, 1),
+    ("10_csg", "10_csg", 320, 240, 1),
+    (
+        "20_shapes_transformed",
+        "20_shapes_transformed",
+        320,
+        240,
+        1,
+    ),
+    ("21_csg_glass", "21_csg_glass", 320, 240, 1),
+    ("22_nested_difference", "22_nested_difference", 320, 240, 1),
+    ("23_torus_edge_on", "23_torus_edge_on", 320, 240, 1),
+    ("../../scenes/showcase.scn", "showcase", 320, 240, 1),
 ];
 
 fn check(scene: &str, reference: &str, w: u32, h: u32, aa: u32) -> (f64, f64) {
     let dir = root().join("tests/povray");
-    let img = render_file(&dir.join(format!("{scene}.pov")), w, h, aa, &[]);
+    let file = if scene.ends_with(".scn") {
+        dir.join(scene)
+    } else {
+        dir.join(format!("{scene}.pov"))
+    };
+    let img = render_file(&file, w, h, aa, &[]);
     let reference_img = image::open(dir.join("refs").join(format!("{reference}.png")))
         .unwrap_or_else(|e| panic!("reference {reference}: {e}"))
         .to_rgb8();

@@ -1,18 +1,29 @@
 //! Shapes in their own (object) space: intersection with a ray, every crossing (for solid
 //! geometry), the inside test and the bounds. Knows nothing of textures, scenes or the language.
 //!
-//! Rays given to shapes have unit direction; `Shape` callers in other spaces convert `t`.
+//! Rays given to shapes have unit direction; callers in other spaces convert `t`.
 
+pub mod boxes;
+pub mod cylinder;
+pub mod disc;
 pub mod plane;
+pub mod poly;
 pub mod sphere;
+pub mod torus;
 pub mod transform;
+pub mod triangle;
 
 use glam::{DVec2, DVec3};
 
 use crate::math::{Aabb, Ray};
 
+pub use boxes::BoxShape;
+pub use cylinder::Cone;
+pub use disc::Disc;
 pub use plane::Plane;
 pub use sphere::Sphere;
+pub use torus::Torus;
+pub use triangle::Triangle;
 
 /// A ray's crossing of a shape's surface, in the shape's space.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,9 +33,71 @@ pub struct LocalHit {
     pub point: DVec3,
     /// Geometric normal, unit length, pointing out of the shape.
     pub normal: DVec3,
+    /// The normal for shading: the geometric one, or an interpolated one (smooth triangles).
+    pub shading: DVec3,
     pub uv: DVec2,
     /// Which part was hit, where a shape has parts (a mesh's triangle, a box's face).
     pub part: u32,
+}
+
+impl LocalHit {
+    pub fn new(t: f64, point: DVec3, normal: DVec3, uv: DVec2, part: u32) -> LocalHit {
+        LocalHit {
+            t,
+            point,
+            normal,
+            shading: normal,
+            uv,
+            part,
+        }
+    }
+}
+
+/// Up to four crossings of one ray with one primitive shape, without allocating.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Crossings {
+    hits: [Option<LocalHit>; 4],
+    len: usize,
+}
+
+impl Crossings {
+    pub fn push(&mut self, h: LocalHit) {
+        if self.len < 4 {
+            self.hits[self.len] = Some(h);
+            self.len += 1;
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    pub fn get(&self, i: usize) -> LocalHit {
+        self.hits[i].expect("index below len")
+    }
+
+    pub fn iter(&self) -> impl Iterator<Item = LocalHit> + '_ {
+        self.hits[..self.len].iter().map(|h| h.expect("below len"))
+    }
+
+    /// Ascending `t`.
+    pub fn sort(&mut self) {
+        self.hits[..self.len].sort_by(|a, b| {
+            let (a, b) = (a.expect("below len"), b.expect("below len"));
+            a.t.total_cmp(&b.t)
+        });
+    }
+
+    /// The nearest crossing with `tmin < t < tmax`.
+    pub fn nearest(&self, tmin: f64, tmax: f64) -> Option<LocalHit> {
+        self.iter()
+            .filter(|h| h.t > tmin && h.t < tmax)
+            .min_by(|a, b| a.t.total_cmp(&b.t))
+    }
 }
 
 /// The primitive shapes Prism knows. A closed set: `match` checks every shape handles every
@@ -33,6 +106,12 @@ pub struct LocalHit {
 pub enum Shape {
     Sphere(Sphere),
     Plane(Plane),
+    Box(BoxShape),
+    Cone(Cone),
+    Torus(Torus),
+    Disc(Disc),
+    /// Boxed: a smooth triangle is the largest shape by far.
+    Triangle(Box<Triangle>),
 }
 
 impl Shape {
@@ -41,22 +120,34 @@ impl Shape {
         match self {
             Shape::Sphere(s) => s.intersect(ray, tmin, tmax),
             Shape::Plane(p) => p.intersect(ray, tmin, tmax),
+            _ => self.crossings(ray).nearest(tmin, tmax),
         }
     }
 
-    /// Every crossing along the whole line of the ray (any `t`), appended unsorted.
-    pub fn intersect_all(&self, ray: &Ray, out: &mut Vec<LocalHit>) {
+    /// Every crossing along the whole line of the ray (any `t`).
+    pub fn crossings(&self, ray: &Ray) -> Crossings {
         match self {
-            Shape::Sphere(s) => s.intersect_all(ray, out),
-            Shape::Plane(p) => p.intersect_all(ray, out),
+            Shape::Sphere(s) => s.crossings_all(ray),
+            Shape::Plane(p) => p.crossings_all(ray),
+            Shape::Box(b) => b.crossings(ray),
+            Shape::Cone(c) => c.crossings(ray),
+            Shape::Torus(t) => t.crossings(ray),
+            Shape::Disc(d) => d.crossings(ray),
+            Shape::Triangle(t) => t.crossings(ray),
         }
     }
 
-    /// Whether `p` is inside (points on the surface count as inside).
+    /// Whether `p` is inside (points on the surface count as inside). Flat shapes (triangles)
+    /// have no inside.
     pub fn inside(&self, p: DVec3) -> bool {
         match self {
             Shape::Sphere(s) => s.inside(p),
             Shape::Plane(pl) => pl.inside(p),
+            Shape::Box(b) => b.inside(p),
+            Shape::Cone(c) => c.inside(p),
+            Shape::Torus(t) => t.inside(p),
+            Shape::Disc(d) => d.inside(p),
+            Shape::Triangle(_) => false,
         }
     }
 
@@ -65,6 +156,11 @@ impl Shape {
         match self {
             Shape::Sphere(s) => s.bounds(),
             Shape::Plane(p) => p.bounds(),
+            Shape::Box(b) => b.bounds(),
+            Shape::Cone(c) => c.bounds(),
+            Shape::Torus(t) => t.bounds(),
+            Shape::Disc(d) => d.bounds(),
+            Shape::Triangle(t) => t.bounds(),
         }
     }
 
@@ -72,6 +168,11 @@ impl Shape {
         match self {
             Shape::Sphere(_) => "sphere",
             Shape::Plane(_) => "plane",
+            Shape::Box(_) => "box",
+            Shape::Cone(_) => "cone",
+            Shape::Torus(_) => "torus",
+            Shape::Disc(_) => "disc",
+            Shape::Triangle(_) => "triangle",
         }
     }
 }

@@ -2,7 +2,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::LocalHit;
+use super::{Crossings, LocalHit};
 use crate::math::{Aabb, Ray, any_perpendicular};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,13 +39,13 @@ impl Plane {
         let point = p - self.normal * (self.normal.dot(p) - self.distance);
         let e1 = any_perpendicular(self.normal);
         let e2 = self.normal.cross(e1);
-        LocalHit {
+        LocalHit::new(
             t,
             point,
-            normal: self.normal,
-            uv: DVec2::new(point.dot(e1), point.dot(e2)),
-            part: 0,
-        }
+            self.normal,
+            DVec2::new(point.dot(e1), point.dot(e2)),
+            0,
+        )
     }
 
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
@@ -53,10 +53,12 @@ impl Plane {
         (t > tmin && t < tmax).then(|| self.hit_at(ray, t))
     }
 
-    pub fn intersect_all(&self, ray: &Ray, out: &mut Vec<LocalHit>) {
+    pub fn crossings_all(&self, ray: &Ray) -> Crossings {
+        let mut out = Crossings::default();
         if let Some(t) = self.crossing(ray) {
             out.push(self.hit_at(ray, t));
         }
+        out
     }
 
     pub fn inside(&self, p: DVec3) -> bool {

@@ -2,7 +2,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::LocalHit;
+use super::{Crossings, LocalHit};
 use crate::math::{Aabb, Ray};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,13 +41,13 @@ impl Sphere {
         let len = raw.length();
         // Re-project onto the surface: the point is then exact to a few ulps of its magnitude.
         let normal = if len > 0.0 { raw / len } else { DVec3::Y };
-        LocalHit {
+        LocalHit::new(
             t,
-            point: self.centre + normal * self.radius,
+            self.centre + normal * self.radius,
             normal,
-            uv: self.uv(normal),
-            part: 0,
-        }
+            self.uv(normal),
+            0,
+        )
     }
 
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
@@ -56,11 +56,13 @@ impl Sphere {
         (t > tmin && t < tmax).then(|| self.hit_at(ray, t))
     }
 
-    pub fn intersect_all(&self, ray: &Ray, out: &mut Vec<LocalHit>) {
+    pub fn crossings_all(&self, ray: &Ray) -> Crossings {
+        let mut out = Crossings::default();
         if let Some((t0, t1)) = self.crossings(ray) {
             out.push(self.hit_at(ray, t0));
             out.push(self.hit_at(ray, t1));
         }
+        out
     }
 
     pub fn inside(&self, p: DVec3) -> bool {

@@ -3,6 +3,7 @@
 //! traces every pixel in parallel over tiles into a `Film`.
 
 pub mod film;
+pub mod intersect;
 pub mod optics;
 pub mod plan;
 mod prepare;

@@ -7,25 +7,22 @@ use std::sync::Arc;
 
 use glam::DVec3;
 
+use super::intersect::{Csg, Leaf, Part};
 use super::plan::Plan;
 use crate::accel::bvh::Bvh;
-use crate::geometry::Shape;
-use crate::geometry::transform::Transform;
 use crate::math::Aabb;
 use crate::scene::{
     Camera, CsgOp, Geometry, Interior, Light, Object, ObjectFlags, Scene, Settings, Texture,
 };
 
-/// A primitive ready to intersect.
+/// A top-level primitive ready to intersect: one shape, or solid geometry over parts.
 #[derive(Clone, Debug)]
 pub struct Prim {
-    pub shape: Shape,
-    /// `None` when the shape is already in world space.
-    pub xform: Option<Transform>,
-    pub material: u32,
-    pub interior: u32,
+    pub part: Part,
     pub flags: ObjectFlags,
     pub bounds: Aabb,
+    /// Every surface of it is opaque: light never passes.
+    pub opaque: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -90,25 +87,45 @@ impl Builder {
         (self.interiors.len() - 1) as u32
     }
 
-    /// Adds an object's primitives, inheriting the enclosing CSG's interior and flags.
-    fn add(
-        &mut self,
-        obj: &Object,
-        inherited_interior: Option<u32>,
-        flags: ObjectFlags,
-    ) -> Result<(), PrepareError> {
-        let flags = ObjectFlags {
-            no_shadow: flags.no_shadow || obj.flags.no_shadow,
-            no_image: flags.no_image || obj.flags.no_image,
-            no_reflection: flags.no_reflection || obj.flags.no_reflection,
-            inverse: flags.inverse != obj.flags.inverse,
-            hollow: flags.hollow || obj.flags.hollow,
-            double_illuminate: flags.double_illuminate || obj.flags.double_illuminate,
-        };
+    /// Adds an object as top-level primitives: a union's parts each become one (so the BVH
+    /// sees them), other solid geometry one primitive over its parts.
+    fn add(&mut self, obj: &Object, inherited_interior: Option<u32>, flags: ObjectFlags) {
+        let flags = merge_flags(flags, obj.flags);
         let interior = match (obj.interior, inherited_interior) {
             (Some(i), _) => Some(self.interior(i)),
             (None, inherited) => inherited,
         };
+        if let Geometry::Csg(CsgOp::Union, children) = &obj.geometry
+            && !flags.inverse
+        {
+            for c in children {
+                self.add(c, interior, flags);
+            }
+            return;
+        }
+        let part = self.part(obj, interior, false);
+        let bounds = obj.bounds();
+        let mut opaque = true;
+        part.for_each_leaf(&mut |l| opaque &= self.materials[l.material as usize].opaque);
+        self.prims.push(Prim {
+            part,
+            // The inverse flag lives in the parts; the rest applies to the whole object.
+            flags: ObjectFlags {
+                inverse: false,
+                ..flags
+            },
+            bounds,
+            opaque,
+        });
+    }
+
+    /// An object as a part of solid geometry (or a primitive on its own).
+    fn part(&mut self, obj: &Object, inherited_interior: Option<u32>, flip: bool) -> Part {
+        let interior = match (obj.interior, inherited_interior) {
+            (Some(i), _) => Some(self.interior(i)),
+            (None, inherited) => inherited,
+        };
+        let inverse = obj.flags.inverse != flip;
         match &obj.geometry {
             Geometry::Shape(shape) => {
                 let texture = obj
@@ -120,45 +137,49 @@ impl Builder {
                     Some(i) => i,
                     None => self.interior(Interior::default()),
                 };
-                let xform = (!obj.transform.is_identity()).then_some(obj.transform);
-                let local = shape.bounds();
-                let bounds = match &xform {
-                    Some(t) => t.bounds(&local),
-                    None => local,
-                };
-                self.prims.push(Prim {
+                Part::Leaf(Leaf {
                     shape: shape.clone(),
-                    xform,
+                    xform: (!obj.transform.is_identity()).then_some(obj.transform),
                     material,
                     interior,
-                    flags,
-                    bounds,
-                });
-                Ok(())
+                    inverse,
+                })
             }
-            Geometry::Csg(CsgOp::Union, children) => {
-                for c in children {
-                    self.add(c, interior, flags)?;
-                }
-                Ok(())
+            Geometry::Csg(op, children) => {
+                // An object with no interior of its own gives its parts one shared interior, as
+                // POV-Ray's CSG does.
+                let interior = interior.or_else(|| Some(self.interior(Interior::default())));
+                let (op, parts) = match op {
+                    CsgOp::Difference => (
+                        CsgOp::Intersection,
+                        children
+                            .iter()
+                            .enumerate()
+                            .map(|(i, c)| self.part(c, interior, i > 0))
+                            .collect(),
+                    ),
+                    _ => (
+                        *op,
+                        children
+                            .iter()
+                            .map(|c| self.part(c, interior, false))
+                            .collect(),
+                    ),
+                };
+                Part::Csg(Csg { op, parts, inverse })
             }
-            Geometry::Csg(op, _) => Err(PrepareError {
-                message: format!(
-                    "`{}` is not supported by this build of Prism yet",
-                    csg_name(*op)
-                ),
-                source: obj.source,
-            }),
         }
     }
 }
 
-fn csg_name(op: CsgOp) -> &'static str {
-    match op {
-        CsgOp::Union => "union",
-        CsgOp::Merge => "merge",
-        CsgOp::Intersection => "intersection",
-        CsgOp::Difference => "difference",
+fn merge_flags(outer: ObjectFlags, own: ObjectFlags) -> ObjectFlags {
+    ObjectFlags {
+        no_shadow: outer.no_shadow || own.no_shadow,
+        no_image: outer.no_image || own.no_image,
+        no_reflection: outer.no_reflection || own.no_reflection,
+        inverse: outer.inverse != own.inverse,
+        hollow: outer.hollow || own.hollow,
+        double_illuminate: outer.double_illuminate || own.double_illuminate,
     }
 }
 
@@ -172,7 +193,7 @@ pub fn prepare(scene: &Scene, supersample: u32) -> Result<Prepared, PrepareError
         default_texture: Arc::new(Texture::default()),
     };
     for obj in &scene.objects {
-        b.add(obj, None, ObjectFlags::default())?;
+        b.add(obj, None, ObjectFlags::default());
     }
     let mut finite = Vec::new();
     let mut infinite = Vec::new();
@@ -189,13 +210,8 @@ pub fn prepare(scene: &Scene, supersample: u32) -> Result<Prepared, PrepareError
     let camera_interiors = b
         .prims
         .iter()
-        .filter(|p| {
-            let local = p.xform.as_ref().map_or(scene.camera.location, |t| {
-                t.inv_point(scene.camera.location)
-            });
-            p.shape.inside(local) != p.flags.inverse && !matches!(p.shape, Shape::Plane(_))
-        })
-        .map(|p| p.interior)
+        .filter(|p| p.part.inside(scene.camera.location))
+        .map(|p| p.part.first_interior())
         .collect();
     let plan = make_plan(scene, &b, supersample);
     let bg = scene.background;
@@ -223,18 +239,19 @@ fn make_plan(scene: &Scene, b: &Builder, supersample: u32) -> Plan {
         .iter()
         .map(|l| !l.shadowless && casters > 0)
         .collect();
-    let transparent_shadows = b
-        .prims
-        .iter()
-        .any(|p| !p.flags.no_shadow && !b.materials[p.material as usize].opaque);
+    let transparent_shadows = b.prims.iter().any(|p| !p.flags.no_shadow && !p.opaque);
     let reflection = b
         .materials
         .iter()
         .any(|m| !m.texture.finish.reflection.is_none());
     let transmission = b.materials.iter().any(|m| !m.opaque);
-    let refraction = b.prims.iter().any(|p| {
-        !b.materials[p.material as usize].opaque && b.interiors[p.interior as usize].ior != 1.0
-    });
+    let mut refraction = false;
+    for p in &b.prims {
+        p.part.for_each_leaf(&mut |l| {
+            refraction |= !b.materials[l.material as usize].opaque
+                && b.interiors[l.interior as usize].ior != 1.0;
+        });
+    }
     let highlights = b
         .materials
         .iter()

@@ -1,8 +1,15 @@
-//! Counters of what a render did: rays by kind, intersection tests, samples. Each worker counts
-//! into its own `Stats` (plain integers, no atomics on the per-ray path) and the totals are summed
-//! once per tile.
+//! Counters of what a render did: rays by kind, intersection tests by shape, samples. Each
+//! worker counts into its own `Stats` (plain integers, no atomics on the per-ray path) and the
+//! totals are summed once per tile.
 
 use std::ops::AddAssign;
+
+use crate::geometry::Shape;
+
+/// The shapes counted separately, in the order of `Stats::tests`.
+pub const SHAPE_NAMES: [&str; 8] = [
+    "sphere", "plane", "box", "cone", "torus", "disc", "triangle", "mesh",
+];
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
@@ -15,10 +22,8 @@ pub struct Stats {
     pub transmitted_rays: u64,
     /// Primary samples beyond one per pixel.
     pub supersamples: u64,
-    /// Ray-object intersection tests, by shape.
-    pub tests_sphere: u64,
-    pub tests_plane: u64,
-    pub tests_other: u64,
+    /// Ray-shape intersection tests, by shape (see `SHAPE_NAMES`).
+    pub tests: [u64; 8],
     /// Rays cut short by max_trace_level or adc_bailout.
     pub depth_cutoffs: u64,
 }
@@ -33,7 +38,31 @@ impl Stats {
     }
 
     pub fn total_tests(&self) -> u64 {
-        self.tests_sphere + self.tests_plane + self.tests_other
+        self.tests.iter().sum()
+    }
+
+    pub fn count_test(&mut self, shape: &Shape) {
+        self.tests[shape_index(shape)] += 1;
+    }
+
+    /// The tests of the shape called `name`.
+    pub fn tests_of(&self, name: &str) -> u64 {
+        SHAPE_NAMES
+            .iter()
+            .position(|&n| n == name)
+            .map_or(0, |i| self.tests[i])
+    }
+}
+
+fn shape_index(shape: &Shape) -> usize {
+    match shape {
+        Shape::Sphere(_) => 0,
+        Shape::Plane(_) => 1,
+        Shape::Box(_) => 2,
+        Shape::Cone(_) => 3,
+        Shape::Torus(_) => 4,
+        Shape::Disc(_) => 5,
+        Shape::Triangle(_) => 6,
     }
 }
 
@@ -45,9 +74,9 @@ impl AddAssign for Stats {
         self.refracted_rays += o.refracted_rays;
         self.transmitted_rays += o.transmitted_rays;
         self.supersamples += o.supersamples;
-        self.tests_sphere += o.tests_sphere;
-        self.tests_plane += o.tests_plane;
-        self.tests_other += o.tests_other;
+        for (a, b) in self.tests.iter_mut().zip(o.tests) {
+            *a += b;
+        }
         self.depth_cutoffs += o.depth_cutoffs;
     }
 }

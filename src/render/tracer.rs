@@ -4,12 +4,12 @@
 
 use glam::DVec3;
 
+use super::intersect::Hit;
 use super::optics::{fresnel, reflect, refract};
 use super::prepare::{Prepared, Prim};
 use super::shading;
 use super::stats::Stats;
 use crate::accel::bvh::Visit;
-use crate::geometry::Shape;
 use crate::math::{Ray, offset_distance, offset_point};
 use crate::scene::colour::grey;
 use crate::scene::light::LightKind;
@@ -21,16 +21,6 @@ pub enum RayKind {
     Reflected,
     Refracted,
     Shadow,
-}
-
-/// A hit in world space.
-#[derive(Clone, Copy, Debug)]
-pub struct Hit {
-    pub t: f64,
-    pub point: DVec3,
-    /// Geometric normal, unit, pointing out of the primitive.
-    pub normal: DVec3,
-    pub prim: u32,
 }
 
 /// The interiors a ray is inside, innermost last (POV-Ray's per-ray container list).
@@ -87,6 +77,8 @@ impl Interiors {
 pub struct Tracer<'a> {
     pub p: &'a Prepared,
     pub stats: Stats,
+    /// The crossings of solid geometry, reused from ray to ray.
+    scratch: Vec<Hit>,
 }
 
 impl<'a> Tracer<'a> {
@@ -94,6 +86,7 @@ impl<'a> Tracer<'a> {
         Tracer {
             p,
             stats: Stats::default(),
+            scratch: Vec::new(),
         }
     }
 
@@ -114,44 +107,24 @@ impl<'a> Tracer<'a> {
         }
     }
 
-    fn count_test(stats: &mut Stats, shape: &Shape) {
-        match shape {
-            Shape::Sphere(_) => stats.tests_sphere += 1,
-            Shape::Plane(_) => stats.tests_plane += 1,
-        }
-    }
-
-    fn hit_prim(stats: &mut Stats, prim: &Prim, index: u32, ray: &Ray, tmax: f64) -> Option<Hit> {
-        Self::count_test(stats, &prim.shape);
-        match &prim.xform {
-            None => {
-                let h = prim.shape.intersect(ray, 0.0, tmax)?;
-                Some(Hit {
-                    t: h.t,
-                    point: h.point,
-                    normal: h.normal,
-                    prim: index,
-                })
-            }
-            Some(x) => {
-                let local = x.inv_ray(ray);
-                let scale = local.dir.length();
-                let local = Ray::new(local.origin, local.dir / scale);
-                let h = prim.shape.intersect(&local, 0.0, tmax * scale)?;
-                Some(Hit {
-                    t: h.t / scale,
-                    point: x.point(h.point),
-                    normal: x.normal(h.normal).normalize(),
-                    prim: index,
-                })
-            }
-        }
+    fn hit_prim(
+        stats: &mut Stats,
+        scratch: &mut Vec<Hit>,
+        prim: &Prim,
+        index: u32,
+        ray: &Ray,
+        tmax: f64,
+    ) -> Option<Hit> {
+        let mut h = prim.part.nearest(ray, tmax, scratch, stats)?;
+        h.prim = index;
+        Some(h)
     }
 
     /// The nearest hit before `tmax` among primitives visible to rays of `kind`.
     pub fn closest(&mut self, ray: &Ray, tmax: f64, kind: RayKind) -> Option<Hit> {
         let p = self.p;
         let stats = &mut self.stats;
+        let scratch = &mut self.scratch;
         let mut best: Option<Hit> = None;
         let mut tmax = tmax;
         for &i in &p.infinite {
@@ -159,7 +132,7 @@ impl<'a> Tracer<'a> {
             if !Self::visible(prim, kind) {
                 continue;
             }
-            if let Some(h) = Self::hit_prim(stats, prim, i, ray, tmax) {
+            if let Some(h) = Self::hit_prim(stats, scratch, prim, i, ray, tmax) {
                 tmax = h.t;
                 best = Some(h);
             }
@@ -171,7 +144,7 @@ impl<'a> Tracer<'a> {
                 if !Self::visible(prim, kind) {
                     return Visit::Continue;
                 }
-                match Self::hit_prim(stats, prim, i, ray, tmax) {
+                match Self::hit_prim(stats, scratch, prim, i, ray, tmax) {
                     Some(h) => {
                         let t = h.t;
                         best = Some(h);
@@ -187,10 +160,11 @@ impl<'a> Tracer<'a> {
     fn occluded(&mut self, ray: &Ray, tmax: f64) -> bool {
         let p = self.p;
         let stats = &mut self.stats;
+        let scratch = &mut self.scratch;
         for &i in &p.infinite {
             let prim = &p.prims[i as usize];
             if Self::visible(prim, RayKind::Shadow)
-                && Self::hit_prim(stats, prim, i, ray, tmax).is_some()
+                && Self::hit_prim(stats, scratch, prim, i, ray, tmax).is_some()
             {
                 return true;
             }
@@ -201,7 +175,7 @@ impl<'a> Tracer<'a> {
                 let i = p.finite[item as usize];
                 let prim = &p.prims[i as usize];
                 if Self::visible(prim, RayKind::Shadow)
-                    && Self::hit_prim(stats, prim, i, ray, tmax).is_some()
+                    && Self::hit_prim(stats, scratch, prim, i, ray, tmax).is_some()
                 {
                     hit = true;
                     return Visit::Stop;
@@ -237,18 +211,19 @@ impl<'a> Tracer<'a> {
 
     fn shade(&mut self, ray: &Ray, hit: &Hit, level: u32, weight: f64, inside: Interiors) -> DVec3 {
         let p = self.p;
-        let prim = &p.prims[hit.prim as usize];
-        let tex = &p.materials[prim.material as usize].texture;
+        let tex = &p.materials[hit.material as usize].texture;
         let fin = &tex.finish;
         let plan = &p.plan;
-        // POV-Ray turns the normal to face the incoming ray.
-        let mut n = if prim.flags.inverse {
-            -hit.normal
-        } else {
-            hit.normal
-        };
+        // POV-Ray turns the normal to face the incoming ray: the shading normal by its own side
+        // (as POV-Ray does with a smooth triangle's), the geometric one (which places spawned
+        // rays) by its.
+        let mut n = hit.shading;
         if n.dot(ray.dir) > 0.0 {
             n = -n;
+        }
+        let mut ng = hit.normal;
+        if ng.dot(ray.dir) > 0.0 {
+            ng = -ng;
         }
         let c = tex.pigment.colour_at(hit.point);
         let att = shading::opacity(&c, p.legacy_opacity);
@@ -256,7 +231,7 @@ impl<'a> Tracer<'a> {
 
         // Direct light.
         if fin.diffuse != 0.0 || fin.phong != 0.0 || fin.specular != 0.0 {
-            let origin = offset_point(hit.point, n, n, ray.origin);
+            let origin = offset_point(hit.point, ng, n, ray.origin);
             for (li, light) in p.lights.iter().enumerate() {
                 let Some((l, dist, mut lc)) = light_at(light, hit.point) else {
                     continue;
@@ -275,7 +250,8 @@ impl<'a> Tracer<'a> {
                 if fin.diffuse != 0.0 {
                     col += shading::diffuse(&c, fin, cos_l, att, lc);
                 }
-                if plan.highlights {
+                // POV-Ray: a shadowless light is a fill light, and fill lights make no highlights.
+                if plan.highlights && !light.shadowless {
                     let h =
                         shading::phong(fin, ray.dir, n, l) + shading::specular(fin, ray.dir, n, l);
                     if h != 0.0 {
@@ -287,7 +263,7 @@ impl<'a> Tracer<'a> {
 
         let cos_i = -ray.dir.dot(n);
         let needs_eta = (plan.transmission && c.is_transparent()) || fin.reflection.fresnel;
-        let crossing = needs_eta.then(|| inside.cross(prim.interior, &p.interiors));
+        let crossing = needs_eta.then(|| inside.cross(hit.interior, &p.interiors));
 
         // How much reflects, and the weight of the reflected ray.
         let (reflec, reflect_weight) = if plan.reflection && !fin.reflection.is_none() {
@@ -313,7 +289,7 @@ impl<'a> Tracer<'a> {
             if trans > p.settings.adc_bailout {
                 let w = weight * fil.abs().max_element();
                 if (eta - 1.0).abs() < 1e-10 {
-                    let o = offset_point(hit.point, n, ray.dir, ray.origin);
+                    let o = offset_point(hit.point, ng, ray.dir, ray.origin);
                     self.stats.transmitted_rays += 1;
                     let (rc, d) = self.trace(
                         &Ray::new(o, ray.dir),
@@ -327,7 +303,7 @@ impl<'a> Tracer<'a> {
                 } else {
                     match refract(ray.dir, n, eta) {
                         Some(t) => {
-                            let o = offset_point(hit.point, n, t, ray.origin);
+                            let o = offset_point(hit.point, ng, t, ray.origin);
                             self.stats.refracted_rays += 1;
                             let (rc, d) = self.trace(
                                 &Ray::new(o, t),
@@ -344,7 +320,7 @@ impl<'a> Tracer<'a> {
                             // full strength (not filtered) and skips the finish's reflection.
                             tir = true;
                             let r = reflect(ray.dir, n);
-                            let o = offset_point(hit.point, n, r, ray.origin);
+                            let o = offset_point(hit.point, ng, r, ray.origin);
                             self.stats.reflected_rays += 1;
                             let (rc, d) = self.trace(
                                 &Ray::new(o, r),
@@ -364,7 +340,7 @@ impl<'a> Tracer<'a> {
         // Mirror reflection.
         if !tir && reflec != DVec3::ZERO {
             let r = reflect(ray.dir, n);
-            let o = offset_point(hit.point, n, r, ray.origin);
+            let o = offset_point(hit.point, ng, r, ray.origin);
             self.stats.reflected_rays += 1;
             let (rc, _) = self.trace(
                 &Ray::new(o, r),
@@ -407,8 +383,7 @@ impl<'a> Tracer<'a> {
             let Some(h) = self.closest(&ray, remaining, RayKind::Shadow) else {
                 return filter;
             };
-            let prim = &self.p.prims[h.prim as usize];
-            let mat = &self.p.materials[prim.material as usize];
+            let mat = &self.p.materials[h.material as usize];
             if mat.opaque {
                 return DVec3::ZERO;
             }

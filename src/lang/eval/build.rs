@@ -11,7 +11,7 @@ use super::expr::{colour_of, type_error};
 use super::value::Value;
 use super::{EResult, Evaluator};
 use crate::geometry::transform::Transform;
-use crate::geometry::{Plane, Shape, Sphere};
+use crate::geometry::{BoxShape, Cone, Disc, Plane, Shape, Sphere, Torus, Triangle};
 use crate::lang::ast::{Block, Element, Expr, Keyword};
 use crate::lang::diagnostic::Diagnostic;
 use crate::lang::source::{SourceRef, Span};
@@ -276,7 +276,20 @@ impl CameraSpec {
 fn is_object_keyword(k: &str) -> bool {
     matches!(
         k,
-        "sphere" | "plane" | "object" | "union" | "merge" | "intersection" | "difference"
+        "sphere"
+            | "plane"
+            | "box"
+            | "cylinder"
+            | "cone"
+            | "torus"
+            | "disc"
+            | "triangle"
+            | "smooth_triangle"
+            | "object"
+            | "union"
+            | "merge"
+            | "intersection"
+            | "difference"
     )
 }
 
@@ -307,7 +320,7 @@ impl Evaluator<'_> {
                     "global_settings" => self.global_settings(b),
                     _ if is_object_keyword(k) => {
                         match self.object_or_light(b)? {
-                            ObjectOrLight::Object(o) => self.scene.objects.push(o),
+                            ObjectOrLight::Object(o) => self.scene.objects.push(*o),
                             ObjectOrLight::Light(l) => self.scene.lights.push(l),
                         }
                         Ok(())
@@ -426,7 +439,7 @@ impl Evaluator<'_> {
                 .help("write `color rgb <1, 0, 0>`"));
             }
             _ if is_object_keyword(k) => match self.object_or_light(b)? {
-                ObjectOrLight::Object(o) => Value::Object(Rc::new(o)),
+                ObjectOrLight::Object(o) => Value::Object(Rc::new(*o)),
                 ObjectOrLight::Light(l) => Value::Light(Rc::new(l)),
             },
             _ => return Err(self.unknown_statement(&b.keyword)),
@@ -480,6 +493,17 @@ impl Evaluator<'_> {
     fn expect_colour(&mut self, what: &str) -> EResult<Rgbft> {
         let e = self.expect_expr(what, "rgb <1, 0.5, 0>")?;
         self.colour(&e)
+    }
+
+    /// Takes a bare flag keyword (`open`) if it comes next.
+    fn take_flag(&mut self, name: &str) -> EResult<bool> {
+        if let Some(Element::Keyword(k)) = self.peek()?
+            && k.name == name
+        {
+            self.advance();
+            return Ok(true);
+        }
+        Ok(false)
     }
 
     /// A keyword's optional value: `metallic` alone or `metallic 0.5`.
@@ -918,7 +942,7 @@ impl Evaluator<'_> {
                         let mut o = (*o).clone();
                         ev.count_object(b.span)?;
                         ev.object_modifiers(&mut o, "object")?;
-                        Ok(ObjectOrLight::Object(o))
+                        Ok(ObjectOrLight::Object(Box::new(o)))
                     }
                     Value::Light(l) => {
                         let l = ev.light_modifiers_from_object(*l)?;
@@ -953,6 +977,106 @@ impl Evaluator<'_> {
                     })?;
                     Object::new(Geometry::Shape(Shape::Plane(plane)), src)
                 }
+                "box" => {
+                    let a = ev.expect_vector("the box's first corner")?;
+                    ev.skip_comma()?;
+                    let b = ev.expect_vector("the box's opposite corner")?;
+                    Object::new(Geometry::Shape(Shape::Box(BoxShape::new(a, b))), src)
+                }
+                "cylinder" | "cone" => {
+                    let (pa, ra, pb, rb) = if k == "cylinder" {
+                        let pa = ev.expect_vector("the cylinder's base point")?;
+                        ev.skip_comma()?;
+                        let pb = ev.expect_vector("the cylinder's cap point")?;
+                        ev.skip_comma()?;
+                        let r = ev.expect_float("the cylinder's radius")?;
+                        (pa, r, pb, r)
+                    } else {
+                        let pa = ev.expect_vector("the cone's base point")?;
+                        ev.skip_comma()?;
+                        let ra = ev.expect_float("the cone's base radius")?;
+                        ev.skip_comma()?;
+                        let pb = ev.expect_vector("the cone's cap point")?;
+                        ev.skip_comma()?;
+                        let rb = ev.expect_float("the cone's cap radius")?;
+                        (pa, ra, pb, rb)
+                    };
+                    let open = ev.take_flag("open")?;
+                    let cone = Cone::new(pa, ra, pb, rb, open).ok_or_else(|| {
+                        Diagnostic::error(
+                            "prism::eval::degenerate_shape",
+                            format!("a {k}'s two ends are the same point"),
+                        )
+                        .at(b.keyword.span, format!("this {k}"))
+                        .help("give the base and the cap different points")
+                    })?;
+                    Object::new(Geometry::Shape(Shape::Cone(cone)), src)
+                }
+                "torus" => {
+                    let major = ev.expect_float("the torus's major radius")?;
+                    ev.skip_comma()?;
+                    let minor = ev.expect_float("the torus's minor radius")?;
+                    Object::new(Geometry::Shape(Shape::Torus(Torus::new(major, minor))), src)
+                }
+                "disc" => {
+                    let c = ev.expect_vector("the disc's centre")?;
+                    ev.skip_comma()?;
+                    let e = ev.expect_expr("the disc's normal", "y")?;
+                    let n = ev.vector(&e, "the disc's normal")?;
+                    ev.skip_comma()?;
+                    let r = ev.expect_float("the disc's radius")?;
+                    let mut hole = 0.0;
+                    if let Some(Element::Comma(_)) = ev.peek()? {
+                        ev.advance();
+                        hole = ev.expect_float("the disc's hole radius")?;
+                    } else if let Some(Element::Expr(_)) = ev.peek()? {
+                        hole = ev.expect_float("the disc's hole radius")?;
+                    }
+                    let disc = Disc::new(c, n, r, hole).ok_or_else(|| {
+                        Diagnostic::error(
+                            "prism::eval::disc_normal",
+                            "a disc's normal cannot be <0, 0, 0>",
+                        )
+                        .at(e.span(), "zero normal")
+                        .help("give the direction the disc faces, like y")
+                    })?;
+                    Object::new(Geometry::Shape(Shape::Disc(disc)), src)
+                }
+                "triangle" | "smooth_triangle" => {
+                    let smooth = k == "smooth_triangle";
+                    let mut corners = [DVec3::ZERO; 3];
+                    let mut normals = [DVec3::ZERO; 3];
+                    for i in 0..3 {
+                        if i > 0 {
+                            ev.skip_comma()?;
+                        }
+                        corners[i] = ev.expect_vector("a corner")?;
+                        if smooth {
+                            ev.skip_comma()?;
+                            normals[i] = ev.expect_vector("the corner's normal")?;
+                        }
+                    }
+                    let tri = Triangle::new(
+                        corners[0],
+                        corners[1],
+                        corners[2],
+                        smooth.then_some(normals),
+                    );
+                    match tri {
+                        Some(t) => Object::new(Geometry::Shape(Shape::Triangle(Box::new(t))), src),
+                        None => {
+                            // POV-Ray drops a degenerate triangle with a warning.
+                            ev.warn(
+                                Diagnostic::warning(
+                                    "prism::eval::degenerate_triangle",
+                                    "a triangle with no area is left out",
+                                )
+                                .at(b.keyword.span, "degenerate"),
+                            );
+                            Object::new(Geometry::Csg(CsgOp::Union, Vec::new()), src)
+                        }
+                    }
+                }
                 "union" | "merge" | "intersection" | "difference" => {
                     let op = match k {
                         "union" => CsgOp::Union,
@@ -966,6 +1090,9 @@ impl Evaluator<'_> {
             };
             ev.object_modifiers(&mut obj, k)?;
             if let Geometry::Csg(op, children) = &mut obj.geometry {
+                if children.is_empty() && matches!(k, "triangle" | "smooth_triangle") {
+                    return Ok(obj);
+                }
                 if children.is_empty() {
                     return Err(Diagnostic::error(
                         "prism::eval::empty_csg",
@@ -992,7 +1119,7 @@ impl Evaluator<'_> {
             }
             Ok(obj)
         })?;
-        Ok(ObjectOrLight::Object(obj))
+        Ok(ObjectOrLight::Object(Box::new(obj)))
     }
 
     fn light_modifiers_from_object(&mut self, mut l: Light) -> EResult<Light> {
@@ -1074,7 +1201,7 @@ impl Evaluator<'_> {
                                 ));
                             };
                             match self.object_or_light(b)? {
-                                ObjectOrLight::Object(o) => children.push(o),
+                                ObjectOrLight::Object(o) => children.push(*o),
                                 ObjectOrLight::Light(_) => {
                                     return Err(Diagnostic::error(
                                         "prism::unsupported::light_in_csg",
@@ -1113,6 +1240,12 @@ impl Evaluator<'_> {
                         obj.flags.hollow = self.optional_float(1.0).map(super::value::truthy)?;
                     }
                     "double_illuminate" => obj.flags.double_illuminate = true,
+                    "sturm" if matches!(block, "torus") => {}
+                    "open" if matches!(obj.geometry, Geometry::Shape(Shape::Cone(_))) => {
+                        if let Geometry::Shape(Shape::Cone(c)) = &mut obj.geometry {
+                            c.open = true;
+                        }
+                    }
                     "open" | "sturm" | "smooth" => {
                         return Err(self.unexpected(&el, block, OBJECT_MODIFIERS));
                     }
@@ -1540,7 +1673,7 @@ impl Evaluator<'_> {
 }
 
 enum ObjectOrLight {
-    Object(Object),
+    Object(Box<Object>),
     Light(Light),
 }
 

@@ -1,0 +1,327 @@
+//! Ray against prepared primitives: one shape under its transform (a `Leaf`), or solid geometry
+//! over parts (`Csg`), as POV-Ray defines it: a part's crossing counts for an intersection when it
+//! lies inside every other part, for a merge when it lies inside no other part, for a union
+//! always. A difference is prepared as an intersection with the later parts inverted.
+
+use glam::DVec3;
+
+use super::stats::Stats;
+use crate::geometry::transform::Transform;
+use crate::geometry::{LocalHit, Shape};
+use crate::math::Ray;
+use crate::scene::CsgOp;
+
+/// One shape with its transform and the material of its surface.
+#[derive(Clone, Debug)]
+pub struct Leaf {
+    pub shape: Shape,
+    /// `None` when the shape is already in world space.
+    pub xform: Option<Transform>,
+    pub material: u32,
+    pub interior: u32,
+    pub inverse: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Csg {
+    /// Union, Merge or Intersection (differences are intersections with inverted parts).
+    pub op: CsgOp,
+    pub parts: Vec<Part>,
+    pub inverse: bool,
+}
+
+// A leaf is the common case and lives inline; boxing it would cost a pointer chase per test.
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone, Debug)]
+pub enum Part {
+    Leaf(Leaf),
+    Csg(Csg),
+}
+
+/// A crossing in world space.
+#[derive(Clone, Copy, Debug)]
+pub struct Hit {
+    pub t: f64,
+    pub point: DVec3,
+    /// Geometric normal, unit, out of the solid (inverted parts turn it around).
+    pub normal: DVec3,
+    /// The normal to shade with (interpolated on smooth triangles), same orientation.
+    pub shading: DVec3,
+    pub material: u32,
+    pub interior: u32,
+    /// The top-level primitive, set by the caller.
+    pub prim: u32,
+    pub uv: glam::DVec2,
+}
+
+impl Leaf {
+    fn local_ray(&self, ray: &Ray) -> (Ray, f64) {
+        match &self.xform {
+            None => (*ray, 1.0),
+            Some(x) => {
+                let r = x.inv_ray(ray);
+                let scale = r.dir.length();
+                (Ray::new(r.origin, r.dir / scale), scale)
+            }
+        }
+    }
+
+    fn to_world(&self, h: LocalHit, scale: f64) -> Hit {
+        let sign = if self.inverse { -1.0 } else { 1.0 };
+        let (point, normal, shading) = match &self.xform {
+            None => (h.point, h.normal, h.shading),
+            Some(x) => (
+                x.point(h.point),
+                x.normal(h.normal).normalize(),
+                if h.shading == h.normal {
+                    x.normal(h.normal).normalize()
+                } else {
+                    x.normal(h.shading).normalize()
+                },
+            ),
+        };
+        Hit {
+            t: h.t / scale,
+            point,
+            normal: normal * sign,
+            shading: shading * sign,
+            material: self.material,
+            interior: self.interior,
+            prim: 0,
+            uv: h.uv,
+        }
+    }
+
+    /// The nearest crossing with `0 < t < tmax`.
+    pub fn nearest(&self, ray: &Ray, tmax: f64, stats: &mut Stats) -> Option<Hit> {
+        stats.count_test(&self.shape);
+        let (local, scale) = self.local_ray(ray);
+        let h = self.shape.intersect(&local, 0.0, tmax * scale)?;
+        Some(self.to_world(h, scale))
+    }
+
+    fn all(&self, ray: &Ray, out: &mut Vec<Hit>, stats: &mut Stats) {
+        stats.count_test(&self.shape);
+        let (local, scale) = self.local_ray(ray);
+        for h in self.shape.crossings(&local).iter() {
+            out.push(self.to_world(h, scale));
+        }
+    }
+
+    pub fn inside(&self, p: DVec3) -> bool {
+        let local = match &self.xform {
+            None => p,
+            Some(x) => x.inv_point(p),
+        };
+        self.shape.inside(local) != self.inverse
+    }
+}
+
+impl Part {
+    /// Every crossing of the ray's line with the part's surface, appended to `out`.
+    pub fn all(&self, ray: &Ray, out: &mut Vec<Hit>, stats: &mut Stats) {
+        match self {
+            Part::Leaf(l) => l.all(ray, out, stats),
+            Part::Csg(c) => c.all(ray, out, stats),
+        }
+    }
+
+    pub fn inside(&self, p: DVec3) -> bool {
+        match self {
+            Part::Leaf(l) => l.inside(p),
+            Part::Csg(c) => c.inside(p),
+        }
+    }
+
+    /// The nearest crossing with `0 < t < tmax`; `scratch` holds the crossings of solid
+    /// geometry (reused across rays, so no allocation per ray).
+    pub fn nearest(
+        &self,
+        ray: &Ray,
+        tmax: f64,
+        scratch: &mut Vec<Hit>,
+        stats: &mut Stats,
+    ) -> Option<Hit> {
+        match self {
+            Part::Leaf(l) => l.nearest(ray, tmax, stats),
+            Part::Csg(c) => {
+                scratch.clear();
+                c.all(ray, scratch, stats);
+                scratch
+                    .iter()
+                    .filter(|h| h.t > 0.0 && h.t < tmax)
+                    .min_by(|a, b| a.t.total_cmp(&b.t))
+                    .copied()
+            }
+        }
+    }
+
+    /// The first leaf's interior (the interior a CSG presents to the rays inside it).
+    pub fn first_interior(&self) -> u32 {
+        match self {
+            Part::Leaf(l) => l.interior,
+            Part::Csg(c) => c.parts.first().map_or(0, Part::first_interior),
+        }
+    }
+
+    /// Calls `f` on every leaf.
+    pub fn for_each_leaf(&self, f: &mut impl FnMut(&Leaf)) {
+        match self {
+            Part::Leaf(l) => f(l),
+            Part::Csg(c) => {
+                for p in &c.parts {
+                    p.for_each_leaf(f);
+                }
+            }
+        }
+    }
+}
+
+impl Csg {
+    fn all(&self, ray: &Ray, out: &mut Vec<Hit>, stats: &mut Stats) {
+        for (i, part) in self.parts.iter().enumerate() {
+            let start = out.len();
+            part.all(ray, out, stats);
+            if self.op != CsgOp::Union {
+                let mut keep = start;
+                for r in start..out.len() {
+                    let h = out[r];
+                    let others = self.parts.iter().enumerate().filter(|&(j, _)| j != i);
+                    let ok = match self.op {
+                        CsgOp::Intersection => others.into_iter().all(|(_, p)| p.inside(h.point)),
+                        _ => !others.into_iter().any(|(_, p)| p.inside(h.point)),
+                    };
+                    if ok {
+                        out[keep] = h;
+                        keep += 1;
+                    }
+                }
+                out.truncate(keep);
+            }
+            if self.inverse {
+                for h in &mut out[start..] {
+                    h.normal = -h.normal;
+                    h.shading = -h.shading;
+                }
+            }
+        }
+    }
+
+    fn inside(&self, p: DVec3) -> bool {
+        let inside = match self.op {
+            CsgOp::Intersection => self.parts.iter().all(|c| c.inside(p)),
+            _ => self.parts.iter().any(|c| c.inside(p)),
+        };
+        inside != self.inverse
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{BoxShape, Sphere};
+
+    fn leaf(shape: Shape, inverse: bool) -> Part {
+        Part::Leaf(Leaf {
+            shape,
+            xform: None,
+            material: 0,
+            interior: 0,
+            inverse,
+        })
+    }
+
+    fn ts(part: &Part, ray: &Ray) -> Vec<f64> {
+        let mut out = Vec::new();
+        part.all(ray, &mut out, &mut Stats::default());
+        let mut t: Vec<f64> = out.iter().map(|h| h.t).collect();
+        t.sort_by(f64::total_cmp);
+        t
+    }
+
+    fn spheres(op: CsgOp, second_inverse: bool) -> Part {
+        Part::Csg(Csg {
+            op,
+            parts: vec![
+                leaf(
+                    Shape::Sphere(Sphere::new(DVec3::new(-0.5, 0.0, 0.0), 1.0)),
+                    false,
+                ),
+                leaf(
+                    Shape::Sphere(Sphere::new(DVec3::new(0.5, 0.0, 0.0), 1.0)),
+                    second_inverse,
+                ),
+            ],
+            inverse: false,
+        })
+    }
+
+    #[test]
+    fn union_keeps_every_surface_merge_drops_the_inner_ones() {
+        let r = Ray::new(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);
+        assert_eq!(ts(&spheres(CsgOp::Union, false), &r), [3.5, 4.5, 5.5, 6.5]);
+        assert_eq!(ts(&spheres(CsgOp::Merge, false), &r), [3.5, 6.5]);
+    }
+
+    #[test]
+    fn intersection_keeps_the_lens_difference_the_crescent() {
+        let r = Ray::new(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);
+        assert_eq!(ts(&spheres(CsgOp::Intersection, false), &r), [4.5, 5.5]);
+        // A minus B: from A's left surface to B's left surface.
+        let diff = spheres(CsgOp::Intersection, true);
+        assert_eq!(ts(&diff, &r), [3.5, 4.5]);
+        let mut out = Vec::new();
+        diff.all(&r, &mut out, &mut Stats::default());
+        // The cut surface (B's, inverted) faces out of the crescent: toward +x.
+        let cut = out.iter().find(|h| (h.t - 4.5).abs() < 1e-12).unwrap();
+        assert!((cut.normal - DVec3::X).length() < 1e-12);
+    }
+
+    #[test]
+    fn inside_tests_follow_the_operation() {
+        let p = DVec3::new(0.0, 0.0, 0.0);
+        let q = DVec3::new(-1.2, 0.0, 0.0);
+        assert!(spheres(CsgOp::Union, false).inside(q));
+        assert!(spheres(CsgOp::Intersection, false).inside(p));
+        assert!(!spheres(CsgOp::Intersection, false).inside(q));
+        assert!(spheres(CsgOp::Intersection, true).inside(q));
+        assert!(!spheres(CsgOp::Intersection, true).inside(p));
+    }
+
+    #[test]
+    fn nested_differences() {
+        // (box minus sphere) minus a smaller box through the middle.
+        let outer = Part::Csg(Csg {
+            op: CsgOp::Intersection,
+            parts: vec![
+                leaf(
+                    Shape::Box(BoxShape::new(DVec3::splat(-1.0), DVec3::splat(1.0))),
+                    false,
+                ),
+                leaf(Shape::Sphere(Sphere::new(DVec3::ZERO, 1.2)), true),
+            ],
+            inverse: false,
+        });
+        let nested = Part::Csg(Csg {
+            op: CsgOp::Intersection,
+            parts: vec![
+                outer,
+                leaf(
+                    Shape::Box(BoxShape::new(
+                        DVec3::new(-2.0, -0.1, -2.0),
+                        DVec3::new(2.0, 0.1, 2.0),
+                    )),
+                    true,
+                ),
+            ],
+            inverse: false,
+        });
+        // Along a corner diagonal the box's corners remain outside the sphere.
+        let d = DVec3::ONE.normalize();
+        let r = Ray::new(-d * 5.0, d);
+        let t = ts(&nested, &r);
+        assert_eq!(t.len(), 4, "{t:?}");
+        assert!(!nested.inside(DVec3::ZERO));
+        assert!(nested.inside(DVec3::splat(0.95)));
+    }
+}

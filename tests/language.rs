@@ -595,3 +595,27 @@ fn up_to_twenty_independent_errors_are_reported() {
         .collect();
     assert_eq!(lines.len(), 20);
 }
+
+#[test]
+fn a_light_in_a_union_moves_with_it() {
+    let l = load_text(
+        "#declare Lamp = union { sphere { 0, 0.1 } light_source { <0, 1, 0> color rgb 1 } }
+         object { Lamp translate <5, 0, 0> }",
+        &root(),
+    )
+    .unwrap();
+    assert_eq!(l.scene.lights.len(), 1);
+    assert_eq!(l.scene.lights[0].position, glam::DVec3::new(5.0, 1.0, 0.0));
+}
+
+#[test]
+fn a_matrix_column_of_zeros_scales_by_one() {
+    let l = load_text(
+        "sphere { 0, 1 matrix <0,0,0, 0,1,0, 0,0,1, 2,0,0> }",
+        &root(),
+    )
+    .unwrap();
+    assert_eq!(l.warnings[0].code, "prism::eval::zero_scale");
+    let t = l.scene.objects[0].transform;
+    assert_eq!(t.point(glam::DVec3::X), glam::DVec3::new(3.0, 0.0, 0.0));
+}

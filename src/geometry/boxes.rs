@@ -71,8 +71,15 @@ impl BoxShape {
         out
     }
 
+    /// The faces count as inside (POV-Ray's rule), to within 1e-9 of the box's size so that a
+    /// face shared with another box (three rotated boxes cut to one prism) survives the rounding
+    /// of the transforms.
     pub fn inside(&self, p: DVec3) -> bool {
-        p.cmpge(self.min).all() && p.cmple(self.max).all()
+        let tol = 1e-9
+            * (self.max - self.min)
+                .max_element()
+                .max(self.max.abs().max(self.min.abs()).max_element());
+        p.cmpge(self.min - tol).all() && p.cmple(self.max + tol).all()
     }
 
     pub fn bounds(&self) -> Aabb {
@@ -132,8 +139,9 @@ mod tests {
     }
 
     #[test]
-    fn inside_includes_the_surface() {
+    fn inside_includes_the_surface_and_its_rounding() {
         assert!(unit().inside(DVec3::new(1.0, 0.0, 0.0)));
-        assert!(!unit().inside(DVec3::new(1.0 + 1e-12, 0.0, 0.0)));
+        assert!(unit().inside(DVec3::new(1.0 + 1e-12, 0.0, 0.0)));
+        assert!(!unit().inside(DVec3::new(1.0 + 1e-6, 0.0, 0.0)));
     }
 }

@@ -110,14 +110,23 @@ impl Cone {
         (e1, self.axis.cross(e1))
     }
 
+    /// POV-Ray's solid even when `open`: a closed one shrunk by 1e-10 of its size (the surface
+    /// is outside), an open one grown by as much.
     pub fn inside(&self, p: DVec3) -> bool {
+        let eps = if self.open { 1e-10 } else { -1e-10 };
         let w = p - self.base;
-        let s = w.dot(self.axis);
-        if !(0.0..=self.length).contains(&s) {
+        let s = w.dot(self.axis) / self.length;
+        if s < -eps || s > 1.0 + eps {
             return false;
         }
-        let r = self.radius_at(s);
-        (w - self.axis * s).length_squared() <= r * r
+        let r = self.radius_at(s * self.length);
+        let scale = self
+            .base_radius
+            .abs()
+            .max(self.cap_radius.abs())
+            .max(f64::MIN_POSITIVE);
+        let radial = (w - self.axis * (s * self.length)).length() / scale;
+        radial <= r / scale + eps
     }
 
     pub fn bounds(&self) -> Aabb {

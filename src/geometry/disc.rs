@@ -44,9 +44,10 @@ impl Disc {
         out
     }
 
-    /// POV-Ray treats a disc's inside as the half-space behind its normal, like a plane's.
+    /// POV-Ray treats a disc's inside as the half-space behind its normal, like a plane's, the
+    /// disc's own plane excluded; the hole does not count.
     pub fn inside(&self, p: DVec3) -> bool {
-        (p - self.centre).dot(self.normal) <= 0.0
+        (p - self.centre).dot(self.normal) < 0.0
     }
 
     pub fn bounds(&self) -> Aabb {

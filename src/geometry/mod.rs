@@ -137,16 +137,18 @@ impl Shape {
         }
     }
 
-    /// Whether `p` is inside (points on the surface count as inside). Flat shapes (triangles)
-    /// have no inside.
-    pub fn inside(&self, p: DVec3) -> bool {
+    /// Whether `p` is inside, with POV-Ray's rule for points on the surface per shape: a box, a
+    /// torus and a plane count them inside, a closed cylinder or cone and a disc outside, and a
+    /// sphere's surface is outside both the sphere and its inverse. Flat shapes (triangles) have
+    /// no inside, inverted or not.
+    pub fn inside(&self, p: DVec3, inverse: bool) -> bool {
         match self {
-            Shape::Sphere(s) => s.inside(p),
-            Shape::Plane(pl) => pl.inside(p),
-            Shape::Box(b) => b.inside(p),
-            Shape::Cone(c) => c.inside(p),
-            Shape::Torus(t) => t.inside(p),
-            Shape::Disc(d) => d.inside(p),
+            Shape::Sphere(s) => s.inside(p, inverse),
+            Shape::Plane(pl) => pl.inside(p) != inverse,
+            Shape::Box(b) => b.inside(p) != inverse,
+            Shape::Cone(c) => c.inside(p) != inverse,
+            Shape::Torus(t) => t.inside(p) != inverse,
+            Shape::Disc(d) => d.inside(p) != inverse,
             Shape::Triangle(_) => false,
         }
     }

@@ -61,8 +61,9 @@ impl Plane {
         out
     }
 
+    /// The side opposite the normal, the plane itself included (within 1e-10, as POV-Ray).
     pub fn inside(&self, p: DVec3) -> bool {
-        self.normal.dot(p) <= self.distance
+        self.normal.dot(p) - self.distance < 1e-10
     }
 
     pub fn bounds(&self) -> Aabb {

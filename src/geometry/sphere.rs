@@ -65,8 +65,11 @@ impl Sphere {
         out
     }
 
-    pub fn inside(&self, p: DVec3) -> bool {
-        (p - self.centre).length_squared() <= self.radius * self.radius
+    /// Strictly inside (or, inverted, strictly outside): the surface belongs to neither.
+    pub fn inside(&self, p: DVec3, inverse: bool) -> bool {
+        let d2 = (p - self.centre).length_squared();
+        let r2 = self.radius * self.radius;
+        if inverse { d2 > r2 } else { d2 < r2 }
     }
 
     pub fn bounds(&self) -> Aabb {

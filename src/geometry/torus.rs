@@ -83,9 +83,11 @@ impl Torus {
         out
     }
 
+    /// The surface counts as inside (POV-Ray's rule), to within rounding.
     pub fn inside(&self, p: DVec3) -> bool {
         let q = (p.x * p.x + p.z * p.z).sqrt() - self.major;
-        q * q + p.y * p.y <= self.minor * self.minor
+        let r = self.minor * (1.0 + 1e-12);
+        q * q + p.y * p.y <= r * r
     }
 
     pub fn bounds(&self) -> Aabb {

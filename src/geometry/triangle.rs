@@ -93,15 +93,17 @@ pub struct Triangle {
     pub c: DVec3,
     /// Vertex normals of a smooth triangle.
     pub normals: Option<[DVec3; 3]>,
-    /// Unit geometric normal, `(b - a) x (c - a)`.
+    /// Unit geometric normal, POV-Ray's `(c - a) x (b - a)`.
     pub normal: DVec3,
 }
 
 impl Triangle {
-    /// `None` for a degenerate (zero-area) triangle.
+    /// `None` for a degenerate (zero-area) triangle. Vertex normals are normalised, as POV-Ray
+    /// does before interpolating them.
     pub fn new(a: DVec3, b: DVec3, c: DVec3, normals: Option<[DVec3; 3]>) -> Option<Triangle> {
-        let n = (b - a).cross(c - a);
+        let n = (c - a).cross(b - a);
         let l = n.length();
+        let normals = normals.map(|ns| ns.map(|v| v.normalize_or(DVec3::X)));
         (l > 0.0 && l.is_finite()).then(|| Triangle {
             a,
             b,
@@ -109,6 +111,18 @@ impl Triangle {
             normals,
             normal: n / l,
         })
+    }
+
+    /// POV-Ray draws a lone smooth triangle only if its vertex normals all lie strictly on one
+    /// side of the triangle.
+    pub fn normals_consistent(&self) -> bool {
+        match self.normals {
+            None => true,
+            Some(ns) => {
+                let d = ns.map(|v| v.dot(self.normal));
+                d.iter().all(|&x| x > 0.0) || d.iter().all(|&x| x < 0.0)
+            }
+        }
     }
 
     pub fn crossings(&self, ray: &Ray) -> Crossings {
@@ -163,7 +177,8 @@ mod tests {
         assert_eq!(c.len(), 1);
         let h = c.get(0);
         assert!((h.t - 2.0).abs() < 1e-15);
-        assert_eq!(h.normal, DVec3::Z);
+        // POV-Ray's winding: a, b, c counter-clockwise seen from +z has the normal -z.
+        assert_eq!(h.normal, -DVec3::Z);
         assert!((h.uv - DVec2::new(0.25, 0.25)).length() < 1e-15);
     }
 
@@ -209,6 +224,6 @@ mod tests {
         let h = t.crossings(&r).get(0);
         let want = (DVec3::Z * 0.5 + DVec3::X * 0.5).normalize();
         assert!((h.shading - want).length() < 1e-12);
-        assert_eq!(h.normal, DVec3::Z);
+        assert_eq!(h.normal, -DVec3::Z);
     }
 }

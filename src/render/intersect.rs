@@ -22,12 +22,14 @@ pub struct Leaf {
     pub inverse: bool,
 }
 
+/// Solid geometry over parts. Differences are prepared as intersections with the later parts
+/// inverted, and an inverted CSG by De Morgan's laws (POV-Ray's rule): an inverted union is the
+/// intersection of its inverted parts, an inverted intersection their merge.
 #[derive(Clone, Debug)]
 pub struct Csg {
-    /// Union, Merge or Intersection (differences are intersections with inverted parts).
+    /// Union, Merge or Intersection.
     pub op: CsgOp,
     pub parts: Vec<Part>,
-    pub inverse: bool,
 }
 
 // A leaf is the common case and lives inline; boxing it would cost a pointer chase per test.
@@ -113,7 +115,7 @@ impl Leaf {
             None => p,
             Some(x) => x.inv_point(p),
         };
-        self.shape.inside(local) != self.inverse
+        self.shape.inside(local, self.inverse)
     }
 }
 
@@ -198,21 +200,14 @@ impl Csg {
                 }
                 out.truncate(keep);
             }
-            if self.inverse {
-                for h in &mut out[start..] {
-                    h.normal = -h.normal;
-                    h.shading = -h.shading;
-                }
-            }
         }
     }
 
     fn inside(&self, p: DVec3) -> bool {
-        let inside = match self.op {
+        match self.op {
             CsgOp::Intersection => self.parts.iter().all(|c| c.inside(p)),
             _ => self.parts.iter().any(|c| c.inside(p)),
-        };
-        inside != self.inverse
+        }
     }
 }
 
@@ -252,7 +247,6 @@ mod tests {
                     second_inverse,
                 ),
             ],
-            inverse: false,
         })
     }
 
@@ -300,7 +294,6 @@ mod tests {
                 ),
                 leaf(Shape::Sphere(Sphere::new(DVec3::ZERO, 1.2)), true),
             ],
-            inverse: false,
         });
         let nested = Part::Csg(Csg {
             op: CsgOp::Intersection,
@@ -314,7 +307,6 @@ mod tests {
                     true,
                 ),
             ],
-            inverse: false,
         });
         // Along a corner diagonal the box's corners remain outside the sphere.
         let d = DVec3::ONE.normalize();

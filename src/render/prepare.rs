@@ -149,24 +149,31 @@ impl Builder {
                 // An object with no interior of its own gives its parts one shared interior, as
                 // POV-Ray's CSG does.
                 let interior = interior.or_else(|| Some(self.interior(Interior::default())));
-                let (op, parts) = match op {
+                // A difference is an intersection with the later parts inverted; an inverted
+                // CSG inverts every part and swaps union for intersection, intersection for merge.
+                let (op, parts): (CsgOp, Vec<Part>) = match op {
                     CsgOp::Difference => (
                         CsgOp::Intersection,
                         children
                             .iter()
                             .enumerate()
-                            .map(|(i, c)| self.part(c, interior, i > 0))
+                            .map(|(i, c)| self.part(c, interior, (i > 0) != inverse))
                             .collect(),
                     ),
                     _ => (
                         *op,
                         children
                             .iter()
-                            .map(|c| self.part(c, interior, false))
+                            .map(|c| self.part(c, interior, inverse))
                             .collect(),
                     ),
                 };
-                Part::Csg(Csg { op, parts, inverse })
+                let op = match (op, inverse) {
+                    (CsgOp::Union | CsgOp::Merge, true) => CsgOp::Intersection,
+                    (CsgOp::Intersection, true) => CsgOp::Merge,
+                    (op, _) => op,
+                };
+                Part::Csg(Csg { op, parts })
             }
         }
     }

@@ -44,6 +44,16 @@ impl Default for Light {
 }
 
 impl Light {
+    /// Moves the light (its position and the point it aims at) by `t`.
+    pub fn transform(&mut self, t: &crate::geometry::transform::Transform) {
+        self.position = t.point(self.position);
+        match &mut self.kind {
+            LightKind::Spot(s) => s.point_at = t.point(s.point_at),
+            LightKind::Parallel { point_at } => *point_at = t.point(*point_at),
+            LightKind::Point => {}
+        }
+    }
+
     /// POV-Ray's distance attenuation: with `fade_power` set, `2 / (1 + (d / fade_distance)^p)`.
     pub fn fade(&self, distance: f64) -> f64 {
         if self.fade_power <= 0.0 {

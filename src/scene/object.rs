@@ -5,6 +5,7 @@ use std::sync::Arc;
 
 use glam::DVec3;
 
+use super::light::Light;
 use super::material::Interior;
 use super::texture::Texture;
 use crate::geometry::Shape;
@@ -46,6 +47,9 @@ pub struct Object {
     pub interior: Option<Interior>,
     pub flags: ObjectFlags,
     pub source: SourceRef,
+    /// Light sources inside a union: they move with it, and join the scene's lights when the
+    /// object is placed.
+    pub lights: Vec<Light>,
 }
 
 impl Object {
@@ -57,6 +61,7 @@ impl Object {
             interior: None,
             flags: ObjectFlags::default(),
             source,
+            lights: Vec::new(),
         }
     }
 
@@ -67,9 +72,22 @@ impl Object {
         if let Some(tex) = &mut self.texture {
             Arc::make_mut(tex).transform(t);
         }
+        for l in &mut self.lights {
+            l.transform(t);
+        }
         if let Geometry::Csg(_, children) = &mut self.geometry {
             for c in children {
                 c.transform(t);
+            }
+        }
+    }
+
+    /// Moves the lights of this object and its parts into `out`.
+    pub fn take_lights(&mut self, out: &mut Vec<Light>) {
+        out.append(&mut self.lights);
+        if let Geometry::Csg(_, children) = &mut self.geometry {
+            for c in children {
+                c.take_lights(out);
             }
         }
     }
@@ -93,7 +111,7 @@ impl Object {
     /// Whether world point `p` is inside the object.
     pub fn inside(&self, p: DVec3) -> bool {
         let inside = match &self.geometry {
-            Geometry::Shape(s) => s.inside(self.transform.inv_point(p)),
+            Geometry::Shape(s) => return s.inside(self.transform.inv_point(p), self.flags.inverse),
             Geometry::Csg(op, children) => match op {
                 CsgOp::Union | CsgOp::Merge => children.iter().any(|c| c.inside(p)),
                 CsgOp::Intersection => children.iter().all(|c| c.inside(p)),

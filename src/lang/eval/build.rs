@@ -320,7 +320,10 @@ impl Evaluator<'_> {
                     "global_settings" => self.global_settings(b),
                     _ if is_object_keyword(k) => {
                         match self.object_or_light(b)? {
-                            ObjectOrLight::Object(o) => self.scene.objects.push(*o),
+                            ObjectOrLight::Object(mut o) => {
+                                o.take_lights(&mut self.scene.lights);
+                                self.scene.objects.push(*o);
+                            }
                             ObjectOrLight::Light(l) => self.scene.lights.push(l),
                         }
                         Ok(())
@@ -657,6 +660,19 @@ impl Evaluator<'_> {
         };
         let mut m = [0.0; 12];
         m.copy_from_slice(&comps);
+        // POV-Ray: a column of zeros (a scale by 0) becomes a 1 on the diagonal, with a warning.
+        for i in 0..3 {
+            if [m[i], m[3 + i], m[6 + i]].iter().all(|v| v.abs() < 1e-10) {
+                m[4 * i] = 1.0;
+                self.warn(
+                    Diagnostic::warning(
+                        "prism::eval::zero_scale",
+                        "a matrix column of zeros changed to scale by 1, as POV-Ray does",
+                    )
+                    .at(e.span(), "a column of zeros"),
+                );
+            }
+        }
         Transform::matrix(m).ok_or_else(|| {
             Diagnostic::error("prism::eval::matrix", "this matrix cannot be inverted")
                 .at(e.span(), "singular matrix")
@@ -831,12 +847,7 @@ impl Evaluator<'_> {
                         }
                         _ => match ev.transform_modifier(k)? {
                             Some(t) => {
-                                light.position = t.point(light.position);
-                                match &mut light.kind {
-                                    LightKind::Spot(s) => s.point_at = t.point(s.point_at),
-                                    LightKind::Parallel { point_at } => *point_at = t.point(*point_at),
-                                    LightKind::Point => {}
-                                }
+                                light.transform(&t);
                             }
                             None => return Err(ev.unexpected(&el, "light_source", LIGHT_KEYWORDS)),
                         },
@@ -1061,7 +1072,20 @@ impl Evaluator<'_> {
                         corners[1],
                         corners[2],
                         smooth.then_some(normals),
-                    );
+                    )
+                    .filter(|t| {
+                        let ok = t.normals_consistent();
+                        if !ok {
+                            ev.warn(
+                                Diagnostic::warning(
+                                    "prism::eval::inconsistent_normals",
+                                    "a smooth_triangle whose normals point to both sides is left out, as POV-Ray leaves it",
+                                )
+                                .at(b.keyword.span, "inconsistent normals"),
+                            );
+                        }
+                        ok
+                    });
                     match tri {
                         Some(t) => Object::new(Geometry::Shape(Shape::Triangle(Box::new(t))), src),
                         None => {
@@ -1126,7 +1150,7 @@ impl Evaluator<'_> {
         while let Some(el) = self.next()? {
             match &el {
                 Element::Keyword(k) => match self.transform_modifier(k)? {
-                    Some(t) => l.position = t.point(l.position),
+                    Some(t) => l.transform(&t),
                     None => {
                         return Err(self.unexpected(
                             &el,
@@ -1202,23 +1226,21 @@ impl Evaluator<'_> {
                             };
                             match self.object_or_light(b)? {
                                 ObjectOrLight::Object(o) => children.push(*o),
-                                ObjectOrLight::Light(_) => {
-                                    return Err(Diagnostic::error(
-                                        "prism::unsupported::light_in_csg",
-                                        "a light_source inside solid geometry is not supported",
-                                    )
-                                    .at(b.span, "here")
-                                    .help("place the light_source at the top level"));
-                                }
+                                // A light in a union moves with it, as in POV-Ray.
+                                ObjectOrLight::Light(l) => obj.lights.push(l),
                             }
+                        }
+                        "light_source" if matches!(obj.geometry, Geometry::Csg(..)) => {
+                            let l = self.light_block(b, None)?;
+                            obj.lights.push(l);
                         }
                         "light_source" => {
                             return Err(Diagnostic::error(
-                                "prism::unsupported::light_in_csg",
-                                "a light_source inside an object is not supported",
+                                "prism::eval::light_in_shape",
+                                format!("a light_source cannot stand inside a `{block}`"),
                             )
                             .at(b.span, "here")
-                            .help("place the light_source at the top level"));
+                            .help("put the light and the shape in a union to move them together"));
                         }
                         _ if NOT_YET.contains(&k) => return Err(self.unknown_statement(&b.keyword)),
                         _ if UNSUPPORTED.contains(&k) => return Err(unsupported(&b.keyword)),

@@ -221,4 +221,16 @@ mod tests {
             assert!(p.cmpge(b.min - 1e-12).all() && p.cmple(b.max + 1e-12).all());
         }
     }
+
+    #[test]
+    fn a_closed_cylinder_leaves_its_surface_outside_an_open_one_keeps_it() {
+        let c = Cone::cylinder(DVec3::ZERO, DVec3::Y, 1.0, false).unwrap();
+        assert!(!c.inside(DVec3::new(1.0, 0.5, 0.0)));
+        assert!(!c.inside(DVec3::new(0.0, 1.0, 0.0)));
+        assert!(c.inside(DVec3::new(0.999, 0.5, 0.0)));
+        let o = Cone::cylinder(DVec3::ZERO, DVec3::Y, 1.0, true).unwrap();
+        // Open, it is still solid: only the caps' surfaces are gone.
+        assert!(o.inside(DVec3::new(1.0, 0.5, 0.0)));
+        assert!(o.inside(DVec3::new(0.0, 0.5, 0.0)));
+    }
 }

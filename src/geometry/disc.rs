@@ -82,4 +82,12 @@ mod tests {
             0
         );
     }
+
+    #[test]
+    fn the_inside_is_the_half_space_behind_the_normal() {
+        let d = Disc::new(DVec3::ZERO, DVec3::Y, 1.0, 0.0).unwrap();
+        assert!(d.inside(DVec3::new(5.0, -0.1, 0.0)));
+        assert!(!d.inside(DVec3::new(0.0, 0.0, 0.0)));
+        assert!(!d.inside(DVec3::new(0.0, 0.1, 0.0)));
+    }
 }

@@ -155,4 +155,23 @@ mod tests {
                 .is_none()
         );
     }
+
+    #[test]
+    fn the_surface_is_outside_the_sphere_and_its_inverse() {
+        let s = Sphere::new(DVec3::ZERO, 1.0);
+        let on = DVec3::new(1.0, 0.0, 0.0);
+        assert!(!s.inside(on, false));
+        assert!(!s.inside(on, true));
+        assert!(s.inside(DVec3::new(0.5, 0.0, 0.0), false));
+        assert!(s.inside(DVec3::new(1.5, 0.0, 0.0), true));
+    }
+
+    #[test]
+    fn ray_along_a_diameter_hits_both_poles() {
+        let s = Sphere::new(DVec3::ZERO, 1.0);
+        let (t0, t1) = s
+            .crossings(&ray(DVec3::new(0.0, -3.0, 0.0), DVec3::Y))
+            .unwrap();
+        assert!((t0 - 2.0).abs() < 1e-15 && (t1 - 4.0).abs() < 1e-15);
+    }
 }

@@ -164,4 +164,12 @@ mod tests {
         assert!((first - 0.5).abs() < 1e-9);
         assert!(!t.inside(DVec3::ZERO));
     }
+
+    #[test]
+    fn the_surface_counts_as_inside() {
+        let t = Torus::new(2.0, 0.5);
+        assert!(t.inside(DVec3::new(2.5, 0.0, 0.0)));
+        assert!(t.inside(DVec3::new(2.0, 0.5, 0.0)));
+        assert!(!t.inside(DVec3::new(2.6, 0.0, 0.0)));
+    }
 }

@@ -214,4 +214,24 @@ mod tests {
         assert!(close(t.point(DVec3::X), DVec3::new(5.0, 1.0, 0.0)));
         assert!(close(t.point(DVec3::Y), DVec3::new(4.0, 0.0, 0.0)));
     }
+
+    #[test]
+    fn a_negative_scale_mirrors_and_keeps_normals_outward() {
+        let t = Transform::scale(DVec3::new(-1.0, 1.0, 1.0));
+        assert!(close(t.point(DVec3::X), -DVec3::X));
+        // The outward normal at +x of a unit sphere lands at -x, pointing out (-x).
+        let n = t.normal(DVec3::X).normalize();
+        assert!(close(n, -DVec3::X));
+    }
+
+    #[test]
+    fn a_declared_transform_and_its_inverse_cancel() {
+        let t =
+            Transform::rotate(DVec3::new(10.0, 20.0, 30.0)).then(&Transform::translate(DVec3::ONE));
+        let id = t.then(&t.inverse());
+        assert!(close(
+            id.point(DVec3::new(1.0, 2.0, 3.0)),
+            DVec3::new(1.0, 2.0, 3.0)
+        ));
+    }
 }

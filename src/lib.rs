@@ -2,12 +2,15 @@
 //!
 //! Data flows one way: text → `lang` (syntax tree, then the interpreter) → `scene::Scene` →
 //! `render::prepare` (accelerators, render plan) → `render::render` (a `Film`) → `output`.
-#![forbid(unsafe_code)]
+// No unsafe code, but in `accel::simd` (SSE box tests, with its safety argument).
+#![deny(unsafe_code)]
 
 pub mod accel;
+pub mod bench;
 pub mod geometry;
 pub mod lang;
 pub mod math;
+pub mod obj;
 pub mod output;
 pub mod render;
 pub mod scene;

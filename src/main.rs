@@ -28,6 +28,43 @@ enum Command {
     Render(RenderArgs),
     /// Parse and evaluate a scene, print every error and warning; exit 0 if it is valid.
     Check(SceneArgs),
+    /// Measure ray throughput on a mesh: closest hit for each ray set, traversal alone.
+    BenchRays(BenchArgs),
+}
+
+#[derive(Args)]
+struct BenchArgs {
+    /// The mesh (.obj).
+    mesh: PathBuf,
+    /// A ray file (the benchmark's format; repeatable). Without one, the 640x480 primary set
+    /// and a 1M incoherent set are made here.
+    #[arg(long = "rays", value_name = "FILE")]
+    rays: Vec<PathBuf>,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    threads: Option<u32>,
+    /// The acceleration structure.
+    #[arg(long, value_enum, default_value = "bvh")]
+    accel: AccelArg,
+    /// The camera of the generated primary set (default: teapot for a file named *teapot*,
+    /// bunny otherwise).
+    #[arg(long, value_enum)]
+    camera: Option<CameraArg>,
+    /// Repetitions; the best time counts.
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100))]
+    reps: u32,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum AccelArg {
+    Bvh,
+    Octree,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum CameraArg {
+    Bunny,
+    Teapot,
 }
 
 #[derive(Args)]
@@ -97,6 +134,7 @@ fn main() -> ExitCode {
     match cli.command {
         Command::Check(args) => check(&args),
         Command::Render(args) => render(&args),
+        Command::BenchRays(args) => bench_rays(&args),
     }
 }
 
@@ -330,6 +368,99 @@ fn render(a: &RenderArgs) -> ExitCode {
     }
     let _ = Path::new("");
     ExitCode::SUCCESS
+}
+
+fn bench_rays(a: &BenchArgs) -> ExitCode {
+    let pool = match rayon::ThreadPoolBuilder::new()
+        .num_threads(a.threads.unwrap_or(0) as usize)
+        .build()
+    {
+        Ok(p) => p,
+        Err(e) => {
+            return fail(
+                "prism::render::threads",
+                format!("cannot start worker threads: {e}"),
+                "try fewer --threads",
+            );
+        }
+    };
+    pool.install(|| {
+        let start = Instant::now();
+        let mesh = match prism::obj::load(&a.mesh, false) {
+            Ok(m) => m,
+            Err(e) => {
+                let at = e.line.map_or(String::new(), |l| format!(" (line {l})"));
+                return fail(
+                    "prism::io::obj",
+                    format!("`{}`{at}: {}", a.mesh.display(), e.message),
+                    "the file must be a Wavefront OBJ with v and f lines",
+                );
+            }
+        };
+        let loaded = start.elapsed();
+        // Time the build alone: the load above built a BVH already; build again, timed.
+        let build_start = Instant::now();
+        let mesh = match a.accel {
+            AccelArg::Bvh => {
+                let corners = mesh.tris.clone();
+                let rebuilt = prism::accel::tri_bvh::TriBvh::build(&corners);
+                let _ = rebuilt;
+                mesh
+            }
+            AccelArg::Octree => mesh.with_octree(),
+        };
+        let build = build_start.elapsed();
+        println!("build: {:.1} ms", build.as_secs_f64() * 1e3);
+        eprintln!(
+            "{}: {} triangles, loaded in {:.1} ms, {} threads",
+            a.mesh.display(),
+            mesh.len(),
+            loaded.as_secs_f64() * 1e3,
+            rayon::current_num_threads()
+        );
+        let sets = if a.rays.is_empty() {
+            let teapot = match a.camera {
+                Some(CameraArg::Teapot) => true,
+                Some(CameraArg::Bunny) => false,
+                None => a.mesh.to_string_lossy().contains("teapot"),
+            };
+            let cam = if teapot {
+                prism::bench::TEAPOT_CAMERA
+            } else {
+                prism::bench::BUNNY_CAMERA
+            };
+            vec![
+                prism::bench::primary(&cam, 640, 480),
+                prism::bench::incoherent(&mesh, 1_000_000, 1),
+            ]
+        } else {
+            let mut sets = Vec::new();
+            for p in &a.rays {
+                match prism::bench::read_rays(p) {
+                    Ok(s) => sets.push(s),
+                    Err(e) => {
+                        return fail(
+                            "prism::io::rays",
+                            e,
+                            "ray files hold an i64 count, then six f32 per ray",
+                        );
+                    }
+                }
+            }
+            sets
+        };
+        for set in &sets {
+            let m = prism::bench::measure(&mesh, set, a.reps as usize);
+            println!(
+                "{}: {} rays, {:.2} Mrays/s, hit {:.1}%",
+                set.name,
+                m.rays,
+                m.mrays_per_second(),
+                m.hit_percent()
+            );
+        }
+        ExitCode::SUCCESS
+    })
 }
 
 /// 1234567 as "1,234,567".

@@ -6,6 +6,7 @@
 pub mod boxes;
 pub mod cylinder;
 pub mod disc;
+pub mod mesh;
 pub mod plane;
 pub mod poly;
 pub mod sphere;
@@ -38,6 +39,8 @@ pub struct LocalHit {
     pub uv: DVec2,
     /// Which part was hit, where a shape has parts (a mesh's triangle, a box's face).
     pub part: u32,
+    /// Which of a mesh's textures the part has (0: the object's own).
+    pub texture: u16,
 }
 
 impl LocalHit {
@@ -49,6 +52,7 @@ impl LocalHit {
             shading: normal,
             uv,
             part,
+            texture: 0,
         }
     }
 }
@@ -112,6 +116,8 @@ pub enum Shape {
     Disc(Disc),
     /// Boxed: a smooth triangle is the largest shape by far.
     Triangle(Box<Triangle>),
+    /// Shared: every object made from one mesh uses the same triangles and tree.
+    Mesh(std::sync::Arc<mesh::Mesh>),
 }
 
 impl Shape {
@@ -120,6 +126,7 @@ impl Shape {
         match self {
             Shape::Sphere(s) => s.intersect(ray, tmin, tmax),
             Shape::Plane(p) => p.intersect(ray, tmin, tmax),
+            Shape::Mesh(m) => m.intersect(ray, tmin, tmax).0,
             _ => self.crossings(ray).nearest(tmin, tmax),
         }
     }
@@ -134,6 +141,7 @@ impl Shape {
             Shape::Torus(t) => t.crossings(ray),
             Shape::Disc(d) => d.crossings(ray),
             Shape::Triangle(t) => t.crossings(ray),
+            Shape::Mesh(m) => m.crossings(ray),
         }
     }
 
@@ -150,6 +158,8 @@ impl Shape {
             Shape::Torus(t) => t.inside(p) != inverse,
             Shape::Disc(d) => d.inside(p) != inverse,
             Shape::Triangle(_) => false,
+            // Without an inside_vector a mesh has no inside, inverted or not.
+            Shape::Mesh(m) => m.inside_vector.is_some() && m.inside(p) != inverse,
         }
     }
 
@@ -163,6 +173,7 @@ impl Shape {
             Shape::Torus(t) => t.bounds(),
             Shape::Disc(d) => d.bounds(),
             Shape::Triangle(t) => t.bounds(),
+            Shape::Mesh(m) => m.bounds,
         }
     }
 
@@ -175,6 +186,7 @@ impl Shape {
             Shape::Torus(_) => "torus",
             Shape::Disc(_) => "disc",
             Shape::Triangle(_) => "triangle",
+            Shape::Mesh(_) => "mesh",
         }
     }
 }

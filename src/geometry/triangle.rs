@@ -49,6 +49,7 @@ impl Shear {
 
 /// The parameter and barycentric weights (of a, b, c) where the ray crosses triangle a b c,
 /// within `(tmin, tmax)`; both windings count.
+#[inline]
 pub fn intersect(
     origin: DVec3,
     shear: &Shear,

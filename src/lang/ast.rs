@@ -21,12 +21,23 @@ pub enum Element {
     Semicolon(Span),
     /// `[ ... ]`, the entries of colour maps and similar lists.
     Bracket(Rc<Bracket>),
+    /// `<1, 2, 3>, <4, 5, 6>, ...`: a run of plain number vectors in a mesh2 list.
+    Numbers(Rc<NumberRun>),
     Directive(Rc<Directive>),
+}
+
+/// Vectors of plain numbers, with the span of each.
+#[derive(Debug)]
+pub struct NumberRun {
+    pub vectors: Vec<LiteralVector>,
+    pub spans: Vec<Span>,
+    pub span: Span,
 }
 
 impl Element {
     pub fn span(&self) -> Span {
         match self {
+            Element::Numbers(n) => n.span,
             Element::Block(b) => b.span,
             Element::Keyword(k) => k.span,
             Element::Expr(e) => e.span(),

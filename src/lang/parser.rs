@@ -278,6 +278,7 @@ impl Builder {
                 body: self.elements(p.into_inner())?,
                 span,
             })),
+            Rule::number_run => Element::Numbers(Rc::new(self.number_run(p.as_str(), span))),
             _ => Element::Directive(Rc::new(self.directive(p)?)),
         })
     }
@@ -285,6 +286,12 @@ impl Builder {
     fn block(&self, p: Pair<Rule>) -> PResult<Block> {
         let span = self.span(&p);
         let mut inner = p.into_inner();
+        if inner
+            .peek()
+            .is_some_and(|q| q.as_rule() == Rule::list_block)
+        {
+            return self.block(inner.next().expect("peeked"));
+        }
         let kw = inner.next().expect("block starts with its keyword");
         Ok(Block {
             keyword: Keyword {
@@ -294,6 +301,87 @@ impl Builder {
             body: self.elements(inner)?,
             span,
         })
+    }
+
+    /// The vectors of a `number_run` token: the grammar has checked its text is `<n, n, ...>`
+    /// runs separated by commas, with whitespace and comments between; this reads the numbers.
+    fn number_run(&self, text: &str, span: Span) -> NumberRun {
+        let bytes = text.as_bytes();
+        let mut vectors = Vec::new();
+        let mut spans = Vec::new();
+        let mut i = 0;
+        let skip = |i: &mut usize| {
+            while *i < bytes.len() {
+                match bytes[*i] {
+                    b' ' | b'\t'..=b'\r' | b',' => *i += 1,
+                    b'/' if bytes.get(*i + 1) == Some(&b'/') => {
+                        while *i < bytes.len() && bytes[*i] != b'\n' {
+                            *i += 1;
+                        }
+                    }
+                    b'/' if bytes.get(*i + 1) == Some(&b'*') => {
+                        let mut depth = 0usize;
+                        while *i < bytes.len() {
+                            if bytes[*i] == b'/' && bytes.get(*i + 1) == Some(&b'*') {
+                                depth += 1;
+                                *i += 2;
+                            } else if bytes[*i] == b'*' && bytes.get(*i + 1) == Some(&b'/') {
+                                depth -= 1;
+                                *i += 2;
+                                if depth == 0 {
+                                    break;
+                                }
+                            } else {
+                                *i += 1;
+                            }
+                        }
+                    }
+                    _ if text.is_char_boundary(*i) && text[*i..].starts_with('\u{FEFF}') => *i += 3,
+                    _ => break,
+                }
+            }
+        };
+        while i < bytes.len() {
+            skip(&mut i);
+            if i >= bytes.len() {
+                break;
+            }
+            // At a `<`.
+            let start = i;
+            i += 1;
+            let mut v = LiteralVector {
+                len: 0,
+                values: [0.0; 5],
+            };
+            loop {
+                skip(&mut i);
+                if i >= bytes.len() || bytes[i] == b'>' {
+                    i += 1;
+                    break;
+                }
+                let n0 = i;
+                while i < bytes.len()
+                    && matches!(bytes[i], b'0'..=b'9' | b'.' | b'-' | b'+' | b'e' | b'E')
+                {
+                    i += 1;
+                }
+                if (v.len as usize) < 5 {
+                    v.values[v.len as usize] = parse_number(&text[n0..i]);
+                    v.len += 1;
+                }
+            }
+            vectors.push(v);
+            spans.push(Span::new(
+                self.file,
+                span.start as usize + start,
+                span.start as usize + i,
+            ));
+        }
+        NumberRun {
+            vectors,
+            spans,
+            span,
+        }
     }
 
     fn name(&self, p: &Pair<Rule>) -> Name {

@@ -18,6 +18,8 @@ pub struct Leaf {
     /// `None` when the shape is already in world space.
     pub xform: Option<Transform>,
     pub material: u32,
+    /// The materials of a mesh's own textures (mesh2 `texture_list`, per-triangle textures).
+    pub slot_materials: Vec<u32>,
     pub interior: u32,
     pub inverse: bool,
 }
@@ -57,6 +59,18 @@ pub struct Hit {
 }
 
 impl Leaf {
+    /// The material of a mesh triangle's texture slot (0: the object's own).
+    fn material_of(&self, slot: u16) -> u32 {
+        if slot == 0 {
+            self.material
+        } else {
+            self.slot_materials
+                .get(slot as usize - 1)
+                .copied()
+                .unwrap_or(self.material)
+        }
+    }
+
     fn local_ray(&self, ray: &Ray) -> (Ray, f64) {
         match &self.xform {
             None => (*ray, 1.0),
@@ -87,7 +101,7 @@ impl Leaf {
             point,
             normal: normal * sign,
             shading: shading * sign,
-            material: self.material,
+            material: self.material_of(h.texture),
             interior: self.interior,
             prim: 0,
             uv: h.uv,
@@ -98,15 +112,42 @@ impl Leaf {
     pub fn nearest(&self, ray: &Ray, tmax: f64, stats: &mut Stats) -> Option<Hit> {
         stats.count_test(&self.shape);
         let (local, scale) = self.local_ray(ray);
-        let h = self.shape.intersect(&local, 0.0, tmax * scale)?;
+        let h = match &self.shape {
+            Shape::Mesh(m) => {
+                let (h, tests) = m.intersect(&local, 0.0, tmax * scale);
+                stats.triangle_tests += tests;
+                h
+            }
+            shape => shape.intersect(&local, 0.0, tmax * scale),
+        }?;
         Some(self.to_world(h, scale))
+    }
+
+    /// Whether the shape lies on the ray before `tmax` (shadow rays: any hit will do).
+    pub fn any_hit(&self, ray: &Ray, tmax: f64, stats: &mut Stats) -> bool {
+        match &self.shape {
+            Shape::Mesh(m) => {
+                stats.count_test(&self.shape);
+                let (local, scale) = self.local_ray(ray);
+                m.any_hit(&local, 0.0, tmax * scale)
+            }
+            _ => self.nearest(ray, tmax, stats).is_some(),
+        }
     }
 
     fn all(&self, ray: &Ray, out: &mut Vec<Hit>, stats: &mut Stats) {
         stats.count_test(&self.shape);
         let (local, scale) = self.local_ray(ray);
-        for h in self.shape.crossings(&local).iter() {
-            out.push(self.to_world(h, scale));
+        match &self.shape {
+            // Every crossing: a mesh in solid geometry may have many.
+            Shape::Mesh(m) => m.all(&local, f64::NEG_INFINITY, |h| {
+                out.push(self.to_world(m.local_hit(&local, h), scale));
+            }),
+            shape => {
+                for h in shape.crossings(&local).iter() {
+                    out.push(self.to_world(h, scale));
+                }
+            }
         }
     }
 
@@ -132,6 +173,14 @@ impl Part {
         match self {
             Part::Leaf(l) => l.inside(p),
             Part::Csg(c) => c.inside(p),
+        }
+    }
+
+    /// Whether the part lies on the ray before `tmax`.
+    pub fn any_hit(&self, ray: &Ray, tmax: f64, scratch: &mut Vec<Hit>, stats: &mut Stats) -> bool {
+        match self {
+            Part::Leaf(l) => l.any_hit(ray, tmax, stats),
+            Part::Csg(_) => self.nearest(ray, tmax, scratch, stats).is_some(),
         }
     }
 
@@ -221,6 +270,7 @@ mod tests {
             shape,
             xform: None,
             material: 0,
+            slot_materials: Vec::new(),
             interior: 0,
             inverse,
         })

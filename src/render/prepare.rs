@@ -137,10 +137,12 @@ impl Builder {
                     Some(i) => i,
                     None => self.interior(Interior::default()),
                 };
+                let slot_materials = obj.mesh_textures.iter().map(|t| self.material(t)).collect();
                 Part::Leaf(Leaf {
                     shape: shape.clone(),
                     xform: (!obj.transform.is_identity()).then_some(obj.transform),
                     material,
+                    slot_materials,
                     interior,
                     inverse,
                 })

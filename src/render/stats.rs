@@ -24,6 +24,8 @@ pub struct Stats {
     pub supersamples: u64,
     /// Ray-shape intersection tests, by shape (see `SHAPE_NAMES`).
     pub tests: [u64; 8],
+    /// Triangles tested inside meshes.
+    pub triangle_tests: u64,
     /// Rays cut short by max_trace_level or adc_bailout.
     pub depth_cutoffs: u64,
 }
@@ -63,6 +65,7 @@ fn shape_index(shape: &Shape) -> usize {
         Shape::Torus(_) => 4,
         Shape::Disc(_) => 5,
         Shape::Triangle(_) => 6,
+        Shape::Mesh(_) => 7,
     }
 }
 
@@ -77,6 +80,7 @@ impl AddAssign for Stats {
         for (a, b) in self.tests.iter_mut().zip(o.tests) {
             *a += b;
         }
+        self.triangle_tests += o.triangle_tests;
         self.depth_cutoffs += o.depth_cutoffs;
     }
 }

@@ -163,8 +163,7 @@ impl<'a> Tracer<'a> {
         let scratch = &mut self.scratch;
         for &i in &p.infinite {
             let prim = &p.prims[i as usize];
-            if Self::visible(prim, RayKind::Shadow)
-                && Self::hit_prim(stats, scratch, prim, i, ray, tmax).is_some()
+            if Self::visible(prim, RayKind::Shadow) && prim.part.any_hit(ray, tmax, scratch, stats)
             {
                 return true;
             }
@@ -175,7 +174,7 @@ impl<'a> Tracer<'a> {
                 let i = p.finite[item as usize];
                 let prim = &p.prims[i as usize];
                 if Self::visible(prim, RayKind::Shadow)
-                    && Self::hit_prim(stats, scratch, prim, i, ray, tmax).is_some()
+                    && prim.part.any_hit(ray, tmax, scratch, stats)
                 {
                     hit = true;
                     return Visit::Stop;

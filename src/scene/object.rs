@@ -50,6 +50,9 @@ pub struct Object {
     /// Light sources inside a union: they move with it, and join the scene's lights when the
     /// object is placed.
     pub lights: Vec<Light>,
+    /// A mesh's own textures (mesh2 `texture_list`, textures of its triangles): texture slot
+    /// `k` of a triangle is `mesh_textures[k - 1]`.
+    pub mesh_textures: Vec<Arc<Texture>>,
 }
 
 impl Object {
@@ -62,6 +65,7 @@ impl Object {
             flags: ObjectFlags::default(),
             source,
             lights: Vec::new(),
+            mesh_textures: Vec::new(),
         }
     }
 
@@ -74,6 +78,9 @@ impl Object {
         }
         for l in &mut self.lights {
             l.transform(t);
+        }
+        for tex in &mut self.mesh_textures {
+            Arc::make_mut(tex).transform(t);
         }
         if let Geometry::Csg(_, children) = &mut self.geometry {
             for c in children {

@@ -69,19 +69,6 @@ const UNSUPPORTED: &[&str] = &[
     "lemon",
 ];
 
-/// Shapes POV-Ray has that Prism will support but this build does not yet.
-const NOT_YET: &[&str] = &[
-    "box",
-    "cylinder",
-    "cone",
-    "torus",
-    "disc",
-    "triangle",
-    "smooth_triangle",
-    "mesh",
-    "mesh2",
-];
-
 const OBJECT_MODIFIERS: &[&str] = &[
     "translate",
     "rotate",
@@ -285,6 +272,8 @@ fn is_object_keyword(k: &str) -> bool {
             | "disc"
             | "triangle"
             | "smooth_triangle"
+            | "mesh"
+            | "mesh2"
             | "object"
             | "union"
             | "merge"
@@ -356,6 +345,11 @@ impl Evaluator<'_> {
                 "a `[ ... ]` entry outside a map",
             )
             .at(b.span, "not inside a color_map")),
+            Element::Numbers(n) => Err(Diagnostic::error(
+                "prism::eval::stray_value",
+                "a list of vectors cannot stand on its own here",
+            )
+            .at(n.span, "vectors where a statement is expected")),
             Element::Directive(_) => unreachable!("the cursor runs directives"),
         }
     }
@@ -385,16 +379,6 @@ impl Evaluator<'_> {
     fn unknown_statement(&self, k: &Keyword) -> Diagnostic {
         if UNSUPPORTED.contains(&k.name) {
             return unsupported(k);
-        }
-        if NOT_YET.contains(&k.name) {
-            return Diagnostic::error(
-                "prism::unsupported::shape",
-                format!(
-                    "`{}` is a POV-Ray shape this build of Prism does not support yet",
-                    k.name
-                ),
-            )
-            .at(k.span, "not supported yet");
         }
         let mut d = Diagnostic::error(
             "prism::eval::unexpected_keyword",
@@ -965,6 +949,12 @@ impl Evaluator<'_> {
             });
         }
         self.count_object(b.span)?;
+        if k == "mesh" {
+            return Ok(ObjectOrLight::Object(Box::new(self.mesh_block(b)?)));
+        }
+        if k == "mesh2" {
+            return Ok(ObjectOrLight::Object(Box::new(self.mesh2_block(b)?)));
+        }
         let obj = self.in_block(&b.body, |ev| {
             let mut obj = match k {
                 "sphere" => {
@@ -1172,7 +1162,7 @@ impl Evaluator<'_> {
     }
 
     /// The modifiers of any object (and, in CSG, its child objects), to the end of the block.
-    fn object_modifiers(&mut self, obj: &mut Object, block: &str) -> EResult<()> {
+    pub(super) fn object_modifiers(&mut self, obj: &mut Object, block: &str) -> EResult<()> {
         while let Some(el) = self.next()? {
             match &el {
                 Element::Block(b) => {
@@ -1242,7 +1232,6 @@ impl Evaluator<'_> {
                             .at(b.span, "here")
                             .help("put the light and the shape in a union to move them together"));
                         }
-                        _ if NOT_YET.contains(&k) => return Err(self.unknown_statement(&b.keyword)),
                         _ if UNSUPPORTED.contains(&k) => return Err(unsupported(&b.keyword)),
                         _ => {
                             return Err(self.unexpected(
@@ -1724,7 +1713,7 @@ fn unsupported(k: &Keyword) -> Diagnostic {
     .help("see docs/porting.md for what Prism supports and how to work around the rest")
 }
 
-fn describe(el: &Element) -> String {
+pub(super) fn describe(el: &Element) -> String {
     match el {
         Element::Block(b) => format!("a `{}` block", b.keyword.name),
         Element::Keyword(k) => format!("`{}`", k.name),
@@ -1732,6 +1721,7 @@ fn describe(el: &Element) -> String {
         Element::Comma(_) => "`,`".into(),
         Element::Semicolon(_) => "`;`".into(),
         Element::Bracket(_) => "a `[ ... ]` entry".into(),
+        Element::Numbers(_) => "a list of vectors".into(),
         Element::Directive(_) => "a directive".into(),
     }
 }

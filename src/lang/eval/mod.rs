@@ -14,6 +14,7 @@ mod build;
 pub mod builtin;
 mod directive;
 mod expr;
+mod mesh;
 pub mod scope;
 pub mod value;
 
@@ -121,8 +122,10 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
                 Ok(t) => (
                     name,
                     t,
-                    path.parent()
-                        .map_or_else(|| PathBuf::from("."), Path::to_path_buf),
+                    match path.parent() {
+                        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+                        _ => PathBuf::from("."),
+                    },
                 ),
                 Err(e) => {
                     return Err(LoadFailure {
@@ -173,7 +176,7 @@ fn run(
     options: LoadOptions,
 ) -> Result<Loaded, LoadFailure> {
     let mut sources = SourceMap::new();
-    let path = dir.join(&name);
+    let path = dir.join(Path::new(&name).file_name().unwrap_or_default());
     let file = sources.add(&path, name, text.into());
     let body = match parse_file(&sources.file(file).text.clone(), file) {
         Ok(b) => b,

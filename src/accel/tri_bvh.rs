@@ -1,0 +1,546 @@
+//! The BVH over a mesh's triangles: binned SAH build (16 bins on each axis, leaves of at most 4
+//! triangles; Wald 2007), built in parallel for large meshes, flattened depth-first into 32-byte
+//! nodes (the first child follows its parent), traversed nearest child first with a fixed stack.
+//! Boxes are stored in f32, rounded outward, and tested in f64, so no ray slips past a box.
+//!
+//! The builder only orders triangles: it returns the permutation, and the mesh stores its
+//! triangles in leaf order so a leaf's triangles are contiguous.
+
+use glam::{DVec3, Vec3A, Vec4};
+
+use super::simd;
+use crate::math::Aabb;
+
+const BINS: usize = 16;
+pub const MAX_LEAF: usize = 4;
+/// The traversal stack; the build keeps the depth below it.
+pub const STACK: usize = 64;
+/// Subtrees at least this large are built on another thread.
+const PARALLEL: usize = 4096;
+
+/// 32 bytes, 16-aligned: an f32 box as two 4-lane vectors (each loads in one instruction), the
+/// fourth lanes holding, as bits, the first triangle and the count of a leaf, or the second
+/// child's index of an inner node (`count == 0`), and the split axis.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
+pub struct Node {
+    lo: Vec4,
+    hi: Vec4,
+}
+
+const _: () = assert!(std::mem::size_of::<Node>() == 32);
+
+impl Node {
+    fn new(min: [f32; 3], max: [f32; 3], offset: u32, count: u16, axis: u16) -> Node {
+        Node {
+            lo: Vec4::new(min[0], min[1], min[2], f32::from_bits(offset)),
+            hi: Vec4::new(
+                max[0],
+                max[1],
+                max[2],
+                f32::from_bits(count as u32 | (axis as u32) << 16),
+            ),
+        }
+    }
+
+    /// A leaf's first triangle, or an inner node's second child.
+    #[inline(always)]
+    pub fn offset(&self) -> u32 {
+        self.lo.w.to_bits()
+    }
+
+    fn set_offset(&mut self, offset: u32) {
+        self.lo.w = f32::from_bits(offset);
+    }
+
+    /// A leaf's triangle count; 0 for an inner node.
+    #[inline(always)]
+    pub fn count(&self) -> u16 {
+        (self.hi.w.to_bits() & 0xFFFF) as u16
+    }
+
+    pub fn axis(&self) -> u16 {
+        (self.hi.w.to_bits() >> 16) as u16
+    }
+
+    #[inline]
+    pub fn min(&self) -> DVec3 {
+        DVec3::new(self.lo.x as f64, self.lo.y as f64, self.lo.z as f64)
+    }
+
+    #[inline]
+    pub fn max(&self) -> DVec3 {
+        DVec3::new(self.hi.x as f64, self.hi.y as f64, self.hi.z as f64)
+    }
+
+    /// The ray's entry distance into the box, if it enters before `tmax` (f64, for tests).
+    #[inline]
+    pub fn entry(&self, origin: DVec3, inv_dir: DVec3, tmax: f64) -> Option<f64> {
+        let t0 = (self.min() - origin) * inv_dir;
+        let t1 = (self.max() - origin) * inv_dir;
+        let near = t0.min(t1).max_element().max(0.0);
+        // Widened by the rounding of the slab products (Ize, "Robust BVH Ray Traversal", 2013).
+        let far = t0.max(t1).min_element().min(tmax) * (1.0 + 4.0 * f64::EPSILON);
+        (near <= far).then_some(near)
+    }
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct TriBvh {
+    pub nodes: Vec<Node>,
+}
+
+/// f32 bounds that contain the f64 ones.
+fn round_out(b: &Aabb) -> ([f32; 3], [f32; 3]) {
+    let down = |x: f64| {
+        let f = x as f32;
+        if f as f64 > x { f.next_down() } else { f }
+    };
+    let up = |x: f64| {
+        let f = x as f32;
+        if (f as f64) < x { f.next_up() } else { f }
+    };
+    (
+        [down(b.min.x), down(b.min.y), down(b.min.z)],
+        [up(b.max.x), up(b.max.y), up(b.max.z)],
+    )
+}
+
+struct Item {
+    bounds: Aabb,
+    centre: DVec3,
+}
+
+enum Tree {
+    Leaf {
+        bounds: Aabb,
+        first: usize,
+        count: usize,
+    },
+    Inner {
+        bounds: Aabb,
+        axis: usize,
+        left: Box<Tree>,
+        right: Box<Tree>,
+    },
+}
+
+impl TriBvh {
+    /// Builds over triangles given by their corners; returns the tree and the order in which
+    /// the triangles must be stored (`order[i]` is the original index of stored triangle `i`).
+    pub fn build(tris: &[[DVec3; 3]]) -> (TriBvh, Vec<u32>) {
+        let items: Vec<Item> = tris
+            .iter()
+            .map(|t| {
+                let b = Aabb::from_points(*t);
+                Item {
+                    bounds: b,
+                    centre: b.centre(),
+                }
+            })
+            .collect();
+        let mut order: Vec<u32> = (0..tris.len() as u32).collect();
+        if tris.is_empty() {
+            return (TriBvh::default(), order);
+        }
+        let tree = build_tree(&items, &mut order, 0, 0);
+        let mut nodes = Vec::with_capacity(2 * tris.len() / MAX_LEAF + 1);
+        flatten(&tree, &mut nodes);
+        (TriBvh { nodes }, order)
+    }
+
+    pub fn bounds(&self) -> Aabb {
+        self.nodes
+            .first()
+            .map_or(Aabb::EMPTY, |n| Aabb::new(n.min(), n.max()))
+    }
+
+    /// Depth of the deepest leaf (for tests and statistics).
+    pub fn depth(&self) -> usize {
+        fn go(nodes: &[Node], i: usize) -> usize {
+            let n = &nodes[i];
+            if n.count() > 0 {
+                1
+            } else {
+                1 + go(nodes, i + 1).max(go(nodes, n.offset() as usize))
+            }
+        }
+        if self.nodes.is_empty() {
+            0
+        } else {
+            go(&self.nodes, 0)
+        }
+    }
+
+    /// Visits the leaves whose boxes the ray enters before `tmax`, nearest first.
+    /// `leaf(first, count, tmax)` tests the leaf's triangles and returns the new `tmax` (the
+    /// same value if nothing closer was hit), or `None` to stop (any-hit queries).
+    ///
+    /// Boxes are tested in f32 from a point moved along the ray to where it enters the root box
+    /// (so the origin's rounding is relative to the mesh, however far away the ray starts); the
+    /// leaf tests see the caller's f64 ray and distances.
+    #[inline]
+    pub fn traverse(
+        &self,
+        origin: DVec3,
+        dir: DVec3,
+        tmax: f64,
+        mut leaf: impl FnMut(usize, usize, f64) -> Option<f64>,
+    ) {
+        let nodes = &self.nodes[..];
+        let Some(root) = nodes.first() else {
+            return;
+        };
+        let inv = dir.recip();
+        let Some(t_root) = root.entry(origin, inv, tmax) else {
+            return;
+        };
+        // Start just before the root box, in f32 and relative to there.
+        let extent = (root.max() - root.min()).max_element();
+        let shift = (t_root - extent * 1e-3).max(0.0);
+        let o = (origin + dir * shift).as_vec3a();
+        // A zero component would make 0 * inf = NaN in the slab test: use a huge finite one.
+        let inv32 = Vec3A::new(
+            finite_recip(dir.x),
+            finite_recip(dir.y),
+            finite_recip(dir.z),
+        );
+        let pray = simd::PairRay::new(o.to_array(), inv32.to_array());
+        let mut tmax64 = tmax;
+        let mut tmax32 = to_local(tmax64, shift);
+        let mut stack = [(0u32, 0.0f32); STACK];
+        let mut sp = 0usize;
+        let mut index = 0usize;
+        loop {
+            let n = &nodes[index];
+            if n.count() > 0 {
+                match leaf(n.offset() as usize, n.count() as usize, tmax64) {
+                    Some(t) => {
+                        tmax64 = t;
+                        tmax32 = to_local(t, shift);
+                    }
+                    None => return,
+                }
+            } else {
+                let (a, b) = (index + 1, n.offset() as usize);
+                let (na, nb) = (&nodes[a], &nodes[b]);
+                let (ta, tb) = simd::entry_pair(na.lo, na.hi, nb.lo, nb.hi, &pray, tmax32);
+                let (ha, hb) = (ta < f32::INFINITY, tb < f32::INFINITY);
+                if ha && hb {
+                    let (near, far, tfar) = if ta <= tb { (a, b, tb) } else { (b, a, ta) };
+                    stack[sp] = (far as u32, tfar);
+                    sp += 1;
+                    index = near;
+                    continue;
+                } else if ha {
+                    index = a;
+                    continue;
+                } else if hb {
+                    index = b;
+                    continue;
+                }
+            }
+            // Pop the next subtree that can still hold something closer.
+            loop {
+                if sp == 0 {
+                    return;
+                }
+                sp -= 1;
+                let (i, t) = stack[sp];
+                if t <= tmax32 {
+                    index = i as usize;
+                    break;
+                }
+            }
+        }
+    }
+}
+
+impl TriBvh {
+    /// pbrt's traversal, for comparison: a node's own box is tested when it is visited, and
+    /// the child on the near side of the split axis (by the ray's sign) goes first.
+    #[inline]
+    pub fn traverse_by_axis(
+        &self,
+        origin: DVec3,
+        dir: DVec3,
+        tmax: f64,
+        mut leaf: impl FnMut(usize, usize, f64) -> Option<f64>,
+    ) {
+        let nodes = &self.nodes[..];
+        let Some(root) = nodes.first() else {
+            return;
+        };
+        let inv = dir.recip();
+        let Some(t_root) = root.entry(origin, inv, tmax) else {
+            return;
+        };
+        let extent = (root.max() - root.min()).max_element();
+        let shift = (t_root - extent * 1e-3).max(0.0);
+        let o = (origin + dir * shift).as_vec3a();
+        let inv32 = Vec3A::new(
+            finite_recip(dir.x),
+            finite_recip(dir.y),
+            finite_recip(dir.z),
+        );
+        let neg = [dir.x < 0.0, dir.y < 0.0, dir.z < 0.0];
+        let mut tmax64 = tmax;
+        let mut tmax32 = to_local(tmax64, shift);
+        let mut stack = [0u32; STACK];
+        let mut sp = 0usize;
+        let mut index = 0usize;
+        loop {
+            let n = &nodes[index];
+            let t0 = (Vec3A::from_vec4(n.lo) - o) * inv32;
+            let t1 = (Vec3A::from_vec4(n.hi) - o) * inv32;
+            let near = t0.min(t1).max_element().max(0.0);
+            let far = t0.max(t1).min_element().min(tmax32) * (1.0 + 8.0 * f32::EPSILON);
+            if near <= far {
+                if n.count() > 0 {
+                    match leaf(n.offset() as usize, n.count() as usize, tmax64) {
+                        Some(t) => {
+                            tmax64 = t;
+                            tmax32 = to_local(t, shift);
+                        }
+                        None => return,
+                    }
+                } else if neg[n.axis() as usize] {
+                    stack[sp] = (index + 1) as u32;
+                    sp += 1;
+                    index = n.offset() as usize;
+                    continue;
+                } else {
+                    stack[sp] = n.offset();
+                    sp += 1;
+                    index += 1;
+                    continue;
+                }
+            }
+            if sp == 0 {
+                return;
+            }
+            sp -= 1;
+            index = stack[sp] as usize;
+        }
+    }
+}
+
+/// `1 / x`, finite: a zero becomes a huge value of the same sign.
+#[inline]
+fn finite_recip(x: f64) -> f32 {
+    let r = (1.0 / x) as f32;
+    if r.is_finite() {
+        r
+    } else {
+        1e30f32.copysign(x as f32)
+    }
+}
+
+/// A distance along the ray, from the shifted f32 origin, rounded up so no box is cut short.
+#[inline]
+fn to_local(t: f64, shift: f64) -> f32 {
+    if t.is_infinite() {
+        return f32::INFINITY;
+    }
+    let l = (t - shift) as f32;
+    l.next_up().max(0.0) * (1.0 + 4.0 * f32::EPSILON)
+}
+
+fn bounds_of(items: &[Item], idx: &[u32]) -> (Aabb, Aabb) {
+    let mut b = Aabb::EMPTY;
+    let mut c = Aabb::EMPTY;
+    for &i in idx {
+        let it = &items[i as usize];
+        b = b.union(it.bounds);
+        c = c.union(Aabb::new(it.centre, it.centre));
+    }
+    (b, c)
+}
+
+fn build_tree(items: &[Item], idx: &mut [u32], first: usize, depth: usize) -> Tree {
+    let (bounds, centres) = bounds_of(items, idx);
+    let n = idx.len();
+    if n <= MAX_LEAF || depth >= STACK - 4 {
+        return Tree::Leaf {
+            bounds,
+            first,
+            count: n,
+        };
+    }
+    let extent = centres.extent();
+    // The best split over all three axes: (cost, axis, bin).
+    let mut best = (f64::INFINITY, 0usize, 0usize);
+    for axis in 0..3 {
+        if extent[axis].is_nan() || extent[axis] <= 0.0 {
+            continue;
+        }
+        let lo = centres.min[axis];
+        let scale = BINS as f64 / extent[axis];
+        let mut counts = [0usize; BINS];
+        let mut boxes = [Aabb::EMPTY; BINS];
+        for &i in idx.iter() {
+            let it = &items[i as usize];
+            let b = (((it.centre[axis] - lo) * scale) as usize).min(BINS - 1);
+            counts[b] += 1;
+            boxes[b] = boxes[b].union(it.bounds);
+        }
+        let mut right_area = [0.0; BINS];
+        let mut right_count = [0usize; BINS];
+        let (mut acc, mut cnt) = (Aabb::EMPTY, 0);
+        for b in (1..BINS).rev() {
+            acc = acc.union(boxes[b]);
+            cnt += counts[b];
+            right_area[b] = acc.surface_area();
+            right_count[b] = cnt;
+        }
+        let (mut acc, mut cnt) = (Aabb::EMPTY, 0);
+        for b in 0..BINS - 1 {
+            acc = acc.union(boxes[b]);
+            cnt += counts[b];
+            if cnt == 0 || right_count[b + 1] == 0 {
+                continue;
+            }
+            let cost =
+                acc.surface_area() * cnt as f64 + right_area[b + 1] * right_count[b + 1] as f64;
+            if cost < best.0 {
+                best = (cost, axis, b);
+            }
+        }
+    }
+    let mid = if best.0.is_finite() {
+        let (_, axis, bin) = best;
+        let lo = centres.min[axis];
+        let scale = BINS as f64 / extent[axis];
+        let mut l = 0;
+        for i in 0..n {
+            let c = items[idx[i] as usize].centre[axis];
+            if ((((c - lo) * scale) as usize).min(BINS - 1)) <= bin {
+                idx.swap(i, l);
+                l += 1;
+            }
+        }
+        l
+    } else {
+        0
+    };
+    // Coincident centres, or a degenerate split: halve the list.
+    let (mid, axis) = if mid == 0 || mid == n {
+        let axis = if extent.x >= extent.y && extent.x >= extent.z {
+            0
+        } else if extent.y >= extent.z {
+            1
+        } else {
+            2
+        };
+        idx.select_nth_unstable_by(n / 2, |a, b| {
+            items[*a as usize].centre[axis].total_cmp(&items[*b as usize].centre[axis])
+        });
+        (n / 2, axis)
+    } else {
+        (mid, best.1)
+    };
+    let (li, ri) = idx.split_at_mut(mid);
+    let (left, right) = if n >= PARALLEL {
+        rayon::join(
+            || build_tree(items, li, first, depth + 1),
+            || build_tree(items, ri, first + mid, depth + 1),
+        )
+    } else {
+        (
+            build_tree(items, li, first, depth + 1),
+            build_tree(items, ri, first + mid, depth + 1),
+        )
+    };
+    Tree::Inner {
+        bounds,
+        axis,
+        left: Box::new(left),
+        right: Box::new(right),
+    }
+}
+
+fn flatten(tree: &Tree, out: &mut Vec<Node>) {
+    let index = out.len();
+    match tree {
+        Tree::Leaf {
+            bounds,
+            first,
+            count,
+        } => {
+            let (min, max) = round_out(bounds);
+            out.push(Node::new(min, max, *first as u32, *count as u16, 0));
+        }
+        Tree::Inner {
+            bounds,
+            axis,
+            left,
+            right,
+        } => {
+            let (min, max) = round_out(bounds);
+            out.push(Node::new(min, max, 0, 0, *axis as u16));
+            flatten(left, out);
+            let next = out.len() as u32;
+            out[index].set_offset(next);
+            flatten(right, out);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid(n: usize) -> Vec<[DVec3; 3]> {
+        let mut v = Vec::new();
+        for i in 0..n {
+            for j in 0..n {
+                let o = DVec3::new(i as f64, j as f64, ((i * 7 + j * 3) % 5) as f64 * 0.1);
+                v.push([o, o + DVec3::X, o + DVec3::Y]);
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn every_triangle_is_in_one_leaf_and_leaves_are_small() {
+        let tris = grid(40);
+        let (bvh, order) = TriBvh::build(&tris);
+        let mut sorted = order.clone();
+        sorted.sort();
+        assert_eq!(sorted, (0..1600).collect::<Vec<u32>>());
+        let mut covered = vec![false; 1600];
+        for n in &bvh.nodes {
+            if n.count() > 0 {
+                assert!(n.count() as usize <= MAX_LEAF);
+                for k in n.offset()..n.offset() + n.count() as u32 {
+                    assert!(!covered[k as usize]);
+                    covered[k as usize] = true;
+                }
+            }
+        }
+        assert!(covered.iter().all(|&c| c));
+        assert!(bvh.depth() < 30, "{}", bvh.depth());
+    }
+
+    #[test]
+    fn boxes_hold_their_triangles_after_rounding_to_f32() {
+        let tris: Vec<[DVec3; 3]> = (0..100)
+            .map(|i| {
+                let o = DVec3::splat(0.1 + i as f64 * 1e-3);
+                [
+                    o,
+                    o + DVec3::new(1e-7, 0.0, 0.0),
+                    o + DVec3::new(0.0, 1e-7, 0.3),
+                ]
+            })
+            .collect();
+        let (bvh, order) = TriBvh::build(&tris);
+        for n in bvh.nodes.iter().filter(|n| n.count() > 0) {
+            for k in n.offset()..n.offset() + n.count() as u32 {
+                for p in tris[order[k as usize] as usize] {
+                    assert!(p.cmpge(n.min()).all() && p.cmple(n.max()).all());
+                }
+            }
+        }
+    }
+}

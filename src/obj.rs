@@ -120,12 +120,12 @@ fn from_models(models: &[tobj::Model], smooth: bool) -> Option<Mesh> {
                     .map(|n| DVec3::new(n[0], n[1], n[2])),
             );
         } else if smooth {
-            // Area-weighted vertex normals: the sum of the unnormalised face normals.
+            // Area-weighted vertex normals: the sum of the unnormalised face normals, by OBJ's
+            // convention (counter-clockwise faces face out), as `vn` lines would be.
             let mut acc = vec![DVec3::ZERO; pos.len()];
             for f in mesh.indices.chunks_exact(3) {
                 let [a, b, c] = [f[0], f[1], f[2]].map(|i| pos[i as usize]);
-                // POV-Ray's winding: (c - a) x (b - a).
-                let n = (c - a).cross(b - a);
+                let n = (b - a).cross(c - a);
                 for &i in f {
                     acc[i as usize] += n;
                 }

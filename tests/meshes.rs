@@ -1,0 +1,241 @@
+//! Meshes: the BVH and the octree agree with brute force, smooth normals face out, declared
+//! meshes are shared, and the benchmark scenes load unmodified.
+
+mod common;
+
+use std::sync::Arc;
+
+use common::*;
+use glam::DVec3;
+use prism::geometry::Shape;
+use prism::geometry::mesh::Mesh;
+use prism::geometry::triangle::{Shear, intersect};
+use prism::math::Ray;
+use prism::scene::Geometry;
+use rayon::prelude::*;
+
+fn asset(name: &str) -> Mesh {
+    prism::obj::load(&root().join("assets").join(name), false).expect("asset loads")
+}
+
+/// The nearest hit by testing every triangle.
+fn brute_force(mesh: &Mesh, ray: &Ray) -> Option<f64> {
+    let shear = Shear::new(ray.dir);
+    let mut best = f64::INFINITY;
+    for [a, b, c] in &mesh.tris {
+        if let Some((t, _)) = intersect(ray.origin, &shear, *a, *b, *c, 0.0, best) {
+            best = t;
+        }
+    }
+    best.is_finite().then_some(best)
+}
+
+/// BVH and octree agree with each other on 100,000 random rays, and with brute force on the
+/// first `brute` of them (brute force costs rays × triangles: the big meshes check fewer).
+fn agree(name: &str, brute: usize) {
+    let mesh = asset(name);
+    let octree = mesh.with_octree();
+    let rays = 100_000;
+    let set = prism::bench::incoherent(&mesh, rays, 7);
+    let mismatches: Vec<String> = set
+        .rays
+        .par_iter()
+        .enumerate()
+        .filter_map(|(i, r)| {
+            let bvh = mesh.nearest(r, 0.0, f64::INFINITY).0.map(|h| h.t);
+            let oct = octree.nearest(r, 0.0, f64::INFINITY).0.map(|h| h.t);
+            let want = if i < brute {
+                brute_force(&mesh, r)
+            } else {
+                bvh
+            };
+            (bvh != want || oct != want)
+                .then(|| format!("ray {i}: brute {want:?}, bvh {bvh:?}, octree {oct:?}"))
+        })
+        .collect();
+    let hits = set.rays[..brute]
+        .iter()
+        .filter(|r| brute_force(&mesh, r).is_some())
+        .count();
+    assert!(
+        hits > brute / 4,
+        "{name}: only {hits} hits; the rays do not test much"
+    );
+    assert!(
+        mismatches.is_empty(),
+        "{name}: {} of {rays} rays differ, first: {}",
+        mismatches.len(),
+        mismatches[0]
+    );
+}
+
+#[test]
+fn bvh_and_octree_find_the_brute_force_nearest_hit_on_the_teapot() {
+    agree("teapot.obj", 100_000);
+}
+
+#[test]
+fn bvh_and_octree_find_the_brute_force_nearest_hit_on_the_bunny() {
+    agree("bunny.obj", 100_000);
+}
+
+#[test]
+fn bvh_and_octree_find_the_brute_force_nearest_hit_on_bunny_x4() {
+    agree("bunny_x4.obj", 25_000);
+}
+
+#[test]
+fn bvh_and_octree_find_the_brute_force_nearest_hit_on_bunny_x16() {
+    agree("bunny_x16.obj", 6_000);
+}
+
+#[test]
+fn bvh_and_octree_find_the_brute_force_nearest_hit_on_bunny_x64() {
+    agree("bunny_x64.obj", 1_500);
+}
+
+#[test]
+fn smooth_normals_of_a_closed_mesh_face_out() {
+    let mesh = prism::obj::load(&root().join("assets/bunny.obj"), true).unwrap();
+    let centre = (mesh.bounds.min + mesh.bounds.max) * 0.5;
+    let mut outward = 0;
+    for i in 0..mesh.len() {
+        let [a, b, c] = mesh.tris[i];
+        // OBJ's winding: counter-clockwise faces face out.
+        let geo = (b - a).cross(c - a).normalize();
+        let attr = mesh.attrs[i];
+        let n = (mesh.normals[attr.normals[0] as usize]
+            + mesh.normals[attr.normals[1] as usize]
+            + mesh.normals[attr.normals[2] as usize])
+            .normalize();
+        // Interpolated normals lean the same way as the faces.
+        assert!(
+            n.dot(geo) > 0.0,
+            "triangle {i}: normal {n} against face {geo}"
+        );
+        if n.dot((a + b + c) / 3.0 - centre) > 0.0 {
+            outward += 1;
+        }
+    }
+    // And they point out of the bunny (most of them away from its centre).
+    assert!(outward * 10 > mesh.len() * 7, "{outward} of {}", mesh.len());
+}
+
+#[test]
+fn degenerate_triangles_in_a_mesh_are_dropped_and_never_hit() {
+    let l = load_text(
+        "mesh { triangle { <0,0,0>, <1,0,0>, <2,0,0> } triangle { <0,0,0>, <1,0,0>, <0,1,0> } }",
+        &root(),
+    )
+    .unwrap();
+    let Geometry::Shape(Shape::Mesh(m)) = &l.scene.objects[0].geometry else {
+        panic!("not a mesh");
+    };
+    assert_eq!(m.len(), 1);
+    let along = Ray::new(DVec3::new(-1.0, 0.0, 0.0), DVec3::X);
+    let (h, _) = m.nearest(&along, 0.0, f64::INFINITY);
+    assert!(h.is_none());
+}
+
+#[test]
+fn a_declared_mesh_is_shared_by_its_objects() {
+    let l = load_text(
+        "#declare M = mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> } }
+         object { M translate x }
+         object { M rotate y*90 }",
+        &root(),
+    )
+    .unwrap();
+    let mesh_of = |i: usize| match &l.scene.objects[i].geometry {
+        Geometry::Shape(Shape::Mesh(m)) => m.clone(),
+        _ => panic!("not a mesh"),
+    };
+    assert!(Arc::ptr_eq(&mesh_of(0), &mesh_of(1)));
+}
+
+#[test]
+fn obj_meshes_load_through_the_language() {
+    let l = load_text(
+        "#declare B = mesh { obj \"assets/bunny.obj\" smooth }\nobject { B }",
+        &root(),
+    )
+    .unwrap();
+    let Geometry::Shape(Shape::Mesh(m)) = &l.scene.objects[0].geometry else {
+        panic!("not a mesh");
+    };
+    assert_eq!(m.len(), 3674);
+    assert_eq!(m.normals.len(), 1839);
+}
+
+#[test]
+fn a_bad_obj_is_reported_at_the_obj_naming_file_and_line() {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(
+        d.path().join("bad.obj"),
+        "v 0 0 0\nv 1 0 0\nv 0 x 0\nf 1 2 3\n",
+    )
+    .unwrap();
+    let f = prism::load(
+        prism::Input::Text {
+            name: "t.scn",
+            text: "mesh { obj \"bad.obj\" }",
+            dir: d.path(),
+        },
+        &prism::LoadOptions::default(),
+    )
+    .unwrap_err();
+    let e = &f.diagnostics[0];
+    assert_eq!(e.code, "prism::io::obj");
+    assert!(e.message.contains("`bad.obj` line 3"), "{}", e.message);
+    assert_eq!(e.span.map(|s| s.start), Some(11));
+}
+
+#[test]
+fn the_benchmark_scenes_load_unmodified() {
+    let dir = root().join("tests/bench");
+    for scene in [
+        "bunny_flat",
+        "bunny_smooth",
+        "teapot",
+        "teapot_mesh2",
+        "spheres",
+    ] {
+        let img = render_file(&dir.join(format!("{scene}.pov")), 64, 48, 1, &[]);
+        // Something is drawn besides the background.
+        let distinct: std::collections::HashSet<[u8; 3]> = img.pixels().map(|p| p.0).collect();
+        assert!(distinct.len() > 10, "{scene}");
+    }
+}
+
+#[test]
+fn the_big_mesh2_include_loads() {
+    // The 14 MB include of bunny_x64.pov, written here from the OBJ (as make_incs.sh does).
+    let mesh = asset("bunny_x64.obj");
+    let smooth = prism::obj::load(&root().join("assets/bunny_x64.obj"), true).unwrap();
+    let d = tempfile::tempdir().unwrap();
+    let mut text = String::from("#declare Bunny = mesh2 {\n  vertex_vectors { ");
+    // Vertices in file order: the mesh stores triangles, so write one per corner.
+    text.push_str(&format!("{},\n", mesh.len() * 3));
+    for t in &mesh.tris {
+        for v in t {
+            text.push_str(&format!("    <{:.6},{:.6},{:.6}>,\n", v.x, v.y, v.z));
+        }
+    }
+    text.push_str("  }\n  face_indices { ");
+    text.push_str(&format!("{},\n", mesh.len()));
+    for i in 0..mesh.len() {
+        text.push_str(&format!("    <{},{},{}>,\n", 3 * i, 3 * i + 1, 3 * i + 2));
+    }
+    text.push_str("  }\n}\n");
+    std::fs::write(d.path().join("bunny_x64_smooth.inc"), &text).unwrap();
+    let img = render_file(
+        &root().join("tests/bench/bunny_x64.pov"),
+        64,
+        48,
+        1,
+        &[d.path().to_path_buf()],
+    );
+    let distinct: std::collections::HashSet<[u8; 3]> = img.pixels().map(|p| p.0).collect();
+    assert!(distinct.len() > 10);
+    assert_eq!(smooth.len(), mesh.len());
+}

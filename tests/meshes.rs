@@ -239,3 +239,61 @@ fn the_big_mesh2_include_loads() {
     assert!(distinct.len() > 10);
     assert_eq!(smooth.len(), mesh.len());
 }
+
+/// The same mesh2 written three ways: plain lists (read by the fast path), lists with a comment
+/// in them (read by the grammar), and lists with expressions (the fast path hands them back to
+/// the grammar). All three make the same triangles, normals and uvs.
+#[test]
+fn mesh2_lists_read_the_same_by_every_path() {
+    let mesh2 = |a: &str, b: &str| {
+        format!(
+            "#declare Two = 2;
+             mesh2 {{
+               vertex_vectors {{ 4, <0,0,0>, <1,0,0>,{a} <1,1,0>, <0,1,-1.5e0> }}
+               normal_vectors {{ 2, <0,0,-1>, <0, .6, -.8> }}
+               uv_vectors {{ 4 <0,0> <1,0>, <1,1>, <0,1> }}
+               face_indices {{ 2, <0,1,2>, <0,{b},3> }}
+               normal_indices {{ 2, <0,0,1>, <1,1,0> }}
+             }}"
+        )
+    };
+    let tris = |text: &str| {
+        let l = load_text(text, &root()).unwrap_or_else(|f| {
+            let msgs: Vec<String> = f.diagnostics.iter().map(|d| d.plain(&f.sources)).collect();
+            panic!("{text}\n{}", msgs.join("\n"))
+        });
+        let Geometry::Shape(Shape::Mesh(m)) = &l.scene.objects[0].geometry else {
+            panic!("not a mesh");
+        };
+        let mut t: Vec<String> = m.tris.iter().map(|c| format!("{c:?}")).collect();
+        t.sort();
+        (t, m.normals.clone(), m.uvs.clone())
+    };
+    let fast = tris(&mesh2("", "2"));
+    assert_eq!(fast.0.len(), 2);
+    assert_eq!(fast.2.len(), 4);
+    assert_eq!(tris(&mesh2(" /* a comment */", "2")), fast);
+    assert_eq!(tris(&mesh2("", "Two")), fast);
+    assert_eq!(tris(&mesh2("", "1+1")), fast);
+    // A vector followed by an operator is an expression, not a list entry.
+    let shifted = tris(&mesh2("", "2").replace("<0,1,-1.5e0>", "<0,1,-1.5e0> + <0,0,0>"));
+    assert_eq!(shifted, fast);
+}
+
+/// An error in a list's text points at the exact token, on the fast path's re-parse too.
+#[test]
+fn an_error_in_a_mesh2_list_points_at_its_token() {
+    let text = "mesh2 {\n  vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,Nope> }\n  face_indices { 1, <0,1,2> }\n}";
+    let Err(f) = load_text(text, &root()) else {
+        panic!("an undeclared name loaded")
+    };
+    let d = &f.diagnostics[0];
+    let span = d.span.expect("a span");
+    assert_eq!(&text[span.start as usize..span.end as usize], "Nope");
+    let text = "mesh2 {\n  vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,> }\n  face_indices { 1, <0,1,2> }\n}";
+    let Err(f) = load_text(text, &root()) else {
+        panic!("a syntax error loaded")
+    };
+    let span = f.diagnostics[0].span.expect("a span");
+    assert_eq!(&text[span.start as usize..span.start as usize + 1], ">");
+}

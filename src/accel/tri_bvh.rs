@@ -106,19 +106,93 @@ fn round_out(b: &Aabb) -> ([f32; 3], [f32; 3]) {
     )
 }
 
+/// A triangle's box in f32, rounded outward, with the triangle's index: 32 bytes, so the build
+/// streams through a contiguous array, partitioning it in place.
+#[derive(Clone, Copy)]
+#[repr(C)]
 struct Item {
-    bounds: Aabb,
-    centre: DVec3,
+    lo: [f32; 3],
+    index: u32,
+    hi: [f32; 3],
+    _pad: u32,
+}
+
+impl Item {
+    #[inline]
+    fn lo(&self) -> Vec3A {
+        Vec3A::from_array(self.lo)
+    }
+    #[inline]
+    fn hi(&self) -> Vec3A {
+        Vec3A::from_array(self.hi)
+    }
+    /// Twice the centre (the build only compares and bins centres).
+    #[inline]
+    fn centre2(&self) -> Vec3A {
+        self.lo() + self.hi()
+    }
+}
+
+/// An f32 box under construction.
+#[derive(Clone, Copy)]
+struct Box3 {
+    lo: Vec3A,
+    hi: Vec3A,
+}
+
+impl Box3 {
+    const EMPTY: Box3 = Box3 {
+        lo: Vec3A::splat(f32::INFINITY),
+        hi: Vec3A::splat(f32::NEG_INFINITY),
+    };
+    #[inline]
+    fn grow(&mut self, lo: Vec3A, hi: Vec3A) {
+        self.lo = self.lo.min(lo);
+        self.hi = self.hi.max(hi);
+    }
+    #[inline]
+    fn union(self, o: Box3) -> Box3 {
+        Box3 {
+            lo: self.lo.min(o.lo),
+            hi: self.hi.max(o.hi),
+        }
+    }
+    /// Half the surface area (the SAH only compares).
+    #[inline]
+    fn half_area(&self) -> f32 {
+        let d = (self.hi - self.lo).max(Vec3A::ZERO);
+        d.x * d.y + d.y * d.z + d.z * d.x
+    }
+}
+
+/// A node's items' boxes and centres.
+#[derive(Clone, Copy)]
+struct Extent {
+    bounds: Box3,
+    centres: Box3,
+}
+
+fn extent_of(items: &[Item]) -> Extent {
+    let mut e = Extent {
+        bounds: Box3::EMPTY,
+        centres: Box3::EMPTY,
+    };
+    for it in items {
+        e.bounds.grow(it.lo(), it.hi());
+        let c = it.centre2();
+        e.centres.grow(c, c);
+    }
+    e
 }
 
 enum Tree {
     Leaf {
-        bounds: Aabb,
+        bounds: Box3,
         first: usize,
         count: usize,
     },
     Inner {
-        bounds: Aabb,
+        bounds: Box3,
         axis: usize,
         left: Box<Tree>,
         right: Box<Tree>,
@@ -129,21 +203,25 @@ impl TriBvh {
     /// Builds over triangles given by their corners; returns the tree and the order in which
     /// the triangles must be stored (`order[i]` is the original index of stored triangle `i`).
     pub fn build(tris: &[[DVec3; 3]]) -> (TriBvh, Vec<u32>) {
-        let items: Vec<Item> = tris
+        let mut items: Vec<Item> = tris
             .iter()
-            .map(|t| {
-                let b = Aabb::from_points(*t);
+            .enumerate()
+            .map(|(i, t)| {
+                let (lo, hi) = round_out(&Aabb::from_points(*t));
                 Item {
-                    bounds: b,
-                    centre: b.centre(),
+                    lo,
+                    index: i as u32,
+                    hi,
+                    _pad: 0,
                 }
             })
             .collect();
-        let mut order: Vec<u32> = (0..tris.len() as u32).collect();
         if tris.is_empty() {
-            return (TriBvh::default(), order);
+            return (TriBvh::default(), Vec::new());
         }
-        let tree = build_tree(&items, &mut order, 0, 0);
+        let extent = extent_of(&items);
+        let tree = build_tree(&mut items, extent, 0, 0);
+        let order = items.iter().map(|it| it.index).collect();
         let mut nodes = Vec::with_capacity(2 * tris.len() / MAX_LEAF + 1);
         flatten(&tree, &mut nodes);
         (TriBvh { nodes }, order)
@@ -346,113 +424,123 @@ fn to_local(t: f64, shift: f64) -> f32 {
     l.next_up().max(0.0) * (1.0 + 4.0 * f32::EPSILON)
 }
 
-fn bounds_of(items: &[Item], idx: &[u32]) -> (Aabb, Aabb) {
-    let mut b = Aabb::EMPTY;
-    let mut c = Aabb::EMPTY;
-    for &i in idx {
-        let it = &items[i as usize];
-        b = b.union(it.bounds);
-        c = c.union(Aabb::new(it.centre, it.centre));
-    }
-    (b, c)
+/// The bin of a (doubled) centre coordinate.
+#[inline]
+fn bin(c: f32, lo: f32, scale: f32) -> usize {
+    // `as` saturates: NaN and negatives go to bin 0.
+    (((c - lo) * scale) as usize).min(BINS - 1)
 }
 
-fn build_tree(items: &[Item], idx: &mut [u32], first: usize, depth: usize) -> Tree {
-    let (bounds, centres) = bounds_of(items, idx);
-    let n = idx.len();
+/// Builds the subtree over `items` (whose boxes and centres `ext` holds), which start at stored
+/// position `first`: one binning pass over the items for all three axes, then one partitioning
+/// pass that also measures the two children.
+fn build_tree(items: &mut [Item], ext: Extent, first: usize, depth: usize) -> Tree {
+    let n = items.len();
     if n <= MAX_LEAF || depth >= STACK - 4 {
         return Tree::Leaf {
-            bounds,
+            bounds: ext.bounds,
             first,
             count: n,
         };
     }
-    let extent = centres.extent();
+    let lo = ext.centres.lo;
+    let size = ext.centres.hi - lo;
+    let scale = Vec3A::select(
+        size.cmpgt(Vec3A::ZERO),
+        Vec3A::splat(BINS as f32) / size,
+        Vec3A::ZERO,
+    );
+    let mut counts = [[0u32; BINS]; 3];
+    let mut boxes = [[Box3::EMPTY; BINS]; 3];
+    for it in items.iter() {
+        let (l, h) = (it.lo(), it.hi());
+        let c = l + h;
+        for axis in 0..3 {
+            let b = bin(c[axis], lo[axis], scale[axis]);
+            counts[axis][b] += 1;
+            boxes[axis][b].grow(l, h);
+        }
+    }
     // The best split over all three axes: (cost, axis, bin).
-    let mut best = (f64::INFINITY, 0usize, 0usize);
+    let mut best = (f32::INFINITY, 0usize, 0usize);
     for axis in 0..3 {
-        if extent[axis].is_nan() || extent[axis] <= 0.0 {
+        if size[axis].is_nan() || size[axis] <= 0.0 {
             continue;
         }
-        let lo = centres.min[axis];
-        let scale = BINS as f64 / extent[axis];
-        let mut counts = [0usize; BINS];
-        let mut boxes = [Aabb::EMPTY; BINS];
-        for &i in idx.iter() {
-            let it = &items[i as usize];
-            let b = (((it.centre[axis] - lo) * scale) as usize).min(BINS - 1);
-            counts[b] += 1;
-            boxes[b] = boxes[b].union(it.bounds);
-        }
-        let mut right_area = [0.0; BINS];
-        let mut right_count = [0usize; BINS];
-        let (mut acc, mut cnt) = (Aabb::EMPTY, 0);
+        let mut right_area = [0.0f32; BINS];
+        let mut right_count = [0u32; BINS];
+        let (mut acc, mut cnt) = (Box3::EMPTY, 0);
         for b in (1..BINS).rev() {
-            acc = acc.union(boxes[b]);
-            cnt += counts[b];
-            right_area[b] = acc.surface_area();
+            acc = acc.union(boxes[axis][b]);
+            cnt += counts[axis][b];
+            right_area[b] = acc.half_area();
             right_count[b] = cnt;
         }
-        let (mut acc, mut cnt) = (Aabb::EMPTY, 0);
+        let (mut acc, mut cnt) = (Box3::EMPTY, 0);
         for b in 0..BINS - 1 {
-            acc = acc.union(boxes[b]);
-            cnt += counts[b];
+            acc = acc.union(boxes[axis][b]);
+            cnt += counts[axis][b];
             if cnt == 0 || right_count[b + 1] == 0 {
                 continue;
             }
-            let cost =
-                acc.surface_area() * cnt as f64 + right_area[b + 1] * right_count[b + 1] as f64;
+            let cost = acc.half_area() * cnt as f32 + right_area[b + 1] * right_count[b + 1] as f32;
             if cost < best.0 {
                 best = (cost, axis, b);
             }
         }
     }
-    let mid = if best.0.is_finite() {
-        let (_, axis, bin) = best;
-        let lo = centres.min[axis];
-        let scale = BINS as f64 / extent[axis];
+    let (mid, axis, left_ext, right_ext) = if best.0.is_finite() {
+        let (_, axis, split) = best;
+        let (a_lo, a_scale) = (lo[axis], scale[axis]);
+        let mut le = Extent {
+            bounds: Box3::EMPTY,
+            centres: Box3::EMPTY,
+        };
+        let mut re = le;
         let mut l = 0;
         for i in 0..n {
-            let c = items[idx[i] as usize].centre[axis];
-            if ((((c - lo) * scale) as usize).min(BINS - 1)) <= bin {
-                idx.swap(i, l);
+            let it = items[i];
+            let c = it.centre2();
+            if bin(c[axis], a_lo, a_scale) <= split {
+                le.bounds.grow(it.lo(), it.hi());
+                le.centres.grow(c, c);
+                items.swap(i, l);
                 l += 1;
+            } else {
+                re.bounds.grow(it.lo(), it.hi());
+                re.centres.grow(c, c);
             }
         }
-        l
+        (l, axis, le, re)
     } else {
-        0
-    };
-    // Coincident centres, or a degenerate split: halve the list.
-    let (mid, axis) = if mid == 0 || mid == n {
-        let axis = if extent.x >= extent.y && extent.x >= extent.z {
+        // Coincident centres: halve the list along the widest axis.
+        let axis = if size.x >= size.y && size.x >= size.z {
             0
-        } else if extent.y >= extent.z {
+        } else if size.y >= size.z {
             1
         } else {
             2
         };
-        idx.select_nth_unstable_by(n / 2, |a, b| {
-            items[*a as usize].centre[axis].total_cmp(&items[*b as usize].centre[axis])
+        items.select_nth_unstable_by(n / 2, |a, b| {
+            a.centre2()[axis].total_cmp(&b.centre2()[axis])
         });
-        (n / 2, axis)
-    } else {
-        (mid, best.1)
+        let (li, ri) = items.split_at(n / 2);
+        (n / 2, axis, extent_of(li), extent_of(ri))
     };
-    let (li, ri) = idx.split_at_mut(mid);
+    let (li, ri) = items.split_at_mut(mid);
     let (left, right) = if n >= PARALLEL {
         rayon::join(
-            || build_tree(items, li, first, depth + 1),
-            || build_tree(items, ri, first + mid, depth + 1),
+            || build_tree(li, left_ext, first, depth + 1),
+            || build_tree(ri, right_ext, first + mid, depth + 1),
         )
     } else {
         (
-            build_tree(items, li, first, depth + 1),
-            build_tree(items, ri, first + mid, depth + 1),
+            build_tree(li, left_ext, first, depth + 1),
+            build_tree(ri, right_ext, first + mid, depth + 1),
         )
     };
     Tree::Inner {
-        bounds,
+        bounds: ext.bounds,
         axis,
         left: Box::new(left),
         right: Box::new(right),
@@ -467,8 +555,13 @@ fn flatten(tree: &Tree, out: &mut Vec<Node>) {
             first,
             count,
         } => {
-            let (min, max) = round_out(bounds);
-            out.push(Node::new(min, max, *first as u32, *count as u16, 0));
+            out.push(Node::new(
+                bounds.lo.into(),
+                bounds.hi.into(),
+                *first as u32,
+                *count as u16,
+                0,
+            ));
         }
         Tree::Inner {
             bounds,
@@ -476,8 +569,13 @@ fn flatten(tree: &Tree, out: &mut Vec<Node>) {
             left,
             right,
         } => {
-            let (min, max) = round_out(bounds);
-            out.push(Node::new(min, max, 0, 0, *axis as u16));
+            out.push(Node::new(
+                bounds.lo.into(),
+                bounds.hi.into(),
+                0,
+                0,
+                *axis as u16,
+            ));
             flatten(left, out);
             let next = out.len() as u32;
             out[index].set_offset(next);

@@ -39,7 +39,12 @@ pub fn parse_file(text: &str, file: u32) -> Result<Body, Vec<Diagnostic>> {
                     break;
                 }
                 let end = p.as_span().end();
-                match (Builder { file, base: start }).element(p) {
+                let builder = Builder {
+                    file,
+                    base: start,
+                    source: text,
+                };
+                match builder.element(p) {
                     Ok(el) => out.push(el),
                     Err(d) => errors.push(d),
                 }
@@ -235,15 +240,17 @@ fn intern(word: &str) -> &'static str {
     leaked
 }
 
-struct Builder {
+struct Builder<'s> {
     file: u32,
     /// Where the text this builder's pairs come from starts in the file.
     base: usize,
+    /// The whole file's text.
+    source: &'s str,
 }
 
 type PResult<T> = Result<T, Diagnostic>;
 
-impl Builder {
+impl Builder<'_> {
     /// A pair's span without the whitespace pest may leave at its end.
     fn span(&self, p: &Pair<Rule>) -> Span {
         let s = p.as_span();
@@ -293,14 +300,153 @@ impl Builder {
             return self.block(inner.next().expect("peeked"));
         }
         let kw = inner.next().expect("block starts with its keyword");
+        let body = match inner.peek() {
+            Some(q) if q.as_rule() == Rule::list_text => self.list_text(&q)?,
+            _ => self.elements(inner)?,
+        };
         Ok(Block {
             keyword: Keyword {
                 name: intern(kw.as_str()),
                 span: self.span(&kw),
             },
-            body: self.elements(inner)?,
+            body,
             span,
         })
+    }
+
+    /// The elements of a mesh2 list's text (a `list_text` token): read by hand when it is only
+    /// numbers, vectors and commas, as the grammar would have read it; else parsed with
+    /// `list_body`.
+    fn list_text(&self, p: &Pair<Rule>) -> PResult<Body> {
+        let text = p.as_str();
+        let at = self.base + p.as_span().start();
+        if let Some(body) = self.scan_list(text, at) {
+            return Ok(body);
+        }
+        match SceneParser::parse(Rule::list_body, text) {
+            Ok(mut pairs) => {
+                let body = pairs.next().expect("list_body yields one pair");
+                let sub = Builder {
+                    file: self.file,
+                    base: at,
+                    source: self.source,
+                };
+                sub.elements(body.into_inner().filter(|q| q.as_rule() != Rule::EOI))
+            }
+            Err(e) => Err(syntax_error(e, self.source, at, self.file)),
+        }
+    }
+
+    /// `scan_list`'s fast path: `None` unless `text` is a sequence of unsigned numbers, commas
+    /// and literal vectors of one to five signed numbers, each vector followed by a comma or the
+    /// end (so none is an operand of an expression).
+    fn scan_list(&self, text: &str, at: usize) -> Option<Body> {
+        let b = text.as_bytes();
+        let ws = |i: &mut usize| {
+            while *i < b.len() && matches!(b[*i], b' ' | b'\t'..=b'\r') {
+                *i += 1;
+            }
+        };
+        // The end of the number starting at `i`, by the grammar's `number` rule.
+        let number = |mut i: usize| -> Option<usize> {
+            let digits = |i: &mut usize| {
+                let s = *i;
+                while *i < b.len() && b[*i].is_ascii_digit() {
+                    *i += 1;
+                }
+                *i > s
+            };
+            let int = digits(&mut i);
+            if i < b.len() && b[i] == b'.' {
+                i += 1;
+                if !digits(&mut i) && !int {
+                    return None;
+                }
+            } else if !int {
+                return None;
+            }
+            if i < b.len() && matches!(b[i], b'e' | b'E') {
+                i += 1;
+                if i < b.len() && matches!(b[i], b'+' | b'-') {
+                    i += 1;
+                }
+                if !digits(&mut i) {
+                    return None;
+                }
+            }
+            Some(i)
+        };
+        // The end of the vector starting at the `<` at `i`.
+        let vector = |mut i: usize| -> Option<usize> {
+            i += 1;
+            for k in 0..5 {
+                ws(&mut i);
+                if i < b.len() && b[i] == b'-' {
+                    i += 1;
+                }
+                i = number(i)?;
+                ws(&mut i);
+                match b.get(i) {
+                    Some(b'>') => return Some(i + 1),
+                    Some(b',') if k < 4 => i += 1,
+                    _ => return None,
+                }
+            }
+            None
+        };
+        // After a number or a vector: only a comma or the end may follow.
+        let follows_ok = |mut i: usize| {
+            ws(&mut i);
+            i == b.len() || b[i] == b','
+        };
+        let mut out = Vec::new();
+        let mut i = 0;
+        loop {
+            ws(&mut i);
+            let Some(&c) = b.get(i) else { break };
+            match c {
+                b',' => {
+                    out.push(Element::Comma(Span::new(self.file, at + i, at + i + 1)));
+                    i += 1;
+                }
+                b'<' => {
+                    let start = i;
+                    let mut end = vector(i)?;
+                    loop {
+                        if !follows_ok(end) {
+                            return None;
+                        }
+                        let mut j = end;
+                        ws(&mut j);
+                        if j == b.len() {
+                            break;
+                        }
+                        j += 1;
+                        ws(&mut j);
+                        match b.get(j) {
+                            Some(b'<') => end = vector(j)?,
+                            _ => break,
+                        }
+                    }
+                    let span = Span::new(self.file, at + start, at + end);
+                    let run = self.number_run(&text[start..end], span);
+                    out.push(Element::Numbers(Rc::new(run)));
+                    i = end;
+                }
+                b'0'..=b'9' | b'.' => {
+                    let end = number(i)?;
+                    if !follows_ok(end) {
+                        return None;
+                    }
+                    let span = Span::new(self.file, at + i, at + end);
+                    let value = parse_number(&text[i..end]);
+                    out.push(Element::Expr(Rc::new(Expr::Number(value, span))));
+                    i = end;
+                }
+                _ => return None,
+            }
+        }
+        Some(out.into())
     }
 
     /// The vectors of a `number_run` token: the grammar has checked its text is `<n, n, ...>`

@@ -19,6 +19,7 @@ const SCENES: &[(&str, &str, u32, u32, u32)] = &[
     ("08_antialias", "08_antialias_aa", 320, 240, 3),
     ("09_language", "09_language", 320, 240, 1),
     ("10_csg", "10_csg", 320, 240, 1),
+    ("11_teapot", "11_teapot", 320, 240, 1),
     (
         "20_shapes_transformed",
         "20_shapes_transformed",
@@ -29,6 +30,7 @@ const SCENES: &[(&str, &str, u32, u32, u32)] = &[
     ("21_csg_glass", "21_csg_glass", 320, 240, 1),
     ("22_nested_difference", "22_nested_difference", 320, 240, 1),
     ("23_torus_edge_on", "23_torus_edge_on", 320, 240, 1),
+    ("24_bunny_smooth", "24_bunny_smooth", 320, 240, 1),
     ("../../scenes/showcase.scn", "showcase", 320, 240, 1),
 ];
 

@@ -230,7 +230,6 @@ impl<'a> Tracer<'a> {
 
         // Direct light.
         if fin.diffuse != 0.0 || fin.phong != 0.0 || fin.specular != 0.0 {
-            let origin = offset_point(hit.point, ng, n, ray.origin);
             for (li, light) in p.lights.iter().enumerate() {
                 let Some((l, dist, mut lc)) = light_at(light, hit.point) else {
                     continue;
@@ -240,6 +239,11 @@ impl<'a> Tracer<'a> {
                     continue;
                 }
                 if plan.shadow_lights[li] {
+                    // Off the surface on the side the light is: where the shading and the
+                    // geometric normals disagree (a smooth mesh seen through a hole, a
+                    // terminator) the shadow ray still skips only its own surface, as POV-Ray's
+                    // depth tolerance makes it.
+                    let origin = offset_point(hit.point, ng, l, ray.origin);
                     let tmax = dist * (1.0 - 1e-9) - offset_distance(light.position, DVec3::ZERO);
                     lc *= self.shadow(origin, l, tmax);
                     if lc.max_element() <= 0.0 {

@@ -18,5 +18,5 @@ pub mod scene;
 pub use lang::diagnostic::{Diagnostic, Report};
 pub use lang::eval::{Input, Limits, LoadFailure, LoadOptions, Loaded, load};
 pub use output::write_image;
-pub use render::{Film, Prepared, RenderOptions, Stats, prepare, render};
+pub use render::{AaMethod, Antialias, Film, Prepared, RenderOptions, Stats, prepare, render};
 pub use scene::Scene;

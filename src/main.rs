@@ -102,9 +102,24 @@ struct RenderArgs {
     width: u32,
     #[arg(long, default_value_t = 600, value_parser = clap::value_parser!(u32).range(1..))]
     height: u32,
-    /// Antialiasing: N x N regular supersamples per pixel besides its centre, averaged with it, as POV-Ray's +AM1 +A0.0 +RN -J (1: none).
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=16))]
-    aa: u32,
+    /// Antialiasing: N x N regular supersamples in every pixel besides its centre, averaged with it, as POV-Ray's +AM1 +A0.0 +RN -J (1: none).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=16), conflicts_with = "aa_method")]
+    aa: Option<u32>,
+    /// Adaptive antialiasing as POV-Ray's +AM1 (a grid where neighbours differ) or +AM2 (recursive corner subdivision).
+    #[arg(long, value_name = "1|2", value_parser = clap::value_parser!(u32).range(1..=2))]
+    aa_method: Option<u32>,
+    /// Colour difference that triggers supersampling, as POV-Ray's +A (sum over channels, gamma 2.5).
+    #[arg(long, value_name = "T", default_value_t = 0.3, requires = "aa_method", value_parser = non_negative)]
+    aa_threshold: f64,
+    /// As POV-Ray's +R: grid size for method 1, subdivision depth for method 2.
+    #[arg(long, value_name = "R", default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=9), requires = "aa_method")]
+    aa_depth: u32,
+    /// Jitter the supersamples by this fraction of their spacing (POV-Ray's +J; 0: none); reproducible for a given --seed.
+    #[arg(long, value_name = "AMOUNT", default_value_t = 0.0, value_parser = fraction)]
+    jitter: f64,
+    /// The seed of the jitter.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
     /// Worker threads (default: one per core). The image is the same for any number.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
     threads: Option<u32>,
@@ -258,7 +273,8 @@ fn render(a: &RenderArgs) -> ExitCode {
         print_diagnostics(&loaded.warnings, &loaded.sources);
     }
     let parsed = Instant::now();
-    let prepared = match prism::prepare(&loaded.scene, a.aa) {
+    let aa = antialias(a);
+    let prepared = match prism::prepare(&loaded.scene, &aa) {
         Ok(p) => p,
         Err(e) => {
             let d =
@@ -279,7 +295,7 @@ fn render(a: &RenderArgs) -> ExitCode {
     let opts = RenderOptions {
         width: a.width,
         height: a.height,
-        aa: a.aa,
+        aa,
     };
     let bar = (!a.quiet && std::io::IsTerminal::is_terminal(&std::io::stderr())).then(|| {
         let b = indicatif::ProgressBar::new(1);
@@ -368,6 +384,41 @@ fn render(a: &RenderArgs) -> ExitCode {
     }
     let _ = Path::new("");
     ExitCode::SUCCESS
+}
+
+fn non_negative(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        _ => Err("expected a number, 0 or more".to_string()),
+    }
+}
+
+fn fraction(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (0.0..=1.0).contains(&v) => Ok(v),
+        _ => Err("expected a number from 0 to 1".to_string()),
+    }
+}
+
+/// The antialiasing the options ask for.
+fn antialias(a: &RenderArgs) -> prism::Antialias {
+    let mut aa = match (a.aa, a.aa_method) {
+        (_, Some(m)) => prism::Antialias {
+            method: if m == 1 {
+                prism::AaMethod::NonAdaptive
+            } else {
+                prism::AaMethod::Adaptive
+            },
+            threshold: a.aa_threshold,
+            depth: a.aa_depth,
+            ..prism::Antialias::off()
+        },
+        (Some(n), None) => prism::Antialias::grid(n),
+        (None, None) => prism::Antialias::off(),
+    };
+    aa.jitter = a.jitter;
+    aa.seed = a.seed;
+    aa
 }
 
 fn bench_rays(a: &BenchArgs) -> ExitCode {

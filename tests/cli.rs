@@ -244,6 +244,52 @@ fn bad_usage_exits_with_two() {
         Some(2)
     );
     assert_eq!(prism(&["paint", "x.scn"], d.path()).status.code(), Some(2));
+    // Antialiasing options: one way at a time, thresholds and jitter in range.
+    for bad in [
+        &["--aa", "3", "--aa-method", "2"][..],
+        &["--aa-method", "3"],
+        &["--aa-method", "1", "--aa-threshold", "-1"],
+        &["--aa-threshold", "0.2"],
+        &["--aa-method", "2", "--aa-depth", "10"],
+        &["--jitter", "2"],
+    ] {
+        let args: Vec<&str> = ["render", "x.scn"].iter().chain(bad).copied().collect();
+        assert_eq!(prism(&args, d.path()).status.code(), Some(2), "{bad:?}");
+    }
+}
+
+#[test]
+fn adaptive_antialiasing_with_jitter_is_reproducible() {
+    let d = tempfile::tempdir().unwrap();
+    scene(d.path(), "ball.scn", GOOD);
+    let render = |out: &str, seed: &str| {
+        let o = prism(
+            &[
+                "render",
+                "ball.scn",
+                "-o",
+                out,
+                "--width",
+                "32",
+                "--height",
+                "24",
+                "--aa-method",
+                "2",
+                "--aa-threshold",
+                "0.1",
+                "--jitter",
+                "1",
+                "--seed",
+                seed,
+            ],
+            d.path(),
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        std::fs::read(d.path().join(out)).unwrap()
+    };
+    let a = render("a.png", "1");
+    assert_eq!(a, render("b.png", "1"));
+    assert_ne!(a, render("c.png", "2"));
 }
 
 #[test]

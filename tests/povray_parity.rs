@@ -5,43 +5,107 @@
 mod common;
 
 use common::*;
+use prism::{AaMethod, Antialias};
 
-/// (scene, reference, width, height, supersamples)
-const SCENES: &[(&str, &str, u32, u32, u32)] = &[
-    ("01_spheres_phong", "01_spheres_phong", 320, 240, 1),
-    ("02_lights_shadows", "02_lights_shadows", 320, 240, 1),
-    ("03_mirrors", "03_mirrors", 320, 240, 1),
-    ("04_glass", "04_glass", 320, 240, 1),
-    ("05_camera", "05_camera", 240, 240, 1),
-    ("06_transforms", "06_transforms", 320, 240, 1),
-    ("07_defaults", "07_defaults", 320, 240, 1),
-    ("08_antialias", "08_antialias", 320, 240, 1),
-    ("08_antialias", "08_antialias_aa", 320, 240, 3),
-    ("09_language", "09_language", 320, 240, 1),
-    ("10_csg", "10_csg", 320, 240, 1),
-    ("11_teapot", "11_teapot", 320, 240, 1),
+/// How POV-Ray antialiased a reference: off, `+AM1 +A0.0 +Rn` (every pixel, `--aa n`), or
+/// `+AM<method> +A<threshold> +R<depth> -J`.
+#[derive(Clone, Copy)]
+enum Aa {
+    Off,
+    Grid(u32),
+    Adaptive(u32, f64, u32),
+}
+
+impl Aa {
+    fn options(self) -> Antialias {
+        match self {
+            Aa::Off => Antialias::off(),
+            Aa::Grid(n) => Antialias::grid(n),
+            Aa::Adaptive(method, threshold, depth) => Antialias {
+                method: if method == 1 {
+                    AaMethod::NonAdaptive
+                } else {
+                    AaMethod::Adaptive
+                },
+                threshold,
+                depth,
+                ..Antialias::off()
+            },
+        }
+    }
+
+    fn label(self) -> String {
+        match self {
+            Aa::Off => "-".into(),
+            Aa::Grid(n) => format!("R{n}"),
+            Aa::Adaptive(m, t, r) => format!("M{m} {t} R{r}"),
+        }
+    }
+}
+
+/// (scene, reference, width, height, antialiasing)
+const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
+    ("01_spheres_phong", "01_spheres_phong", 320, 240, Aa::Off),
+    ("02_lights_shadows", "02_lights_shadows", 320, 240, Aa::Off),
+    ("03_mirrors", "03_mirrors", 320, 240, Aa::Off),
+    ("04_glass", "04_glass", 320, 240, Aa::Off),
+    ("05_camera", "05_camera", 240, 240, Aa::Off),
+    ("06_transforms", "06_transforms", 320, 240, Aa::Off),
+    ("07_defaults", "07_defaults", 320, 240, Aa::Off),
+    ("08_antialias", "08_antialias", 320, 240, Aa::Off),
+    ("08_antialias", "08_antialias_aa", 320, 240, Aa::Grid(3)),
+    ("09_language", "09_language", 320, 240, Aa::Off),
+    ("10_csg", "10_csg", 320, 240, Aa::Off),
+    ("11_teapot", "11_teapot", 320, 240, Aa::Off),
     (
         "20_shapes_transformed",
         "20_shapes_transformed",
         320,
         240,
-        1,
+        Aa::Off,
     ),
-    ("21_csg_glass", "21_csg_glass", 320, 240, 1),
-    ("22_nested_difference", "22_nested_difference", 320, 240, 1),
-    ("23_torus_edge_on", "23_torus_edge_on", 320, 240, 1),
-    ("24_bunny_smooth", "24_bunny_smooth", 320, 240, 1),
-    ("../../scenes/showcase.scn", "showcase", 320, 240, 1),
+    ("21_csg_glass", "21_csg_glass", 320, 240, Aa::Off),
+    (
+        "22_nested_difference",
+        "22_nested_difference",
+        320,
+        240,
+        Aa::Off,
+    ),
+    ("23_torus_edge_on", "23_torus_edge_on", 320, 240, Aa::Off),
+    ("24_bunny_smooth", "24_bunny_smooth", 320, 240, Aa::Off),
+    ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
+    (
+        "../../scenes/showcase.scn",
+        "showcase_am2",
+        320,
+        240,
+        Aa::Adaptive(2, 0.1, 4),
+    ),
+    (
+        "../bench/spheres",
+        "spheres_am1",
+        320,
+        240,
+        Aa::Adaptive(1, 0.3, 3),
+    ),
+    (
+        "../bench/spheres",
+        "spheres_am2",
+        320,
+        240,
+        Aa::Adaptive(2, 0.3, 3),
+    ),
 ];
 
-fn check(scene: &str, reference: &str, w: u32, h: u32, aa: u32) -> (f64, f64) {
+fn check(scene: &str, reference: &str, w: u32, h: u32, aa: Aa) -> (f64, f64) {
     let dir = root().join("tests/povray");
     let file = if scene.ends_with(".scn") {
         dir.join(scene)
     } else {
         dir.join(format!("{scene}.pov"))
     };
-    let img = render_file(&file, w, h, aa, &[]);
+    let img = render_file_aa(&file, w, h, &aa.options(), &[]);
     let reference_img = image::open(dir.join("refs").join(format!("{reference}.png")))
         .unwrap_or_else(|e| panic!("reference {reference}: {e}"))
         .to_rgb8();
@@ -51,10 +115,18 @@ fn check(scene: &str, reference: &str, w: u32, h: u32, aa: u32) -> (f64, f64) {
 #[test]
 fn every_reference_scene_matches_pov_ray() {
     let mut failures = Vec::new();
-    println!("{:<22} {:>3} {:>8} {:>10}", "scene", "aa", "RMSE", ">8/255");
+    println!(
+        "{:<22} {:>11} {:>8} {:>10}",
+        "scene", "aa", "RMSE", ">8/255"
+    );
     for &(scene, reference, w, h, aa) in SCENES {
         let m = check(scene, reference, w, h, aa);
-        println!("{reference:<22} {aa:>3} {:>8.5} {:>9.3}%", m.0, m.1 * 100.0);
+        println!(
+            "{reference:<22} {:>11} {:>8.5} {:>9.3}%",
+            aa.label(),
+            m.0,
+            m.1 * 100.0
+        );
         if !within_tolerance(m) {
             failures.push(format!(
                 "{reference}: RMSE {:.5}, {:.3}% of pixels off",
@@ -80,7 +152,7 @@ fn the_comparison_detects_a_wrong_image() {
         .to_rgb8();
     let black = image::RgbImage::new(r01.width(), r01.height());
     assert!(!within_tolerance(compare(&black, &r01)));
-    let m = check("08_antialias", "08_antialias_aa", 320, 240, 1);
+    let m = check("08_antialias", "08_antialias_aa", 320, 240, Aa::Off);
     assert!(
         !within_tolerance(m),
         "unantialiased render passed as antialiased: {m:?}"

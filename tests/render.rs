@@ -8,7 +8,7 @@ use prism::{Input, LoadOptions, RenderOptions};
 
 fn prepared(path: &str) -> prism::Prepared {
     let loaded = prism::load(Input::File(&root().join(path)), &LoadOptions::default()).unwrap();
-    prism::prepare(&loaded.scene, 1).unwrap()
+    prism::prepare(&loaded.scene, &prism::Antialias::off()).unwrap()
 }
 
 #[test]
@@ -17,7 +17,7 @@ fn the_image_is_identical_for_any_thread_count() {
     let opts = RenderOptions {
         width: 160,
         height: 120,
-        aa: 2,
+        aa: prism::Antialias::grid(2),
     };
     let run = |threads: usize| {
         rayon::ThreadPoolBuilder::new()
@@ -34,11 +34,11 @@ fn the_image_is_identical_for_any_thread_count() {
 
 fn stats_of(text: &str) -> prism::Stats {
     let loaded = load_text(text, &root()).unwrap();
-    let p = prism::prepare(&loaded.scene, 1).unwrap();
+    let p = prism::prepare(&loaded.scene, &prism::Antialias::off()).unwrap();
     let opts = RenderOptions {
         width: 40,
         height: 30,
-        aa: 1,
+        aa: prism::Antialias::off(),
     };
     prism::render(&p, &opts, None, None).unwrap().1
 }
@@ -75,6 +75,69 @@ fn without_supersampling_there_is_one_camera_ray_per_pixel() {
     let s = stats_of(&format!("{BASE}light_source {{ <2, 5, -3> color rgb 1 }}"));
     assert_eq!(s.camera_rays, 1200);
     assert_eq!(s.supersamples, 0);
+}
+
+#[test]
+fn adaptive_antialiasing_supersamples_only_where_colours_change() {
+    let flat = "camera { location <0, 2, -5> look_at <0, 0.5, 0> }
+        plane { y, 0 pigment { color rgb 1 } finish { ambient 1 diffuse 0 } }";
+    let loaded = load_text(flat, &root()).unwrap();
+    let p = prism::prepare(&loaded.scene, &prism::Antialias::off()).unwrap();
+    let run = |method: prism::AaMethod| {
+        let aa = prism::Antialias {
+            method,
+            threshold: 0.1,
+            depth: 3,
+            ..prism::Antialias::off()
+        };
+        let opts = RenderOptions {
+            width: 40,
+            height: 30,
+            aa,
+        };
+        prism::render(&p, &opts, None, None).unwrap().1
+    };
+    // A flat white floor under a black sky: the only change of colour is the horizon.
+    for method in [prism::AaMethod::NonAdaptive, prism::AaMethod::Adaptive] {
+        let s = run(method);
+        assert!(
+            s.supersamples > 0,
+            "{method:?}: the horizon is supersampled"
+        );
+        // Method 1: at most two rows of pixels at the horizon get 9 samples each; method 2:
+        // one row of pixels splits (5 samples, then 5 in each of its parts that still differ).
+        let limit = match method {
+            prism::AaMethod::NonAdaptive => 2 * 40 * 9,
+            _ => 40 * 25,
+        };
+        assert!(
+            s.supersamples <= limit,
+            "{method:?}: {} supersamples",
+            s.supersamples
+        );
+    }
+    // Nothing but the floor: no supersamples at all.
+    let loaded = load_text(
+        "camera { location <0, 2, 0> look_at <0, 0, 0.001> }\nplane { y, 0 pigment { color rgb 1 } }\nlight_source { <2, 5, -3> color rgb 1 shadowless }",
+        &root(),
+    )
+    .unwrap();
+    let p = prism::prepare(&loaded.scene, &prism::Antialias::off()).unwrap();
+    for method in [prism::AaMethod::NonAdaptive, prism::AaMethod::Adaptive] {
+        let opts = RenderOptions {
+            width: 40,
+            height: 30,
+            aa: prism::Antialias {
+                method,
+                threshold: 0.1,
+                ..prism::Antialias::off()
+            },
+        };
+        assert_eq!(
+            prism::render(&p, &opts, None, None).unwrap().1.supersamples,
+            0
+        );
+    }
 }
 
 /// The same scene with every length multiplied by `k` (camera too).

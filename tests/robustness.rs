@@ -144,11 +144,11 @@ fn mutated_scenes_never_panic() {
             Ok(l) => {
                 loaded_ok += 1;
                 let r = std::panic::catch_unwind(|| {
-                    if let Ok(p) = prism::prepare(&l.scene, 1) {
+                    if let Ok(p) = prism::prepare(&l.scene, &prism::Antialias::off()) {
                         let opts = RenderOptions {
                             width: 8,
                             height: 6,
-                            aa: 1,
+                            aa: prism::Antialias::off(),
                         };
                         prism::render(&p, &opts, None, None).unwrap();
                     }

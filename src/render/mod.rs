@@ -7,7 +7,7 @@ pub mod intersect;
 pub mod optics;
 pub mod plan;
 mod prepare;
-mod sampling;
+pub mod sampling;
 mod shading;
 pub mod stats;
 mod tracer;
@@ -20,6 +20,7 @@ use rayon::prelude::*;
 pub use film::Film;
 pub use plan::Plan;
 pub use prepare::{Prepared, prepare};
+pub use sampling::{AaMethod, Antialias};
 pub use stats::Stats;
 
 /// What to render.
@@ -27,9 +28,7 @@ pub use stats::Stats;
 pub struct RenderOptions {
     pub width: u32,
     pub height: u32,
-    /// Supersamples per pixel side: `aa` x `aa` on a regular grid, averaged with the centre
-    /// sample (1: none).
-    pub aa: u32,
+    pub aa: Antialias,
 }
 
 impl Default for RenderOptions {
@@ -37,7 +36,7 @@ impl Default for RenderOptions {
         RenderOptions {
             width: 800,
             height: 600,
-            aa: 1,
+            aa: Antialias::off(),
         }
     }
 }
@@ -64,7 +63,6 @@ pub fn render(
     let tiles_y = h.div_ceil(TILE);
     let total = (tiles_x * tiles_y) as usize;
     let done = AtomicUsize::new(0);
-    let n = opts.aa.max(1);
     let tiles: Vec<(u32, u32)> = (0..tiles_y)
         .flat_map(|ty| (0..tiles_x).map(move |tx| (tx, ty)))
         .collect();
@@ -79,13 +77,10 @@ pub fn render(
             let y0 = ty * TILE;
             let x1 = (x0 + TILE).min(w);
             let y1 = (y0 + TILE).min(h);
-            let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
-            for y in y0..y1 {
-                for x in x0..x1 {
-                    let c = sampling::pixel(&mut tracer, x, y, w, h, n);
-                    out.push(c.as_vec3());
-                }
-            }
+            let out: Vec<Vec3> = sampling::tile(&mut tracer, (x0, y0, x1, y1), w, h, &opts.aa)
+                .into_iter()
+                .map(|c| c.as_vec3())
+                .collect();
             let d = done.fetch_add(1, Ordering::Relaxed) + 1;
             if let Some(f) = progress {
                 f(d, total);

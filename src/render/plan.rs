@@ -4,6 +4,8 @@
 
 use std::fmt::Write as _;
 
+use super::sampling::Antialias;
+
 /// Effects and their reasons.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plan {
@@ -21,7 +23,7 @@ pub struct Plan {
     /// Some finish has a highlight (phong or specular).
     pub highlights: bool,
     /// Samples per pixel side (1: one ray through each pixel centre).
-    pub supersample: u32,
+    pub aa: Antialias,
     /// Facts for the explanation.
     pub light_count: usize,
     pub shadowless_lights: usize,
@@ -108,12 +110,8 @@ impl Plan {
         let _ = writeln!(
             s,
             "supersampling:    {} — {}",
-            on_off(self.supersample > 1),
-            if self.supersample > 1 {
-                format!("{0}×{0} samples per pixel (--aa {0})", self.supersample)
-            } else {
-                "one ray per pixel (--aa 1)".to_string()
-            }
+            on_off(self.aa.is_on()),
+            self.aa.describe()
         );
         s
     }

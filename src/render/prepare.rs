@@ -9,6 +9,7 @@ use glam::DVec3;
 
 use super::intersect::{Csg, Leaf, Part};
 use super::plan::Plan;
+use super::sampling::Antialias;
 use crate::accel::bvh::Bvh;
 use crate::math::Aabb;
 use crate::scene::{
@@ -192,8 +193,8 @@ fn merge_flags(outer: ObjectFlags, own: ObjectFlags) -> ObjectFlags {
     }
 }
 
-/// Prepares a scene for rendering with `supersample` x `supersample` samples per pixel.
-pub fn prepare(scene: &Scene, supersample: u32) -> Result<Prepared, PrepareError> {
+/// Prepares a scene for rendering with antialiasing `aa` (which the plan reports).
+pub fn prepare(scene: &Scene, aa: &Antialias) -> Result<Prepared, PrepareError> {
     let mut b = Builder {
         prims: Vec::new(),
         materials: Vec::new(),
@@ -222,7 +223,7 @@ pub fn prepare(scene: &Scene, supersample: u32) -> Result<Prepared, PrepareError
         .filter(|p| p.part.inside(scene.camera.location))
         .map(|p| p.part.first_interior())
         .collect();
-    let plan = make_plan(scene, &b, supersample);
+    let plan = make_plan(scene, &b, aa);
     let bg = scene.background;
     Ok(Prepared {
         camera: scene.camera,
@@ -241,7 +242,7 @@ pub fn prepare(scene: &Scene, supersample: u32) -> Result<Prepared, PrepareError
     })
 }
 
-fn make_plan(scene: &Scene, b: &Builder, supersample: u32) -> Plan {
+fn make_plan(scene: &Scene, b: &Builder, aa: &Antialias) -> Plan {
     let casters = b.prims.iter().filter(|p| !p.flags.no_shadow).count();
     let shadow_lights = scene
         .lights
@@ -272,7 +273,7 @@ fn make_plan(scene: &Scene, b: &Builder, supersample: u32) -> Plan {
         transmission,
         refraction,
         highlights,
-        supersample: supersample.max(1),
+        aa: *aa,
         light_count: scene.lights.len(),
         shadowless_lights: scene.lights.iter().filter(|l| l.shadowless).count(),
         object_count: b.prims.len(),

@@ -14,6 +14,16 @@ pub fn root() -> PathBuf {
 
 /// Renders a scene file at `w` x `h` with `aa` and returns the 8-bit image Prism would write.
 pub fn render_file(path: &Path, w: u32, h: u32, aa: u32, include: &[PathBuf]) -> RgbImage {
+    render_file_aa(path, w, h, &prism::Antialias::grid(aa), include)
+}
+
+pub fn render_file_aa(
+    path: &Path,
+    w: u32,
+    h: u32,
+    aa: &prism::Antialias,
+    include: &[PathBuf],
+) -> RgbImage {
     let opts = LoadOptions {
         include_paths: include.to_vec(),
         image_size: (w, h),
@@ -23,17 +33,21 @@ pub fn render_file(path: &Path, w: u32, h: u32, aa: u32, include: &[PathBuf]) ->
         let msgs: Vec<String> = f.diagnostics.iter().map(|d| d.plain(&f.sources)).collect();
         panic!("{} did not load:\n{}", path.display(), msgs.join("\n"))
     });
-    render_scene(&loaded.scene, w, h, aa)
+    render_scene_aa(&loaded.scene, w, h, aa)
 }
 
 pub fn render_scene(scene: &prism::Scene, w: u32, h: u32, aa: u32) -> RgbImage {
+    render_scene_aa(scene, w, h, &prism::Antialias::grid(aa))
+}
+
+pub fn render_scene_aa(scene: &prism::Scene, w: u32, h: u32, aa: &prism::Antialias) -> RgbImage {
     let prepared = prism::prepare(scene, aa).expect("scene prepares");
     let (film, _) = prism::render(
         &prepared,
         &RenderOptions {
             width: w,
             height: h,
-            aa,
+            aa: *aa,
         },
         None,
         None,

@@ -7,11 +7,12 @@ use prism::{Input, LoadOptions, RenderOptions};
 fn showcase(c: &mut Criterion) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/showcase.scn");
     let loaded = prism::load(Input::File(&path), &LoadOptions::default()).expect("showcase loads");
-    let prepared = prism::prepare(&loaded.scene, 1).expect("showcase prepares");
+    let prepared =
+        prism::prepare(&loaded.scene, &prism::Antialias::off()).expect("showcase prepares");
     let opts = RenderOptions {
         width: 640,
         height: 480,
-        aa: 1,
+        aa: prism::Antialias::off(),
     };
     let mut group = c.benchmark_group("showcase");
     group.sample_size(20);
@@ -21,7 +22,7 @@ fn showcase(c: &mut Criterion) {
     group.bench_function("load + prepare", |b| {
         b.iter(|| {
             let l = prism::load(Input::File(&path), &LoadOptions::default()).expect("loads");
-            prism::prepare(&l.scene, 1).expect("prepares")
+            prism::prepare(&l.scene, &prism::Antialias::off()).expect("prepares")
         })
     });
     group.finish();

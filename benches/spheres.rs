@@ -40,11 +40,11 @@ fn spheres(c: &mut Criterion) {
         )
         .expect("scene loads");
         assert_eq!(loaded.scene.objects.len(), n + 1);
-        let prepared = prism::prepare(&loaded.scene, 1).expect("prepares");
+        let prepared = prism::prepare(&loaded.scene, &prism::Antialias::off()).expect("prepares");
         let opts = RenderOptions {
             width: 320,
             height: 240,
-            aa: 1,
+            aa: prism::Antialias::off(),
         };
         group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
             b.iter(|| prism::render(&prepared, &opts, None, None).expect("not cancelled"))

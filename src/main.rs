@@ -311,8 +311,11 @@ fn render(a: &RenderArgs) -> ExitCode {
             b.set_position(done as u64);
         }
     };
+    // A ray path can nest up to 256 trace levels and 512 straight passes: give the workers
+    // room for it (address space only; the pages are touched only by such paths).
     let pool = match rayon::ThreadPoolBuilder::new()
         .num_threads(a.threads.unwrap_or(0) as usize)
+        .stack_size(64 << 20)
         .build()
     {
         Ok(p) => p,
@@ -422,8 +425,11 @@ fn antialias(a: &RenderArgs) -> prism::Antialias {
 }
 
 fn bench_rays(a: &BenchArgs) -> ExitCode {
+    // A ray path can nest up to 256 trace levels and 512 straight passes: give the workers
+    // room for it (address space only; the pages are touched only by such paths).
     let pool = match rayon::ThreadPoolBuilder::new()
         .num_threads(a.threads.unwrap_or(0) as usize)
+        .stack_size(64 << 20)
         .build()
     {
         Ok(p) => p,

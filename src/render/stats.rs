@@ -26,8 +26,11 @@ pub struct Stats {
     pub tests: [u64; 8],
     /// Triangles tested inside meshes.
     pub triangle_tests: u64,
-    /// Rays cut short by max_trace_level or adc_bailout.
+    /// Rays cut short by max_trace_level or adc_bailout (or after passing straight through too
+    /// many ior-1 surfaces).
     pub depth_cutoffs: u64,
+    /// The deepest trace level reached (1: camera rays only).
+    pub deepest: u32,
 }
 
 impl Stats {
@@ -82,5 +85,6 @@ impl AddAssign for Stats {
         }
         self.triangle_tests += o.triangle_tests;
         self.depth_cutoffs += o.depth_cutoffs;
+        self.deepest = self.deepest.max(o.deepest);
     }
 }

@@ -79,7 +79,14 @@ pub struct Tracer<'a> {
     pub stats: Stats,
     /// The crossings of solid geometry, reused from ray to ray.
     scratch: Vec<Hit>,
+    /// Rays continued straight through ior-1 surfaces on the current path: they do not count
+    /// a trace level, so this bounds them (and the stack) on its own.
+    straight: u32,
 }
+
+/// Most surfaces a ray passes straight through on one path. POV-Ray stops the render with "an
+/// internal nesting limit was reached" between 500 and 600 such surfaces; Prism ends the ray.
+pub const MAX_STRAIGHT: u32 = 512;
 
 impl<'a> Tracer<'a> {
     pub fn new(p: &'a Prepared) -> Tracer<'a> {
@@ -87,6 +94,7 @@ impl<'a> Tracer<'a> {
             p,
             stats: Stats::default(),
             scratch: Vec::new(),
+            straight: 0,
         }
     }
 
@@ -201,11 +209,19 @@ impl<'a> Tracer<'a> {
             self.stats.depth_cutoffs += 1;
             return (DVec3::ZERO, f64::INFINITY);
         }
+        if continued && self.straight >= MAX_STRAIGHT {
+            self.stats.depth_cutoffs += 1;
+            return (DVec3::ZERO, f64::INFINITY);
+        }
         let level = if continued { level } else { level + 1 };
-        match self.closest(ray, f64::INFINITY, kind) {
+        self.stats.deepest = self.stats.deepest.max(level);
+        self.straight += continued as u32;
+        let out = match self.closest(ray, f64::INFINITY, kind) {
             None => (self.p.background, f64::INFINITY),
             Some(h) => (self.shade(ray, &h, level, weight, inside), h.t),
-        }
+        };
+        self.straight -= continued as u32;
+        out
     }
 
     fn shade(&mut self, ray: &Ray, hit: &Hit, level: u32, weight: f64, inside: Interiors) -> DVec3 {

@@ -619,3 +619,14 @@ fn a_matrix_column_of_zeros_scales_by_one() {
     let t = l.scene.objects[0].transform;
     assert_eq!(t.point(glam::DVec3::X), glam::DVec3::new(3.0, 0.0, 0.0));
 }
+
+#[test]
+fn object_takes_an_object_written_in_place() {
+    let l = load_text(
+        "object { sphere { 0, 1 } translate x*3 }\nobject { object { box { 0, 1 } } scale 2 }",
+        &root(),
+    )
+    .unwrap();
+    assert_eq!(l.scene.objects.len(), 2);
+    assert_eq!(error_code("object { 3 }"), "prism::eval::type");
+}

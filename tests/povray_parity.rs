@@ -57,6 +57,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("09_language", "09_language", 320, 240, Aa::Off),
     ("10_csg", "10_csg", 320, 240, Aa::Off),
     ("11_teapot", "11_teapot", 320, 240, Aa::Off),
+    ("12_image_map", "12_image_map", 320, 240, Aa::Off),
     (
         "20_shapes_transformed",
         "20_shapes_transformed",
@@ -74,6 +75,10 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ),
     ("23_torus_edge_on", "23_torus_edge_on", 320, 240, Aa::Off),
     ("24_bunny_smooth", "24_bunny_smooth", 320, 240, Aa::Off),
+    ("25_image_maps", "25_image_maps", 320, 240, Aa::Off),
+    ("26_patterns", "26_patterns", 320, 240, Aa::Off),
+    ("27_uv_mapping", "27_uv_mapping", 320, 240, Aa::Off),
+    ("28_bunny_uv", "28_bunny_uv", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

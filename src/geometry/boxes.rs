@@ -59,7 +59,13 @@ impl BoxShape {
         };
         let mut normal = DVec3::ZERO;
         normal[axis] = if face_max { 1.0 } else { -1.0 };
-        LocalHit::new(t, point, normal, self.uv(point, axis), axis as u32)
+        LocalHit::new(
+            t,
+            point,
+            normal,
+            self.uv(point, axis, face_max),
+            axis as u32,
+        )
     }
 
     pub fn crossings(&self, ray: &Ray) -> Crossings {
@@ -86,15 +92,20 @@ impl BoxShape {
         Aabb::new(self.min, self.max)
     }
 
-    /// A simple planar uv per face (the face's two other axes, relative to the box).
-    fn uv(&self, p: DVec3, axis: usize) -> DVec2 {
+    /// POV-Ray's uv on a box: the faces unfolded into a cross over the unit square, u in
+    /// quarters and v in thirds: -x, +z, +x, -z across the middle band, +y above +z, -y below.
+    fn uv(&self, p: DVec3, axis: usize, face_max: bool) -> DVec2 {
         let e = (self.max - self.min).max(DVec3::splat(f64::MIN_POSITIVE));
-        let q = (p - self.min) / e;
-        match axis {
-            0 => DVec2::new(q.z, q.y),
-            1 => DVec2::new(q.x, q.z),
-            _ => DVec2::new(q.x, q.y),
-        }
+        let s = ((p - self.min) / e).clamp(DVec3::ZERO, DVec3::ONE);
+        let (u, v) = match (axis, face_max) {
+            (0, false) => (s.z / 4.0, (1.0 + s.y) / 3.0),
+            (0, true) => ((3.0 - s.z) / 4.0, (1.0 + s.y) / 3.0),
+            (2, true) => ((1.0 + s.x) / 4.0, (1.0 + s.y) / 3.0),
+            (2, false) => ((4.0 - s.x) / 4.0, (1.0 + s.y) / 3.0),
+            (1, true) => ((1.0 + s.x) / 4.0, (3.0 - s.z) / 3.0),
+            _ => ((1.0 + s.x) / 4.0, s.z / 3.0),
+        };
+        DVec2::new(u, v)
     }
 }
 
@@ -143,5 +154,29 @@ mod tests {
         assert!(unit().inside(DVec3::new(1.0, 0.0, 0.0)));
         assert!(unit().inside(DVec3::new(1.0 + 1e-12, 0.0, 0.0)));
         assert!(!unit().inside(DVec3::new(1.0 + 1e-6, 0.0, 0.0)));
+    }
+
+    #[test]
+    fn uv_unfolds_the_faces_into_a_cross() {
+        let b = BoxShape::new(DVec3::new(-1.0, -1.0, -1.0), DVec3::new(1.0, 1.0, 3.0));
+        // The centre of each face, seen from outside along its normal.
+        let uv = |n: DVec3| {
+            let c = DVec3::new(0.0, 0.0, 1.0);
+            let o = c + n * 10.0;
+            let h = b
+                .crossings(&Ray::new(o, -n))
+                .nearest(0.0, f64::INFINITY)
+                .unwrap();
+            h.uv
+        };
+        let close = |a: DVec2, b: DVec2| (a - b).length() < 1e-12;
+        // Middle band, v in 1/3..2/3: -x, +z, +x, -z across u.
+        assert!(close(uv(-DVec3::X), DVec2::new(0.125, 0.5)));
+        assert!(close(uv(DVec3::Z), DVec2::new(0.375, 0.5)));
+        assert!(close(uv(DVec3::X), DVec2::new(0.625, 0.5)));
+        assert!(close(uv(-DVec3::Z), DVec2::new(0.875, 0.5)));
+        // +y above +z, -y below it.
+        assert!(close(uv(DVec3::Y), DVec2::new(0.375, 2.5 / 3.0)));
+        assert!(close(uv(-DVec3::Y), DVec2::new(0.375, 0.5 / 3.0)));
     }
 }

@@ -221,7 +221,8 @@ impl Mesh {
         let attr = &self.attrs[h.tri as usize];
         let point = a * h.bary.x + b * h.bary.y + c * h.bary.z;
         let geo = (c - a).cross(b - a).normalize();
-        let mut hit = LocalHit::new(h.t, point, geo, DVec2::new(h.bary.y, h.bary.z), h.tri);
+        // POV-Ray: a triangle without uv vectors has uv (0, 0).
+        let mut hit = LocalHit::new(h.t, point, geo, DVec2::ZERO, h.tri);
         if attr.normals[0] != NONE {
             let n = |k: usize| self.normals[attr.normals[k] as usize];
             hit.shading = smooth_normal(n(0), n(1), n(2), h.bary, geo);

@@ -121,6 +121,15 @@ pub enum Shape {
 }
 
 impl Shape {
+    /// Whether the shape has surface coordinates of its own (POV-Ray's uv_mapping); on the
+    /// others uv is the world x and y of the hit.
+    pub fn has_uv(&self) -> bool {
+        matches!(
+            self,
+            Shape::Sphere(_) | Shape::Box(_) | Shape::Torus(_) | Shape::Mesh(_)
+        )
+    }
+
     /// The nearest crossing with `tmin < t < tmax`.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
         match self {

@@ -77,9 +77,10 @@ impl Sphere {
         Aabb::new(self.centre - r, self.centre + r)
     }
 
-    /// POV-Ray's uv on a sphere: u around the y axis from -x... (0..1), v from the south pole.
+    /// POV-Ray's uv on a sphere, from the direction `n` out of its centre: u around the y axis
+    /// from +x toward +z, v from the -y pole (0) to the +y pole (1).
     pub fn uv(&self, n: DVec3) -> DVec2 {
-        let phi = (-n.z).atan2(n.x);
+        let phi = n.z.atan2(n.x);
         let u = (phi / std::f64::consts::TAU).rem_euclid(1.0);
         let v = 0.5 + n.y.clamp(-1.0, 1.0).asin() / std::f64::consts::PI;
         DVec2::new(u, v)
@@ -173,5 +174,21 @@ mod tests {
             .crossings(&ray(DVec3::new(0.0, -3.0, 0.0), DVec3::Y))
             .unwrap();
         assert!((t0 - 2.0).abs() < 1e-15 && (t1 - 4.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn uv_runs_from_x_toward_z_and_from_the_south_pole() {
+        let s = Sphere::new(DVec3::new(5.0, 1.0, 0.0), 2.0);
+        let uv = |dir: DVec3| {
+            let o = s.centre + dir * 10.0;
+            s.intersect(&ray(o, -dir), 0.0, f64::INFINITY).unwrap().uv
+        };
+        let close = |a: DVec2, b: DVec2| (a - b).length() < 1e-12;
+        assert!(close(uv(DVec3::X), DVec2::new(0.0, 0.5)));
+        assert!(close(uv(DVec3::Z), DVec2::new(0.25, 0.5)));
+        assert!(close(uv(-DVec3::X), DVec2::new(0.5, 0.5)));
+        assert!(close(uv(-DVec3::Z), DVec2::new(0.75, 0.5)));
+        assert!((uv(DVec3::Y).y - 1.0).abs() < 1e-12);
+        assert!(uv(-DVec3::Y).y.abs() < 1e-12);
     }
 }

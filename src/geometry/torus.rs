@@ -74,10 +74,11 @@ impl Torus {
             let ol = off.length();
             let normal = if ol > 0.0 { off / ol } else { DVec3::Y };
             let point = centre + normal * small;
-            let u = ((-p.z).atan2(p.x) / std::f64::consts::TAU).rem_euclid(1.0);
-            let v = ((normal.y).atan2(normal.dot(centre / big.max(f64::MIN_POSITIVE)))
-                / std::f64::consts::TAU)
-                .rem_euclid(1.0);
+            // POV-Ray's uv: u around the y axis from -x toward +z, v around the tube, 0.5 on
+            // the outer equator and 0.75 on top.
+            let u = (p.z.atan2(-p.x) / std::f64::consts::TAU).rem_euclid(1.0);
+            let radial = normal.dot(centre / big.max(f64::MIN_POSITIVE));
+            let v = (normal.y.atan2(radial) / std::f64::consts::TAU + 0.5).rem_euclid(1.0);
             out.push(LocalHit::new(t, point, normal, DVec2::new(u, v), 0));
         }
         out
@@ -171,5 +172,31 @@ mod tests {
         assert!(t.inside(DVec3::new(2.5, 0.0, 0.0)));
         assert!(t.inside(DVec3::new(2.0, 0.5, 0.0)));
         assert!(!t.inside(DVec3::new(2.6, 0.0, 0.0)));
+    }
+
+    #[test]
+    fn uv_starts_at_minus_x_and_runs_around_the_tube_from_the_inside() {
+        let t = Torus::new(1.0, 0.25);
+        let hit = |o: DVec3, d: DVec3| {
+            t.crossings(&ray(o, d))
+                .nearest(0.0, f64::INFINITY)
+                .unwrap()
+                .uv
+        };
+        // The outer equator at -x: u 0, v 0.5; at +z: u 0.25.
+        let uv = hit(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);
+        assert!(uv.x.abs() < 1e-9 || (uv.x - 1.0).abs() < 1e-9, "{uv}");
+        assert!((uv.y - 0.5).abs() < 1e-9, "{uv}");
+        let uv = hit(DVec3::new(0.0, 0.0, 5.0), -DVec3::Z);
+        assert!(
+            (uv.x - 0.25).abs() < 1e-9 && (uv.y - 0.5).abs() < 1e-9,
+            "{uv}"
+        );
+        // The top of the tube at +x: u 0.5, v 0.75.
+        let uv = hit(DVec3::new(1.0, 5.0, 0.0), -DVec3::Y);
+        assert!(
+            (uv.x - 0.5).abs() < 1e-9 && (uv.y - 0.75).abs() < 1e-9,
+            "{uv}"
+        );
     }
 }

@@ -104,7 +104,11 @@ impl Leaf {
             material: self.material_of(h.texture),
             interior: self.interior,
             prim: 0,
-            uv: h.uv,
+            uv: if self.shape.has_uv() {
+                h.uv
+            } else {
+                glam::DVec2::new(point.x, point.y)
+            },
         }
     }
 

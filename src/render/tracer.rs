@@ -240,7 +240,7 @@ impl<'a> Tracer<'a> {
         if ng.dot(ray.dir) > 0.0 {
             ng = -ng;
         }
-        let c = tex.pigment.colour_at(hit.point);
+        let c = tex.pigment.colour_at(hit.point, hit.uv);
         let att = shading::opacity(&c, p.legacy_opacity);
         let mut col = shading::ambient(&c, fin, p.settings.ambient_light, att);
 
@@ -406,7 +406,7 @@ impl<'a> Tracer<'a> {
             if mat.opaque {
                 return DVec3::ZERO;
             }
-            let c: Rgbft = mat.texture.pigment.colour_at(h.point);
+            let c: Rgbft = mat.texture.pigment.colour_at(h.point, h.uv);
             filter *= c.transmitted();
             if filter.max_element() < 1e-10 {
                 return DVec3::ZERO;

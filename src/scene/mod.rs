@@ -4,9 +4,11 @@
 
 pub mod camera;
 pub mod colour;
+pub mod image;
 pub mod light;
 pub mod material;
 pub mod object;
+pub mod pattern;
 pub mod texture;
 
 pub use camera::Camera;
@@ -14,7 +16,7 @@ pub use colour::Rgbft;
 pub use light::Light;
 pub use material::{Finish, Interior, Reflection};
 pub use object::{CsgOp, Geometry, Object, ObjectFlags};
-pub use texture::{Pattern, Pigment, Texture};
+pub use texture::{Pigment, PigmentKind, Texture};
 
 use glam::DVec3;
 

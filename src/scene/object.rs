@@ -74,13 +74,13 @@ impl Object {
     pub fn transform(&mut self, t: &Transform) {
         self.transform = self.transform.then(t);
         if let Some(tex) = &mut self.texture {
-            Arc::make_mut(tex).transform(t);
+            Arc::make_mut(tex).follow(t);
         }
         for l in &mut self.lights {
             l.transform(t);
         }
         for tex in &mut self.mesh_textures {
-            Arc::make_mut(tex).transform(t);
+            Arc::make_mut(tex).follow(t);
         }
         if let Geometry::Csg(_, children) = &mut self.geometry {
             for c in children {

@@ -2,51 +2,71 @@
 //! pattern space to world space; it includes every transform applied to the object after the
 //! pigment was attached, so the pattern follows the object.
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 use super::colour::Rgbft;
+use super::image::ImageMap;
 use super::material::Finish;
+use super::pattern::{BlockPattern, Mapped, Turbulence};
 use crate::geometry::transform::Transform;
-
-/// Patterns that choose one of a list of pigments.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Pattern {
-    /// `checker`: parity of floor(x) + floor(y) + floor(z); even picks the first entry.
-    Checker,
-}
-
-impl Pattern {
-    /// Which entry of the list applies at `p` (pattern space).
-    pub fn select(self, p: DVec3) -> usize {
-        match self {
-            Pattern::Checker => {
-                // POV-Ray 3.7 nudges coordinates by 1e-10 so a surface at an integer (a floor at
-                // y = 0) does not flicker between cells from rounding.
-                const NUDGE: f64 = 1e-10;
-                let s = (p.x + NUDGE).floor() + (p.y + NUDGE).floor() + (p.z + NUDGE).floor();
-                (s.rem_euclid(2.0) != 0.0) as usize
-            }
-        }
-    }
-
-    pub fn entries(self) -> usize {
-        match self {
-            Pattern::Checker => 2,
-        }
-    }
-}
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum PigmentKind {
     Solid(Rgbft),
-    List(Pattern, Vec<Pigment>),
+    /// A block pattern choosing one of its pigments.
+    Block {
+        pattern: BlockPattern,
+        entries: Vec<Pigment>,
+        turbulence: Option<Turbulence>,
+    },
+    /// A value pattern through a colour map.
+    Mapped(Mapped),
+    Image(ImageMap),
+}
+
+/// `warp { repeat V offset O flip F }`: pattern space cut into copies along one axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Repeat {
+    pub axis: usize,
+    /// The signed width of a copy along the axis.
+    pub width: f64,
+    pub offset: DVec3,
+    pub flip: DVec3,
+}
+
+impl Repeat {
+    fn apply(&self, mut p: DVec3) -> DVec3 {
+        let a = self.axis;
+        let n = (p[a] / self.width).floor();
+        p[a] -= n * self.width;
+        p += n * self.offset;
+        if n.rem_euclid(2.0) != 0.0 {
+            for k in 0..3 {
+                if self.flip[k] != 0.0 {
+                    p[k] = if k == a { self.width - p[k] } else { -p[k] };
+                }
+            }
+        }
+        p
+    }
+}
+
+/// A step from a pattern's space out toward the world, in written order.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Step {
+    Transform(Transform),
+    Repeat(Repeat),
 }
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Pigment {
     pub kind: PigmentKind,
-    /// Pattern space to world space; `None` is the identity.
-    pub transform: Option<Transform>,
+    /// Transforms and warps in written order; a point is taken through them last to first
+    /// (transforms inverted) into pattern space.
+    pub steps: Vec<Step>,
+    /// `uv_mapping`: the pattern is read at (u, v, 0) of the surface, and the object's
+    /// transforms do not reach it.
+    pub uv: bool,
 }
 
 impl Default for Pigment {
@@ -60,29 +80,66 @@ impl Pigment {
     pub fn solid(c: Rgbft) -> Pigment {
         Pigment {
             kind: PigmentKind::Solid(c),
-            transform: None,
+            steps: Vec::new(),
+            uv: false,
         }
     }
 
+    /// A transform written in the pigment (or its texture): acts in pattern space, uv space
+    /// included.
     pub fn transform(&mut self, t: &Transform) {
-        self.transform = Some(match &self.transform {
-            Some(old) => old.then(t),
-            None => *t,
-        });
+        match self.steps.last_mut() {
+            Some(Step::Transform(old)) => *old = old.then(t),
+            _ => self.steps.push(Step::Transform(*t)),
+        }
     }
 
-    /// The colour at world point `p`.
-    pub fn colour_at(&self, p: DVec3) -> Rgbft {
-        let local = match &self.transform {
-            Some(t) => t.inv_point(p),
-            None => p,
-        };
+    /// A transform of the object the pigment is on: the pattern follows it, unless it is read
+    /// in the surface's uv coordinates.
+    pub fn follow(&mut self, t: &Transform) {
+        if !self.uv {
+            self.transform(t);
+        }
+    }
+
+    pub fn warp(&mut self, r: Repeat) {
+        self.steps.push(Step::Repeat(r));
+    }
+
+    /// The colour at world point `p`, whose surface coordinates are `uv`.
+    pub fn colour_at(&self, p: DVec3, uv: DVec2) -> Rgbft {
+        if self.uv {
+            self.eval(DVec3::new(uv.x, uv.y, 0.0))
+        } else {
+            self.eval(p)
+        }
+    }
+
+    /// The colour at `q` in the space around this pigment.
+    fn eval(&self, q: DVec3) -> Rgbft {
+        let mut local = q;
+        for step in self.steps.iter().rev() {
+            local = match step {
+                Step::Transform(t) => t.inv_point(local),
+                Step::Repeat(r) => r.apply(local),
+            };
+        }
         match &self.kind {
             PigmentKind::Solid(c) => *c,
-            PigmentKind::List(pattern, entries) => {
-                // Entries carry their own transforms relative to this pigment's space.
-                entries[pattern.select(local)].colour_at(local)
+            // Entries carry their own steps relative to this pigment's space.
+            PigmentKind::Block {
+                pattern,
+                entries,
+                turbulence,
+            } => {
+                let at = match turbulence {
+                    Some(t) if !t.is_none() => t.displace(local),
+                    _ => local,
+                };
+                entries[pattern.select(at)].eval(local)
             }
+            PigmentKind::Mapped(m) => m.colour(local),
+            PigmentKind::Image(im) => im.colour(local),
         }
     }
 
@@ -90,7 +147,14 @@ impl Pigment {
     pub fn is_opaque(&self) -> bool {
         match &self.kind {
             PigmentKind::Solid(c) => !c.is_transparent(),
-            PigmentKind::List(_, entries) => entries.iter().all(Pigment::is_opaque),
+            PigmentKind::Block { entries, .. } => entries.iter().all(Pigment::is_opaque),
+            PigmentKind::Mapped(m) => m.map.entries.iter().all(|(_, c)| !c.is_transparent()),
+            PigmentKind::Image(im) => {
+                !im.once
+                    && im.filter_all == 0.0
+                    && im.transmit_all == 0.0
+                    && !im.image.has_transparency
+            }
         }
     }
 }
@@ -102,44 +166,101 @@ pub struct Texture {
 }
 
 impl Texture {
+    /// A transform written in the texture.
     pub fn transform(&mut self, t: &Transform) {
         self.pigment.transform(t);
+    }
+
+    /// A transform of the object the texture is on.
+    pub fn follow(&mut self, t: &Transform) {
+        self.pigment.follow(t);
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::pattern::ValuePattern;
 
-    #[test]
-    fn checker_cell_at_origin_is_the_first_colour() {
-        assert_eq!(Pattern::Checker.select(DVec3::new(0.5, 0.0, 0.5)), 0);
-        assert_eq!(Pattern::Checker.select(DVec3::new(1.5, 0.0, 0.5)), 1);
-        assert_eq!(Pattern::Checker.select(DVec3::new(-0.5, 0.0, 0.5)), 1);
-    }
-
-    #[test]
-    fn checker_ignores_rounding_below_a_floor_at_zero() {
-        // A hit on plane y = 0 computed as y = -1e-17 stays in the cell above.
-        assert_eq!(Pattern::Checker.select(DVec3::new(0.5, -1e-17, 0.5)), 0);
-        assert_eq!(Pattern::Checker.select(DVec3::new(0.5, -1e-9, 0.5)), 1);
+    fn checker() -> Pigment {
+        Pigment {
+            kind: PigmentKind::Block {
+                pattern: BlockPattern::Checker,
+                entries: vec![
+                    Pigment::solid(Rgbft::rgb(DVec3::ONE)),
+                    Pigment::solid(Rgbft::BLACK),
+                ],
+                turbulence: None,
+            },
+            steps: Vec::new(),
+            uv: false,
+        }
     }
 
     #[test]
     fn pattern_follows_its_transform() {
-        let mut p = Pigment {
-            kind: PigmentKind::List(
-                Pattern::Checker,
-                vec![
-                    Pigment::solid(Rgbft::rgb(DVec3::ONE)),
-                    Pigment::solid(Rgbft::BLACK),
-                ],
-            ),
-            transform: None,
-        };
+        let mut p = checker();
         p.transform(&Transform::scale(DVec3::splat(0.5)));
         // Cells are now half as big: x = 0.75 is in the second cell.
-        assert_eq!(p.colour_at(DVec3::new(0.75, 0.1, 0.1)).rgb, DVec3::ZERO);
-        assert_eq!(p.colour_at(DVec3::new(0.25, 0.1, 0.1)).rgb, DVec3::ONE);
+        let at = |p: &Pigment, x| p.colour_at(DVec3::new(x, 0.1, 0.1), DVec2::ZERO).rgb;
+        assert_eq!(at(&p, 0.75), DVec3::ZERO);
+        assert_eq!(at(&p, 0.25), DVec3::ONE);
+    }
+
+    #[test]
+    fn transforms_apply_in_written_order() {
+        // gradient x scale 2 translate 0.5x reads frac((x - 0.5) / 2).
+        let mut p = Pigment {
+            kind: PigmentKind::Mapped(Mapped::new(ValuePattern::Gradient(DVec3::X))),
+            steps: Vec::new(),
+            uv: false,
+        };
+        p.transform(&Transform::scale(DVec3::splat(2.0)));
+        p.transform(&Transform::translate(DVec3::new(0.5, 0.0, 0.0)));
+        let v = p.colour_at(DVec3::new(1.3, 0.0, 0.0), DVec2::ZERO).rgb.x;
+        assert!((v - 0.4).abs() < 1e-12, "{v}");
+    }
+
+    #[test]
+    fn uv_mapped_pigments_ignore_object_transforms() {
+        let mut p = checker();
+        p.uv = true;
+        p.transform(&Transform::scale(DVec3::splat(0.5))); // in uv space
+        p.follow(&Transform::translate(DVec3::new(0.5, 0.0, 0.0))); // the object's: ignored
+        let at = |u, v| p.colour_at(DVec3::new(9.0, 9.0, 9.0), DVec2::new(u, v)).rgb;
+        assert_eq!(at(0.25, 0.25), DVec3::ONE);
+        assert_eq!(at(0.75, 0.25), DVec3::ZERO);
+    }
+
+    #[test]
+    fn repeat_warps_copy_pattern_space() {
+        let r = Repeat {
+            axis: 0,
+            width: 2.0,
+            offset: DVec3::new(0.0, 1.0, 0.0),
+            flip: DVec3::ZERO,
+        };
+        assert_eq!(
+            r.apply(DVec3::new(5.0, 0.0, 0.0)),
+            DVec3::new(1.0, 2.0, 0.0)
+        );
+        assert_eq!(
+            r.apply(DVec3::new(-0.5, 0.0, 0.0)),
+            DVec3::new(1.5, -1.0, 0.0)
+        );
+        let f = Repeat {
+            flip: DVec3::new(1.0, 0.0, 1.0),
+            offset: DVec3::ZERO,
+            ..r
+        };
+        // Odd copies mirror: along the axis within the copy, and z negated.
+        assert_eq!(
+            f.apply(DVec3::new(2.5, 1.0, 3.0)),
+            DVec3::new(1.5, 1.0, -3.0)
+        );
+        assert_eq!(
+            f.apply(DVec3::new(4.5, 1.0, 3.0)),
+            DVec3::new(0.5, 1.0, 3.0)
+        );
     }
 }

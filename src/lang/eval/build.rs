@@ -7,6 +7,8 @@ use std::sync::Arc;
 
 use glam::DVec3;
 
+mod pigment;
+
 use super::expr::{colour_of, type_error};
 use super::value::Value;
 use super::{EResult, Evaluator};
@@ -17,9 +19,8 @@ use crate::lang::diagnostic::Diagnostic;
 use crate::lang::source::{SourceRef, Span};
 use crate::scene::camera::Projection;
 use crate::scene::light::{LightKind, Spot};
-use crate::scene::texture::{Pattern, PigmentKind};
 use crate::scene::{
-    Camera, CsgOp, Finish, Geometry, Interior, Light, Object, Pigment, Reflection, Rgbft, Texture,
+    Camera, CsgOp, Finish, Geometry, Interior, Light, Object, Reflection, Rgbft, Texture,
 };
 
 /// POV-Ray features Prism does not support: a clear error instead of a syntax error.
@@ -144,6 +145,33 @@ const PIGMENT_KEYWORDS: &[&str] = &[
     "color",
     "rgb",
     "checker",
+    "hexagon",
+    "brick",
+    "gradient",
+    "radial",
+    "marble",
+    "wood",
+    "bozo",
+    "spotted",
+    "granite",
+    "image_map",
+    "color_map",
+    "uv_mapping",
+    "frequency",
+    "phase",
+    "ramp_wave",
+    "triangle_wave",
+    "sine_wave",
+    "scallop_wave",
+    "cubic_wave",
+    "poly_wave",
+    "turbulence",
+    "octaves",
+    "omega",
+    "lambda",
+    "brick_size",
+    "mortar",
+    "warp",
     "translate",
     "rotate",
     "scale",
@@ -154,6 +182,7 @@ const PIGMENT_KEYWORDS: &[&str] = &[
 
 const TEXTURE_KEYWORDS: &[&str] = &[
     "pigment",
+    "uv_mapping",
     "finish",
     "translate",
     "rotate",
@@ -411,6 +440,7 @@ impl Evaluator<'_> {
         let k = b.keyword.name;
         Ok(match k {
             "pigment" => Value::Pigment(Rc::new(self.pigment_block(b)?)),
+            "color_map" | "colour_map" => Value::ColourMap(self.colour_map_block(b)?),
             "finish" => Value::Finish(Rc::new(self.finish_block(b, self.defaults.finish)?)),
             "texture" => Value::Texture(Rc::new(self.texture_block(b, None)?)),
             "interior" => Value::Interior(Rc::new(self.interior_block(b, Interior::default())?)),
@@ -931,6 +961,22 @@ impl Evaluator<'_> {
         let src = SourceRef(b.span);
         if k == "object" {
             return self.in_block(&b.body, |ev| {
+                // `object { sphere { ... } modifiers }`: an object written out in place.
+                if matches!(ev.peek()?, Some(Element::Block(inner)) if is_object_keyword(inner.keyword.name))
+                {
+                    let Some(Element::Block(inner)) = ev.next()? else {
+                        unreachable!("peeked a block");
+                    };
+                    return match ev.object_or_light(&inner)? {
+                        ObjectOrLight::Object(mut o) => {
+                            ev.object_modifiers(&mut o, "object")?;
+                            Ok(ObjectOrLight::Object(o))
+                        }
+                        ObjectOrLight::Light(l) => {
+                            Ok(ObjectOrLight::Light(ev.light_modifiers_from_object(l)?))
+                        }
+                    };
+                }
                 let e = ev.expect_expr("a declared object", "`object { MyObject }`")?;
                 match ev.eval(&e)? {
                     Value::Object(o) => {
@@ -1311,9 +1357,11 @@ impl Evaluator<'_> {
                 finish: ev.defaults.finish,
             });
             let mut first = true;
+            let mut uv = false;
             while let Some(el) = ev.next()? {
                 let was_first = std::mem::replace(&mut first, false);
                 match &el {
+                    Element::Keyword(k) if k.name == "uv_mapping" => uv = true,
                     Element::Expr(e) if ev.is_undeclared(e) => {
                         return Err(ev.unexpected(&el, "texture", TEXTURE_KEYWORDS));
                     }
@@ -1367,132 +1415,11 @@ impl Evaluator<'_> {
                     }
                 }
             }
+            if uv {
+                t.pigment.uv = true;
+            }
             Ok(t)
         })
-    }
-
-    /// A `pigment { ... }`. `base` is the pigment it modifies, when the block starts from one.
-    pub(super) fn pigment_block(&mut self, b: &Block) -> EResult<Pigment> {
-        self.in_block(&b.body, |ev| {
-            let mut p = Pigment::default();
-            let mut first = true;
-            while let Some(el) = ev.next()? {
-                let was_first = std::mem::replace(&mut first, false);
-                match &el {
-                    Element::Expr(e) if ev.is_undeclared(e) => {
-                        return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS));
-                    }
-                    Element::Expr(e) if was_first => match ev.eval(e)? {
-                        Value::Pigment(pg) => p = (*pg).clone(),
-                        v @ (Value::Colour(_) | Value::Vector(_) | Value::Float(_)) => {
-                            p = Pigment::solid(colour_of(v, e.span())?);
-                        }
-                        other => return Err(type_error("a pigment or a colour", &other, e.span())),
-                    },
-                    Element::Expr(e) => match ev.eval(e)? {
-                        // `pigment { checker ... }` then a colour: POV-Ray replaces the pattern
-                        // with a solid colour. Keep its transform.
-                        v @ Value::Colour(_) => {
-                            let t = p.transform;
-                            p = Pigment::solid(colour_of(v, e.span())?);
-                            p.transform = t;
-                        }
-                        other => {
-                            return Err(ev.unexpected_value_in(
-                                &other,
-                                e.span(),
-                                "pigment",
-                                PIGMENT_KEYWORDS,
-                            ));
-                        }
-                    },
-                    Element::Keyword(k) => match k.name {
-                        "checker" => {
-                            let entries = ev.pattern_entries(Pattern::Checker, k.span)?;
-                            p.kind = PigmentKind::List(Pattern::Checker, entries);
-                        }
-                        "quick_color" | "quick_colour" => {
-                            ev.expect_colour("the quick colour")?;
-                        }
-                        "image_map" | "bozo" | "granite" | "marble" | "wood" | "gradient"
-                        | "radial" | "hexagon" | "brick" | "agate" | "bumps" | "dents"
-                        | "leopard" | "onion" | "spotted" | "wrinkles" | "ripples" | "waves"
-                        | "crackle" | "spiral1" | "spiral2" | "mandel" | "julia" | "boxed"
-                        | "cylindrical" | "spherical" | "planar" | "cells" | "facets"
-                        | "average" | "object" | "tiling" | "pavement" | "uv_mapping"
-                        | "turbulence" => {
-                            return Err(Diagnostic::error(
-                                "prism::unsupported::pattern",
-                                format!(
-                                    "the `{}` pattern is not supported by this build of Prism",
-                                    k.name
-                                ),
-                            )
-                            .at(k.span, "not supported yet")
-                            .help("solid colours and `checker` are supported"));
-                        }
-                        _ => match ev.transform_modifier(k)? {
-                            Some(t) => p.transform(&t),
-                            None => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
-                        },
-                    },
-                    Element::Block(bb)
-                        if bb.keyword.name == "color_map" || bb.keyword.name == "colour_map" =>
-                    {
-                        return Err(Diagnostic::error(
-                            "prism::unsupported::pattern",
-                            "`color_map` is not supported by this build of Prism",
-                        )
-                        .at(bb.keyword.span, "not supported yet"));
-                    }
-                    _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
-                }
-            }
-            Ok(p)
-        })
-    }
-
-    /// The list after a pattern keyword: colours or pigments, commas optional.
-    fn pattern_entries(&mut self, pattern: Pattern, span: Span) -> EResult<Vec<Pigment>> {
-        let n = pattern.entries();
-        let mut out = Vec::new();
-        while out.len() < n {
-            match self.peek()? {
-                Some(Element::Comma(_)) if !out.is_empty() => self.advance(),
-                Some(Element::Expr(e)) => {
-                    let v = self.eval(&e)?;
-                    match v {
-                        Value::Colour(_) | Value::Vector(_) | Value::Float(_) => {
-                            self.advance();
-                            out.push(Pigment::solid(colour_of(v, e.span())?));
-                        }
-                        Value::Pigment(p) => {
-                            self.advance();
-                            out.push((*p).clone());
-                        }
-                        _ => break,
-                    }
-                }
-                Some(Element::Block(b)) if b.keyword.name == "pigment" => {
-                    self.advance();
-                    out.push(self.pigment_block(&b)?);
-                }
-                _ => break,
-            }
-        }
-        if out.is_empty() {
-            // POV-Ray's default checker colours.
-            out.push(Pigment::solid(Rgbft::rgb(DVec3::new(0.0, 0.0, 1.0))));
-            out.push(Pigment::solid(Rgbft::rgb(DVec3::new(0.0, 1.0, 0.0))));
-        } else if out.len() < n {
-            return Err(Diagnostic::error(
-                "prism::eval::pattern_entries",
-                format!("this pattern needs {n} colours, found {}", out.len()),
-            )
-            .at(span, "too few colours")
-            .help("write `checker color rgb 1 color rgb 0`"));
-        }
-        Ok(out)
     }
 
     pub(super) fn finish_block(&mut self, b: &Block, base: Finish) -> EResult<Finish> {

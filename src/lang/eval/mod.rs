@@ -277,6 +277,10 @@ pub(crate) struct Evaluator<'s> {
     camera_seen: bool,
     /// The parameters of the user-defined functions being evaluated, innermost last.
     function_args: Vec<Vec<(Rc<str>, f64)>>,
+    /// Images read so far, by file and decoding: each is read once however many maps use it.
+    images: std::collections::HashMap<(PathBuf, String), Arc<crate::scene::image::Image>>,
+    /// Whether the scene has been warned that its noise is Prism's own.
+    noise_warned: bool,
 }
 
 impl<'s> Evaluator<'s> {
@@ -305,6 +309,8 @@ impl<'s> Evaluator<'s> {
             debug_output: String::new(),
             camera_seen: false,
             function_args: Vec::new(),
+            images: Default::default(),
+            noise_warned: false,
         }
     }
 

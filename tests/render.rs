@@ -140,6 +140,48 @@ fn adaptive_antialiasing_supersamples_only_where_colours_change() {
     }
 }
 
+#[test]
+fn area_lights_trace_only_the_samples_the_penumbra_test_asks_for() {
+    // A floor seen from above, nothing to cast a shadow: every pixel is shaded once.
+    let scene = |light: &str| {
+        format!(
+            "camera {{ location <0, 5, 0> look_at <0, 0, 0.001> }}
+             plane {{ y, 0 pigment {{ color rgb 1 }} }}
+             light_source {{ <0, 4, 0> color rgb 1 {light} }}"
+        )
+    };
+    let pixels = 40 * 30;
+    // Subdivided everywhere (no `adaptive`): all 25 samples.
+    let s = stats_of(&scene("area_light <2, 0, 0>, <0, 0, 2>, 5, 5"));
+    assert_eq!(s.shadow_rays, 25 * pixels);
+    // adaptive 0: the four corners agree, so nothing more.
+    let s = stats_of(&scene("area_light <2, 0, 0>, <0, 0, 2>, 5, 5 adaptive 0"));
+    assert_eq!(s.shadow_rays, 4 * pixels);
+    // adaptive 1: the 3 x 3 grid of the first split.
+    let s = stats_of(&scene("area_light <2, 0, 0>, <0, 0, 2>, 5, 5 adaptive 1"));
+    assert_eq!(s.shadow_rays, 9 * pixels);
+    // A sphere in the way makes some points split further.
+    let s = stats_of(&format!(
+        "{}\nsphere {{ <0, 1, 0>, 0.5 }}",
+        scene("area_light <2, 0, 0>, <0, 0, 2>, 5, 5 adaptive 0")
+    ));
+    assert!(s.shadow_rays > 4 * pixels);
+}
+
+#[test]
+fn a_one_sample_area_light_is_a_point_light() {
+    let scene = |light: &str| {
+        format!(
+            "{BASE}light_source {{ <2, 5, -3> color rgb 1 {light} }}\nsphere {{ <0, 1, 0>, 1 pigment {{ color rgb <1, 0, 0> }} finish {{ phong 1 }} }}"
+        )
+    };
+    let point = render_text(&scene(""), 80, 60);
+    let area = render_text(&scene("area_light <3, 0, 0>, <0, 0, 3>, 1, 1"), 80, 60);
+    assert_eq!(point, area);
+    let soft = render_text(&scene("area_light <3, 0, 0>, <0, 0, 3>, 5, 5"), 80, 60);
+    assert_ne!(point, soft);
+}
+
 /// The same scene with every length multiplied by `k` (camera too).
 fn scaled_scene(k: f64) -> String {
     format!(

@@ -24,6 +24,11 @@ pub struct Plan {
     pub highlights: bool,
     /// Samples per pixel side (1: one ray through each pixel centre).
     pub aa: Antialias,
+    /// Per shadow-casting area light: its samples per point at most, and its `adaptive` level.
+    pub area_lights: Vec<(u32, Option<u32>)>,
+    /// Recursion limits: `max_trace_level` and `adc_bailout`.
+    pub max_trace_level: u32,
+    pub adc_bailout: f64,
     /// Facts for the explanation.
     pub light_count: usize,
     pub shadowless_lights: usize,
@@ -67,6 +72,23 @@ impl Plan {
                 }
             );
         }
+        if !self.area_lights.is_empty() {
+            let parts: Vec<String> = self
+                .area_lights
+                .iter()
+                .map(|(n, adaptive)| match adaptive {
+                    Some(a) => format!("up to {n} samples, adaptive {a}"),
+                    None => format!("{n} samples"),
+                })
+                .collect();
+            let _ = writeln!(
+                s,
+                "  soft shadows:   on  — {} area light{} ({}); adaptive ones trace more samples only where their corners differ",
+                self.area_lights.len(),
+                if self.area_lights.len() == 1 { "" } else { "s" },
+                parts.join("; ")
+            );
+        }
         let _ = writeln!(
             s,
             "reflection:       {} — {}",
@@ -106,6 +128,11 @@ impl Plan {
             } else {
                 "no finish has phong or specular"
             }
+        );
+        let _ = writeln!(
+            s,
+            "recursion:        max_trace_level {}, rays weighing less than adc_bailout {:.4} are not traced",
+            self.max_trace_level, self.adc_bailout
         );
         let _ = writeln!(
             s,

@@ -266,7 +266,16 @@ fn make_plan(scene: &Scene, b: &Builder, aa: &Antialias) -> Plan {
         .materials
         .iter()
         .any(|m| m.texture.finish.phong != 0.0 || m.texture.finish.specular != 0.0);
+    let area_lights = scene
+        .lights
+        .iter()
+        .filter(|l| !l.shadowless && casters > 0)
+        .filter_map(|l| l.area.map(|a| (a.n1 * a.n2, a.adaptive)))
+        .collect();
     Plan {
+        area_lights,
+        max_trace_level: scene.settings.max_trace_level,
+        adc_bailout: scene.settings.adc_bailout,
         shadow_lights,
         transparent_shadows,
         reflection,

@@ -82,6 +82,24 @@ pub struct Tracer<'a> {
     /// Rays continued straight through ior-1 surfaces on the current path: they do not count
     /// a trace level, so this bounds them (and the stack) on its own.
     straight: u32,
+    /// An area light's samples at the current point, traced at most once each.
+    area_cache: Vec<Option<DVec3>>,
+}
+
+/// One area light seen from one point: where its samples are and how to subdivide.
+struct AreaView {
+    point: DVec3,
+    normal: DVec3,
+    from: DVec3,
+    centre: DVec3,
+    a: DVec3,
+    b: DVec3,
+    n1: u32,
+    n2: u32,
+    circular: bool,
+    jitter: bool,
+    adaptive: Option<u32>,
+    colour: DVec3,
 }
 
 /// Most surfaces a ray passes straight through on one path. POV-Ray stops the render with "an
@@ -95,6 +113,7 @@ impl<'a> Tracer<'a> {
             stats: Stats::default(),
             scratch: Vec::new(),
             straight: 0,
+            area_cache: Vec::new(),
         }
     }
 
@@ -259,9 +278,14 @@ impl<'a> Tracer<'a> {
                     // geometric normals disagree (a smooth mesh seen through a hole, a
                     // terminator) the shadow ray still skips only its own surface, as POV-Ray's
                     // depth tolerance makes it.
-                    let origin = offset_point(hit.point, ng, l, ray.origin);
-                    let tmax = dist * (1.0 - 1e-9) - offset_distance(light.position, DVec3::ZERO);
-                    lc *= self.shadow(origin, l, tmax);
+                    if let Some(area) = &light.area {
+                        lc *= self.area_shadow(hit.point, ng, ray.origin, light, area);
+                    } else {
+                        let origin = offset_point(hit.point, ng, l, ray.origin);
+                        let tmax =
+                            dist * (1.0 - 1e-9) - offset_distance(light.position, DVec3::ZERO);
+                        lc *= self.shadow(origin, l, tmax);
+                    }
                     if lc.max_element() <= 0.0 {
                         continue;
                     }
@@ -420,6 +444,142 @@ impl<'a> Tracer<'a> {
         }
         filter
     }
+}
+
+impl Tracer<'_> {
+    /// How much of an area light reaches `point`: POV-Ray's recursive blocks over the sample
+    /// grid. A block's four corner samples are traced (each sample once); the block is split in
+    /// four while it spans more than one cell and it is above the `adaptive` level or two
+    /// corners along an edge differ by more than 0.1; its value is the mean of its corners, or
+    /// of its four parts.
+    fn area_shadow(
+        &mut self,
+        point: DVec3,
+        normal: DVec3,
+        from: DVec3,
+        light: &Light,
+        area: &crate::scene::light::AreaLight,
+    ) -> DVec3 {
+        let (a, b) = if area.orient {
+            // Turned to face the point, both axes as long as the first.
+            let d = (light.position - point).normalize_or_zero();
+            let r = if d.z.abs() > 0.99 { DVec3::Y } else { DVec3::Z };
+            let len = area.a.length();
+            let a = d.cross(r).normalize_or_zero() * len;
+            (a, d.cross(a).normalize_or_zero() * len)
+        } else {
+            (area.a, area.b)
+        };
+        let view = AreaView {
+            point,
+            normal,
+            from,
+            centre: light.position,
+            a,
+            b,
+            n1: area.n1.max(1),
+            n2: area.n2.max(1),
+            circular: area.circular || area.orient,
+            jitter: area.jitter,
+            adaptive: area.adaptive,
+            colour: light.colour,
+        };
+        self.area_cache.clear();
+        self.area_cache.resize((view.n1 * view.n2) as usize, None);
+        self.area_block(&view, (0, 0, view.n1 - 1, view.n2 - 1), 0)
+    }
+
+    fn area_block(
+        &mut self,
+        v: &AreaView,
+        (u1, v1, u2, v2): (u32, u32, u32, u32),
+        level: u32,
+    ) -> DVec3 {
+        let c = [
+            self.area_sample(v, u1, v1),
+            self.area_sample(v, u2, v1),
+            self.area_sample(v, u1, v2),
+            self.area_sample(v, u2, v2),
+        ];
+        let big = u2 - u1 > 1 || v2 - v1 > 1;
+        let differ = |x: DVec3, y: DVec3| ((x - y) * v.colour).abs().element_sum() > 0.1;
+        let split = big
+            && (v.adaptive.is_none_or(|n| level < n)
+                || differ(c[0], c[1])
+                || differ(c[0], c[2])
+                || differ(c[1], c[3])
+                || differ(c[2], c[3]));
+        if !split {
+            return (c[0] + c[1] + c[2] + c[3]) / 4.0;
+        }
+        // Halves share the middle index when the span is even.
+        let (ua, ub) = ((u1 + u2) / 2, (u1 + u2).div_ceil(2));
+        let (va, vb) = ((v1 + v2) / 2, (v1 + v2).div_ceil(2));
+        let l = level + 1;
+        (self.area_block(v, (u1, v1, ua, va), l)
+            + self.area_block(v, (ub, v1, u2, va), l)
+            + self.area_block(v, (u1, vb, ua, v2), l)
+            + self.area_block(v, (ub, vb, u2, v2), l))
+            / 4.0
+    }
+
+    /// The light that arrives from sample (`i`, `j`): the transmittance of its shadow ray.
+    fn area_sample(&mut self, v: &AreaView, i: u32, j: u32) -> DVec3 {
+        let k = (j * v.n1 + i) as usize;
+        if let Some(t) = self.area_cache[k] {
+            return t;
+        }
+        let coord = |i: u32, n: u32, axis: u64| {
+            if n <= 1 {
+                return 0.0;
+            }
+            let mut c = i as f64 / (n - 1) as f64 - 0.5;
+            if v.jitter {
+                c += jitter(v.point, i, j, axis) / (n - 1) as f64;
+            }
+            c
+        };
+        let (mut x, mut y) = (coord(i, v.n1, 0), coord(j, v.n2, 1));
+        if v.circular {
+            // POV-Ray shifts the grid by 0.001 and pushes each square ring onto a circle.
+            let (cx, cy) = (2.0 * x + 0.002, 2.0 * y + 0.002);
+            let h = cx.hypot(cy);
+            let m = cx.abs().max(cy.abs());
+            let (cx, cy) = if h > 0.0 {
+                (cx * m / h, cy * m / h)
+            } else {
+                (0.0, 0.0)
+            };
+            (x, y) = (cx / 2.0, cy / 2.0);
+        }
+        let s = v.centre + x * v.a + y * v.b;
+        let to = s - v.point;
+        let dist = to.length();
+        let t = if dist == 0.0 {
+            DVec3::ONE
+        } else {
+            let dir = to / dist;
+            let origin = offset_point(v.point, v.normal, dir, v.from);
+            let tmax = (s - origin).dot(dir) * (1.0 - 1e-9) - offset_distance(s, DVec3::ZERO);
+            self.shadow(origin, dir, tmax)
+        };
+        self.area_cache[k] = Some(t);
+        t
+    }
+}
+
+/// A value in -0.5..0.5 from a point, a sample and an axis: an area light's jitter, the same
+/// for the same point on every render.
+fn jitter(p: DVec3, i: u32, j: u32, axis: u64) -> f64 {
+    let mut z = p.x.to_bits()
+        ^ p.y.to_bits().rotate_left(21)
+        ^ p.z.to_bits().rotate_left(42)
+        ^ ((i as u64) << 32 | j as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ axis.wrapping_mul(0xD1B5_4A32_D192_ED03);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64 - 0.5
 }
 
 /// The direction to a light, its distance and its colour at `p` (fade and spot cone applied);

@@ -12,7 +12,30 @@ pub struct Light {
     pub fade_distance: f64,
     pub fade_power: f64,
     pub kind: LightKind,
+    /// `area_light`: soft shadows from a grid of samples.
+    pub area: Option<AreaLight>,
 }
+
+/// `area_light <a>, <b>, n1, n2 [adaptive N] [jitter] [circular] [orient]`: a rectangle of
+/// `n1` x `n2` samples spanning `a` and `b` edge to edge around the light's position. Only the
+/// shadow test uses the samples; the lighting comes from the centre (POV-Ray's default,
+/// `area_illumination off`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AreaLight {
+    pub a: DVec3,
+    pub b: DVec3,
+    pub n1: u32,
+    pub n2: u32,
+    /// `adaptive N`: subdivide the grid past level N only where corners differ; `None`
+    /// subdivides everywhere (every sample traced).
+    pub adaptive: Option<u32>,
+    pub jitter: bool,
+    pub circular: bool,
+    pub orient: bool,
+}
+
+/// POV-Ray's largest area-light grid side.
+pub const MAX_AREA_SAMPLES: u32 = 256;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum LightKind {
@@ -39,6 +62,7 @@ impl Default for Light {
             fade_distance: 0.0,
             fade_power: 0.0,
             kind: LightKind::Point,
+            area: None,
         }
     }
 }
@@ -51,6 +75,10 @@ impl Light {
             LightKind::Spot(s) => s.point_at = t.point(s.point_at),
             LightKind::Parallel { point_at } => *point_at = t.point(*point_at),
             LightKind::Point => {}
+        }
+        if let Some(a) = &mut self.area {
+            a.a = t.vector(a.a);
+            a.b = t.vector(a.b);
         }
     }
 

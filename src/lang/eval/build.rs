@@ -18,7 +18,7 @@ use crate::lang::ast::{Block, Element, Expr, Keyword};
 use crate::lang::diagnostic::Diagnostic;
 use crate::lang::source::{SourceRef, Span};
 use crate::scene::camera::Projection;
-use crate::scene::light::{LightKind, Spot};
+use crate::scene::light::{AreaLight, LightKind, MAX_AREA_SAMPLES, Spot};
 use crate::scene::{
     Camera, CsgOp, Finish, Geometry, Interior, Light, Object, Reflection, Rgbft, Texture,
 };
@@ -126,6 +126,11 @@ const CAMERA_KEYWORDS: &[&str] = &[
 const LIGHT_KEYWORDS: &[&str] = &[
     "color",
     "shadowless",
+    "area_light",
+    "adaptive",
+    "jitter",
+    "circular",
+    "orient",
     "spotlight",
     "parallel",
     "point_at",
@@ -855,7 +860,73 @@ impl Evaluator<'_> {
                                 }
                             }
                         }
-                        "area_light" | "cylinder" | "looks_like" | "projected_through"
+                        "area_light" => {
+                            let a = ev.expect_vector("the area light's first axis")?;
+                            ev.skip_comma()?;
+                            let b = ev.expect_vector("the area light's second axis")?;
+                            ev.skip_comma()?;
+                            let count = |ev: &mut Self, what: &str| -> EResult<u32> {
+                                let e = ev.expect_expr(what, "5")?;
+                                let n = ev.float(&e, what)?;
+                                if !(1.0..=MAX_AREA_SAMPLES as f64).contains(&n.trunc()) {
+                                    return Err(Diagnostic::error(
+                                        "prism::eval::area_light_samples",
+                                        format!("an area light takes 1 to {MAX_AREA_SAMPLES} samples per side, found {n}"),
+                                    )
+                                    .at(e.span(), "this count"));
+                                }
+                                Ok(n as u32)
+                            };
+                            let n1 = count(ev, "the samples along the first axis")?;
+                            ev.skip_comma()?;
+                            let n2 = count(ev, "the samples along the second axis")?;
+                            let keep = light.area;
+                            light.area = Some(AreaLight {
+                                a,
+                                b,
+                                n1,
+                                n2,
+                                adaptive: keep.and_then(|k| k.adaptive),
+                                jitter: keep.is_some_and(|k| k.jitter),
+                                circular: keep.is_some_and(|k| k.circular),
+                                orient: keep.is_some_and(|k| k.orient),
+                            });
+                        }
+                        "adaptive" | "jitter" | "circular" | "orient" => {
+                            let adaptive = if k.name == "adaptive" {
+                                let n = ev.expect_float("the adaptive level")?;
+                                Some(n.clamp(0.0, 64.0) as u32)
+                            } else {
+                                None
+                            };
+                            // POV-Ray accepts these on any light and ignores them without an
+                            // area_light.
+                            if let Some(a) = &mut light.area {
+                                match k.name {
+                                    "adaptive" => a.adaptive = adaptive,
+                                    "jitter" => a.jitter = true,
+                                    "circular" => a.circular = true,
+                                    _ => a.orient = true,
+                                }
+                            }
+                        }
+                        "area_illumination" => {
+                            let on = match ev.peek()? {
+                                Some(Element::Expr(_)) => ev.expect_float("on or off")? != 0.0,
+                                _ => true,
+                            };
+                            if on {
+                                ev.warn(
+                                    Diagnostic::warning(
+                                        "prism::compat::area_illumination",
+                                        "`area_illumination on` is not supported: area lights light from their centre",
+                                    )
+                                    .at(k.span, "ignored")
+                                    .help("the soft shadows are POV-Ray's; the diffuse and highlights are as with `area_illumination off`"),
+                                );
+                            }
+                        }
+                        "cylinder" | "looks_like" | "projected_through"
                         | "media_interaction" | "media_attenuation" | "photons" => {
                             return Err(unsupported(k));
                         }

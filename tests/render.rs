@@ -1,5 +1,5 @@
-//! Properties of whole renders: the image does not depend on the thread count, the plan turns
-//! off what a scene does not ask for, and a scene renders the same at any scale.
+//! Properties of whole renders: the image does not depend on the thread count, and the plan
+//! turns off what a scene does not ask for (tests/stability.rs has the scale tests).
 
 mod common;
 
@@ -180,35 +180,4 @@ fn a_one_sample_area_light_is_a_point_light() {
     assert_eq!(point, area);
     let soft = render_text(&scene("area_light <3, 0, 0>, <0, 0, 3>, 5, 5"), 80, 60);
     assert_ne!(point, soft);
-}
-
-/// The same scene with every length multiplied by `k` (camera too).
-fn scaled_scene(k: f64) -> String {
-    format!(
-        "#declare K = {k:e};
-global_settings {{ assumed_gamma 1.0 max_trace_level 6 }}
-camera {{ location <0, 2, -6>*K look_at <0, 0.8, 0>*K angle 55 }}
-light_source {{ <4, 8, -5>*K color rgb 1 }}
-plane {{ y, 0 pigment {{ checker color rgb 0.9 color rgb 0.2 scale K }} }}
-sphere {{ <-1.2, 1, 0>*K, K pigment {{ color rgb <0.8, 0.2, 0.1> }} finish {{ phong 0.8 }} }}
-sphere {{ <1.2, 1, 0.5>*K, K pigment {{ color rgb 0.3 }} finish {{ reflection 0.7 }} }}
-sphere {{ <0, 0.5, -1.5>*K, 0.5*K pigment {{ color rgbf <1, 1, 1, 0.9> }} interior {{ ior 1.5 }} }}
-"
-    )
-}
-
-#[test]
-fn a_scene_renders_the_same_at_scale_1e_minus_4_and_1e5() {
-    let base = render_text(&scaled_scene(1.0), 160, 120);
-    // The scene is not blank: the comparison below has something to compare.
-    let mut colours: Vec<[u8; 3]> = base.pixels().map(|p| p.0).collect();
-    colours.sort();
-    colours.dedup();
-    assert!(colours.len() > 200, "only {} colours", colours.len());
-    for k in [1e-4, 1e-3, 1e5] {
-        let img = render_text(&scaled_scene(k), 160, 120);
-        let m = compare(&img, &base);
-        println!("scale {k:e}: RMSE {:.5}, {:.3}% off", m.0, m.1 * 100.0);
-        assert!(within_tolerance(m), "scale {k}: {m:?}");
-    }
 }

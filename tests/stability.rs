@@ -1,0 +1,618 @@
+//! Hard cases stay numerically stable: scale and distance from the origin do not change the
+//! image, no shadow acne at any size or angle, closed meshes are watertight, nested glass keeps
+//! the right ior, and random rays and random scenes never produce a point off the surface, a
+//! normal of the wrong length, a NaN or a ray past the recursion limit.
+
+mod common;
+
+use common::*;
+use glam::DVec3;
+use prism::geometry::{BoxShape, Cone, Disc, Plane, Shape, Sphere, Torus, Triangle};
+use prism::math::Ray;
+use prism::render::optics::{fresnel, refract};
+use prism::{Antialias, RenderOptions};
+use proptest::prelude::*;
+
+/// The linear film of a scene: for finiteness checks the 8-bit image would hide.
+fn film(text: &str, w: u32, h: u32) -> (prism::Film, prism::Stats) {
+    let loaded = load_text(text, &root()).unwrap_or_else(|f| {
+        let msgs: Vec<String> = f.diagnostics.iter().map(|d| d.plain(&f.sources)).collect();
+        panic!("scene did not load:\n{text}\n{}", msgs.join("\n"))
+    });
+    let p = prism::prepare(&loaded.scene, &Antialias::off()).expect("prepares");
+    let opts = RenderOptions {
+        width: w,
+        height: h,
+        aa: Antialias::off(),
+    };
+    prism::render(&p, &opts, None, None).expect("not cancelled")
+}
+
+fn all_finite(f: &prism::Film, w: u32, h: u32) -> bool {
+    (0..h).all(|y| (0..w).all(|x| f.get(x, y).is_finite()))
+}
+
+/// A scene and the same scene with every light `shadowless`: where nothing should cast a
+/// shadow, shadow rays must change nothing. (Shadowless lights make no highlights in POV-Ray,
+/// so these scenes use diffuse finishes only.)
+fn shadows_change_nothing(text: &str) {
+    let with = render_text(text, 120, 90);
+    let without = render_text(
+        &text.replace("color rgb 1 }", "color rgb 1 shadowless }"),
+        120,
+        90,
+    );
+    assert_ne!(
+        text,
+        text.replace("color rgb 1 }", "color rgb 1 shadowless }")
+    );
+    let bad = with
+        .pixels()
+        .zip(without.pixels())
+        .filter(|(a, b)| a != b)
+        .count();
+    assert_eq!(bad, 0, "{bad} pixels shadowed by acne in:\n{text}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scale and distance
+// ---------------------------------------------------------------------------------------------
+
+/// The same scene with every length multiplied by `k` and everything moved by `shift` (camera
+/// too).
+fn scene_at(k: f64, shift: DVec3) -> String {
+    format!(
+        "#declare K = {k:e};
+#declare S = <{}, {}, {}>;
+global_settings {{ assumed_gamma 1.0 max_trace_level 6 }}
+camera {{ location <0, 2, -6>*K + S look_at <0, 0.8, 0>*K + S angle 55 }}
+light_source {{ <4, 8, -5>*K + S color rgb 1 }}
+plane {{ y, S.y pigment {{ checker color rgb 0.9 color rgb 0.2 scale K translate S }} }}
+sphere {{ <-1.2, 1, 0>*K + S, K pigment {{ color rgb <0.8, 0.2, 0.1> }} finish {{ phong 0.8 }} }}
+sphere {{ <1.2, 1, 0.5>*K + S, K pigment {{ color rgb 0.3 }} finish {{ reflection 0.7 }} }}
+sphere {{ <0, 0.5, -1.5>*K + S, 0.5*K pigment {{ color rgbf <1, 1, 1, 0.9> }} interior {{ ior 1.5 }} }}
+box {{ <1.8, 0, -1.8>*K + S, <2.6, 0.8, -1>*K + S pigment {{ color rgb <0.2, 0.5, 0.9> }} }}
+torus {{ 0.5*K, 0.15*K rotate x*60 translate <-2.3, 0.6, -1.5>*K + S pigment {{ color rgb <0.9, 0.8, 0.1> }} }}
+",
+        shift.x, shift.y, shift.z
+    )
+}
+
+#[test]
+fn a_scene_renders_the_same_at_scale_1e_minus_4_1_and_1e5() {
+    let base = render_text(&scene_at(1.0, DVec3::ZERO), 160, 120);
+    // The scene is not blank: the comparison has something to compare.
+    let mut colours: Vec<[u8; 3]> = base.pixels().map(|p| p.0).collect();
+    colours.sort();
+    colours.dedup();
+    assert!(colours.len() > 200, "only {} colours", colours.len());
+    for k in [1e-4, 1e-3, 1e5] {
+        let img = render_text(&scene_at(k, DVec3::ZERO), 160, 120);
+        let m = compare(&img, &base);
+        println!("scale {k:e}: RMSE {:.5}, {:.3}% off", m.0, m.1 * 100.0);
+        assert!(within_tolerance(m), "scale {k}: {m:?}");
+    }
+}
+
+#[test]
+fn a_scene_renders_the_same_a_million_units_from_the_origin() {
+    let base = render_text(&scene_at(1.0, DVec3::ZERO), 160, 120);
+    for shift in [
+        DVec3::new(1e6, 0.0, 0.0),
+        DVec3::new(-1e6, 1e6, 1e6),
+        DVec3::new(0.0, 0.0, -3e6),
+    ] {
+        let img = render_text(&scene_at(1.0, shift), 160, 120);
+        let m = compare(&img, &base);
+        println!("shift {shift}: RMSE {:.5}, {:.3}% off", m.0, m.1 * 100.0);
+        assert!(within_tolerance(m), "shift {shift}: {m:?}");
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Acne
+// ---------------------------------------------------------------------------------------------
+
+#[test]
+fn a_light_at_the_eye_shadows_nothing_on_tiny_and_huge_spheres() {
+    // Every point the camera sees, the light at the camera sees too: any shadow is acne. A
+    // sphere of radius 1e-3 in front of one of radius 1e4.
+    shadows_change_nothing(
+        "camera { location <0, 0, -0.005> look_at 0 angle 40 }
+         light_source { <0, 0, -0.005> color rgb 1 }
+         sphere { 0, 1e-3 pigment { color rgb <1, 0.5, 0.2> } }
+         sphere { <0, 0, 2e4>, 1e4 pigment { color rgb 0.6 } }",
+    );
+    shadows_change_nothing(
+        "camera { location <0, 3e4, -3e4> look_at 0 angle 50 }
+         light_source { <0, 3e4, -3e4> color rgb 1 }
+         sphere { 0, 1e4 pigment { color rgb <1, 0.5, 0.2> } }
+         sphere { <0, 1.2e4, -1.2e4>, 1e-3 pigment { color rgb 0.6 } }",
+    );
+}
+
+#[test]
+fn grazing_lights_do_not_speckle_a_lone_sphere_or_a_plane() {
+    // A convex object alone never shadows its own lit side, at any light angle or distance.
+    for light in [
+        "<1e6, 0.001, 0>",
+        "<3, 0.0001, 0>",
+        "<0, 1e-9, -50>",
+        "<2, 1, -1>",
+        "<-1e5, 3, 1e5>",
+    ] {
+        shadows_change_nothing(&format!(
+            "camera {{ location <0, 4, -6> look_at 0 }}
+             light_source {{ {light} color rgb 1 }}
+             plane {{ y, -1.5 pigment {{ color rgb 0.8 }} }}
+             sphere {{ 0, 1 pigment {{ color rgb <1, 0.5, 0.2> }} no_shadow }}
+             sphere {{ <0, 30, 0>, 1 pigment {{ color rgb <0.2, 0.5, 1> }} }}"
+        ));
+        shadows_change_nothing(&format!(
+            "camera {{ location <0, 3, -4> look_at 0 }}
+             light_source {{ {light} color rgb 1 }}
+             sphere {{ 0, 1 pigment {{ color rgb <1, 0.5, 0.2> }} }}"
+        ));
+    }
+}
+
+#[test]
+fn a_light_exactly_on_a_surface_is_finite_and_casts_no_acne() {
+    let text = "camera { location <0, 2, -4> look_at 0 }
+         light_source { <0, 0, 0> color rgb 1 }
+         plane { y, 0 pigment { color rgb 0.8 } }
+         sphere { <1, 1, 0>, 1 pigment { color rgb <1, 0.5, 0.2> } }";
+    let (f, _) = film(text, 80, 60);
+    assert!(all_finite(&f, 80, 60));
+    // A light on a sphere's surface: every chord to it runs inside the sphere, so no point of
+    // the sphere faces it; the image must be finite and the same without shadows.
+    shadows_change_nothing(
+        "camera { location <0, 2, -4> look_at 0 }
+         light_source { <0, 1, -1> color rgb 1 }
+         sphere { <0, 0, 0>, 1.4142135623730951 pigment { color rgb <1, 0.5, 0.2> } }",
+    );
+}
+
+#[test]
+fn touching_boxes_with_coplanar_faces_light_evenly() {
+    // Four boxes touching along x and z, their tops in one plane, their shared faces inside.
+    // The light is in the plane of the x = 1 faces and in front: no visible face can be
+    // legitimately shadowed by a neighbour, so any shadow is acne at the seams.
+    shadows_change_nothing(
+        "camera { location <1, 5, -4> look_at <1, 1, 1> }
+         light_source { <1, 10, -3> color rgb 1 }
+         box { <0, 0, 0>, <1, 1, 1> pigment { color rgb <1, 0.5, 0.2> } }
+         box { <1, 0, 0>, <2, 1, 1> pigment { color rgb <0.2, 0.5, 1> } }
+         box { <0, 0, 1>, <1, 1, 2> pigment { color rgb 0.8 } }
+         box { <1, 0, 1>, <2, 1, 2> pigment { color rgb <0.3, 0.8, 0.3> } }",
+    );
+}
+
+#[test]
+fn a_plane_seen_edge_on_renders_a_clean_horizon() {
+    for height in [1e-9, 1e-3, 1.0] {
+        // A light so far away that the floor is lit the same everywhere.
+        let text = format!(
+            "camera {{ location <0, {height}, 0> look_at <0, {height}, 1> }}
+             light_source {{ <0, 1e9, -1e9> color rgb 1 }}
+             background {{ color rgb <0.2, 0.3, 0.9> }}
+             plane {{ y, 0 pigment {{ color rgb 0.8 }} }}"
+        );
+        let (f, _) = film(&text, 64, 48);
+        assert!(all_finite(&f, 64, 48));
+        // Above the horizon the sky, below it the floor: every row is one colour.
+        for y in 0..48 {
+            let first = f.get(0, y);
+            for x in 1..64 {
+                assert!(
+                    (f.get(x, y) - first).abs().max_element() < 1e-5,
+                    "row {y} is not uniform at camera height {height}"
+                );
+            }
+        }
+        assert!(f.get(0, 0).z > f.get(0, 0).x, "sky at the top");
+        assert!(
+            (f.get(0, 47).x - f.get(0, 47).z).abs() < 1e-6,
+            "floor at the bottom"
+        );
+        shadows_change_nothing(&text);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Meshes
+// ---------------------------------------------------------------------------------------------
+
+/// An octahedron as a closed mesh2: vertices on the axes, so edge midpoints and vertices are
+/// exact in binary.
+const OCTAHEDRON: &str = "mesh2 {
+    vertex_vectors { 6, <1,0,0>, <-1,0,0>, <0,1,0>, <0,-1,0>, <0,0,1>, <0,0,-1> }
+    face_indices { 8, <0,2,4>, <2,1,4>, <1,3,4>, <3,0,4>, <2,0,5>, <1,2,5>, <3,1,5>, <0,3,5> }
+  }";
+
+fn mesh_of(text: &str) -> std::sync::Arc<prism::geometry::mesh::Mesh> {
+    let l = load_text(text, &root()).unwrap();
+    match &l.scene.objects[0].geometry {
+        prism::scene::Geometry::Shape(Shape::Mesh(m)) => m.clone(),
+        _ => panic!("not a mesh"),
+    }
+}
+
+#[test]
+fn rays_through_every_vertex_and_edge_of_a_closed_mesh_hit_it() {
+    let m = mesh_of(OCTAHEDRON);
+    let v = [
+        DVec3::X,
+        -DVec3::X,
+        DVec3::Y,
+        -DVec3::Y,
+        DVec3::Z,
+        -DVec3::Z,
+    ];
+    let mut targets: Vec<DVec3> = v.to_vec();
+    for (i, a) in v.iter().enumerate() {
+        for b in &v[i + 1..] {
+            if a.dot(*b) == 0.0 {
+                targets.push((*a + *b) / 2.0); // edge midpoints
+                targets.push(*a * 0.25 + *b * 0.75);
+            }
+        }
+    }
+    // From many directions, through each target exactly and on into the solid (a ray that
+    // only touches a vertex from outside may miss it: that is no slip).
+    let mut rays = 0;
+    for t in &targets {
+        for k in 0..64 {
+            let th = k as f64 * 0.37;
+            let inner = DVec3::new(th.cos(), (k as f64 * 0.21).sin(), th.sin()) * 0.3;
+            let d = (inner - *t).normalize();
+            let o = *t - d * 5.0;
+            let ray = Ray::new(o, d);
+            let (h, _) = m.nearest(&ray, 0.0, f64::INFINITY);
+            assert!(h.is_some(), "ray from {o} at {t} slipped through");
+            rays += 1;
+        }
+    }
+    assert!(rays > 1000);
+}
+
+#[test]
+fn degenerate_triangles_never_hit_and_never_make_nan() {
+    let text = "mesh {
+        triangle { <0,0,0>, <1,0,0>, <2,0,0> }
+        triangle { <0,0,0>, <0,0,0>, <0,1,0> }
+        triangle { <1,1,1>, <1,1,1>, <1,1,1> }
+        triangle { <0,0,0>, <1,1e-300,0>, <2,2e-300,0> }
+      }";
+    // Degenerate triangles alone and in a mesh, beside a sphere.
+    let scene = format!(
+        "camera {{ location <0.5, 0.5, -3> look_at <0.5, 0.5, 0> }}
+         light_source {{ <2, 3, -4> color rgb 1 }}
+         triangle {{ <0,0,0>, <1,0,0>, <2,0,0> }}
+         triangle {{ <0,0,0>, <0,0,0>, <0,1,0> pigment {{ color rgb 1 }} }}
+         object {{ {text} pigment {{ color rgb 1 }} }}
+         sphere {{ <0.5, 0.5, 1>, 0.3 pigment {{ color rgb <1, 0, 0> }} }}"
+    );
+    let (f, s) = film(&scene, 64, 48);
+    assert!(all_finite(&f, 64, 48));
+    // Only the sphere is there: the background (black) everywhere else.
+    let lit = (0..48)
+        .flat_map(|y| (0..64).map(move |x| (x, y)))
+        .filter(|&(x, y)| f.get(x, y).max_element() > 0.0)
+        .count();
+    assert!(lit > 0 && lit < 64 * 48 / 4, "{lit} lit pixels");
+    assert_eq!(s.camera_rays, 64 * 48);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Glass
+// ---------------------------------------------------------------------------------------------
+
+/// A far checker seen through parallel-faced glass inside parallel-faced water: a ray leaves
+/// every slab in the direction it entered, so the far pattern is where it would be without
+/// them, shifted by a few units that are below a pixel at that distance. A wrong ior on any
+/// crossing (glass to air instead of glass to water) bends the ray and moves the pattern.
+fn slabs(glass: &str) -> String {
+    format!(
+        "global_settings {{ max_trace_level 20 }}
+         camera {{ location <0, 0, -30> look_at 0 angle 20 }}
+         plane {{ z, 1e4 pigment {{ checker color rgb 1 color rgb 0 scale 700 }} finish {{ ambient 1 diffuse 0 }} }}
+         {glass}"
+    )
+}
+
+#[test]
+fn nested_glass_keeps_the_right_ior_on_every_crossing() {
+    let clear = "pigment { color rgbf <1, 1, 1, 1> } finish { ambient 0 diffuse 0 }";
+    let base = render_text(&slabs(""), 160, 120);
+    let water_and_glass = format!(
+        "box {{ <-20, -20, -8>, <20, 20, 8> {clear} interior {{ ior 1.33 }} }}
+         box {{ <-10, -10, -0.5>, <10, 10, 0.5> {clear} interior {{ ior 1.5 }} rotate y*20 }}"
+    );
+    // The rays do go through the glass.
+    let (_, s) = film(&slabs(&water_and_glass), 40, 30);
+    assert!(
+        s.refracted_rays >= 4 * 40 * 30,
+        "{} refracted rays",
+        s.refracted_rays
+    );
+    let m = compare(&render_text(&slabs(&water_and_glass), 160, 120), &base);
+    println!("water and glass: RMSE {:.5}, {:.3}% off", m.0, m.1 * 100.0);
+    assert!(within_tolerance(m), "{m:?}");
+    // Glass in water in glass: three nested slabs.
+    let three = format!(
+        "{water_and_glass}
+         box {{ <-8, -8, -0.2>, <8, 8, 0.2> {clear} interior {{ ior 1.9 }} rotate z*30 rotate y*20 }}"
+    );
+    let m = compare(&render_text(&slabs(&three), 160, 120), &base);
+    assert!(within_tolerance(m), "{m:?}");
+    // The test can fail: a wedge of glass (faces not parallel) does move the pattern.
+    let wedge = format!(
+        "intersection {{ box {{ <-10, -10, -0.5>, <10, 10, 3> }} plane {{ z, 0 rotate y*15 }} {clear} interior {{ ior 1.5 }} }}"
+    );
+    let m = compare(&render_text(&slabs(&wedge), 160, 120), &base);
+    assert!(!within_tolerance(m), "a wedge should bend the rays: {m:?}");
+}
+
+#[test]
+fn total_internal_reflection_reflects_everything_and_fresnel_conserves() {
+    let n = DVec3::Y;
+    for k in 0..=90 {
+        let a = (k as f64).to_radians();
+        let d = DVec3::new(a.sin(), -a.cos(), 0.0);
+        // Glass to air (eta = 1.5): beyond the critical angle nothing is transmitted.
+        let critical = (1.0f64 / 1.5).asin();
+        match refract(d, n, 1.5) {
+            Some(t) => {
+                assert!(a <= critical + 1e-12, "refracted at {k} degrees");
+                assert!((t.length() - 1.0).abs() < 1e-12);
+                // Snell: sin t = eta sin i.
+                assert!((t.x - 1.5 * d.x).abs() < 1e-12);
+            }
+            None => {
+                assert!(a >= critical - 1e-12, "total reflection at {k} degrees");
+                assert_eq!(fresnel(a.cos(), 1.0 / 1.5), 1.0);
+            }
+        }
+        // Air to glass: reflectance in 0..1, rising to 1 at grazing.
+        let r = fresnel(a.cos(), 1.5);
+        assert!((0.0..=1.0).contains(&r));
+    }
+    assert!((fresnel(1.0, 1.5) - 0.04).abs() < 1e-12);
+    assert!(fresnel(1e-9, 1.5) > 0.999);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Recursion
+// ---------------------------------------------------------------------------------------------
+
+#[test]
+fn the_tracer_never_recurses_past_its_limit() {
+    for level in [1, 2, 5, 12] {
+        let (f, s) = film(
+            &format!(
+                "global_settings {{ max_trace_level {level} adc_bailout 0 }}
+                 camera {{ location <0, 0, -1> look_at <0, 0, 1> angle 30 }}
+                 light_source {{ <0, 0.5, 0> color rgb 1 }}
+                 plane {{ z, 2 pigment {{ color rgb 1 }} finish {{ reflection 1 }} }}
+                 plane {{ z, -2 pigment {{ color rgb 1 }} finish {{ reflection 1 }} }}"
+            ),
+            16,
+            12,
+        );
+        assert!(all_finite(&f, 16, 12));
+        assert_eq!(s.deepest, level, "max_trace_level {level}");
+        assert!(s.depth_cutoffs > 0);
+    }
+    // 2,000 ior-1 surfaces stacked: rays pass straight through without a level each, so they
+    // are bounded separately; the render ends, finite.
+    let (f, s) = film(
+        "camera { location <0, 0, -5> look_at 0 }
+         #declare I = 0;
+         #while (I < 2000) plane { z, I*0.001 pigment { color rgbf <1, 1, 1, 1> } } #declare I = I + 1; #end",
+        4,
+        3,
+    );
+    assert!(all_finite(&f, 4, 3));
+    assert!(s.transmitted_rays >= 12 * 512);
+    assert!(s.depth_cutoffs >= 12);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Properties
+// ---------------------------------------------------------------------------------------------
+
+/// How far `p` is from the surface of `shape`, by the shape's own equation.
+fn residual(shape: &Shape, p: DVec3) -> f64 {
+    match shape {
+        Shape::Sphere(s) => ((p - s.centre).length() - s.radius.abs()).abs(),
+        Shape::Plane(pl) => (pl.normal.dot(p) - pl.distance).abs(),
+        Shape::Box(b) => {
+            // On one face and inside the others.
+            let d = (p - b.min).abs().min((p - b.max).abs()).min_element();
+            let outside = (b.min - p).max(p - b.max).max(DVec3::ZERO).max_element();
+            d.max(outside)
+        }
+        Shape::Torus(t) => {
+            let ring = (p.x * p.x + p.z * p.z).sqrt() - t.major;
+            ((ring * ring + p.y * p.y).sqrt() - t.minor).abs()
+        }
+        Shape::Disc(d) => {
+            let off = p - d.centre;
+            let plane = d.normal.dot(off).abs();
+            let r = (off - d.normal * d.normal.dot(off)).length();
+            plane
+                .max((r - d.radius).max(0.0))
+                .max((d.hole - r).max(0.0))
+        }
+        Shape::Cone(c) => {
+            let axis = (c.cap - c.base).normalize();
+            let len = (c.cap - c.base).length();
+            let h = (p - c.base).dot(axis);
+            let r = (p - c.base - axis * h).length();
+            let wall_r = c.base_radius + (c.cap_radius - c.base_radius) * (h / len);
+            let wall = (r - wall_r)
+                .abs()
+                .max((-h).max(0.0))
+                .max((h - len).max(0.0));
+            let caps = h.abs().min((h - len).abs());
+            let cap_r = if h.abs() < (h - len).abs() {
+                c.base_radius
+            } else {
+                c.cap_radius
+            };
+            let cap = if c.open {
+                f64::INFINITY
+            } else {
+                caps.max((r - cap_r).max(0.0))
+            };
+            wall.min(cap)
+        }
+        Shape::Triangle(_) | Shape::Mesh(_) => 0.0,
+    }
+}
+
+fn shapes(k: f64) -> Vec<Shape> {
+    let v = |x, y, z| DVec3::new(x, y, z) * k;
+    vec![
+        Shape::Sphere(Sphere::new(v(0.3, -0.2, 0.1), 0.9 * k)),
+        Shape::Plane(Plane::new(DVec3::new(0.3, 1.0, -0.2), 0.4 * k).unwrap()),
+        Shape::Box(BoxShape::new(v(-1.0, -0.5, -0.7), v(0.8, 1.1, 0.6))),
+        Shape::Torus(Torus::new(1.0 * k, 0.3 * k)),
+        Shape::Disc(
+            Disc::new(
+                v(0.1, 0.2, 0.0),
+                DVec3::new(0.2, 1.0, 0.3),
+                1.1 * k,
+                0.3 * k,
+            )
+            .unwrap(),
+        ),
+        Shape::Cone(
+            Cone::new(v(0.0, -1.0, 0.0), 0.8 * k, v(0.2, 1.0, 0.1), 0.3 * k, false).unwrap(),
+        ),
+        Shape::Cone(Cone::cylinder(v(-0.5, -0.8, 0.2), v(0.6, 0.9, -0.3), 0.5 * k, true).unwrap()),
+        Shape::Triangle(Box::new(
+            Triangle::new(
+                v(-1.0, -1.0, 0.2),
+                v(1.0, -0.8, 0.0),
+                v(0.1, 1.2, -0.3),
+                None,
+            )
+            .unwrap(),
+        )),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn random_rays_hit_every_shape_on_its_surface_with_unit_normals(
+        exp in -3i32..=5,
+        ox in -1.0f64..1.0, oy in -1.0f64..1.0, oz in -1.0f64..1.0,
+        tx in -1.0f64..1.0, ty in -1.0f64..1.0, tz in -1.0f64..1.0,
+        dist in 1.5f64..20.0,
+    ) {
+        let k = 10f64.powi(exp);
+        let o = DVec3::new(ox, oy, oz).normalize_or(DVec3::X) * dist * k;
+        let target = DVec3::new(tx, ty, tz) * k;
+        let dir = (target - o).normalize();
+        let ray = Ray::new(o, dir);
+        for shape in shapes(k) {
+            if let Some(h) = shape.intersect(&ray, 0.0, f64::INFINITY) {
+                prop_assert!(h.t.is_finite() && h.t > 0.0);
+                prop_assert!(h.point.is_finite() && h.normal.is_finite() && h.shading.is_finite());
+                prop_assert!((h.normal.length() - 1.0).abs() < 1e-12, "normal {}", h.normal);
+                prop_assert!((h.shading.length() - 1.0).abs() < 1e-12);
+                let scale = k.max(h.point.abs().max_element());
+                let r = residual(&shape, h.point);
+                prop_assert!(r <= 1e-9 * scale, "{shape:?}: residual {r:e} at {} (scale {scale:e})", h.point);
+                // The point is where the ray says.
+                let along = (ray.at(h.t) - h.point).length();
+                prop_assert!(along <= 1e-9 * scale, "{along:e} off the ray");
+            }
+        }
+    }
+}
+
+/// A random little scene: a few shapes of random kinds, sizes and finishes.
+fn random_scene(seed: u64) -> String {
+    let mut s = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut out = String::from(
+        "global_settings { max_trace_level 8 }\ncamera { location <0, 2, -6> look_at 0 }\nlight_source { <3, 5, -4> color rgb 1 }\nlight_source { <-4, 2, -1> color rgb 0.5 area_light <1, 0, 0>, <0, 1, 0>, 3, 3 }\n",
+    );
+    for _ in 0..6 {
+        let (x, y, z) = (next() * 4.0 - 2.0, next() * 3.0 - 1.0, next() * 4.0 - 1.0);
+        let size = 10f64.powf(next() * 4.0 - 3.0);
+        let shape = match (next() * 6.0) as u32 {
+            0 => format!("sphere {{ <{x}, {y}, {z}>, {size} }}"),
+            1 => format!(
+                "box {{ <{x}, {y}, {z}>, <{}, {}, {}> }}",
+                x + size,
+                y + size,
+                z + size * 0.5
+            ),
+            2 => format!(
+                "torus {{ {size}, {} rotate x*{} translate <{x}, {y}, {z}> }}",
+                size * 0.3,
+                next() * 90.0
+            ),
+            3 => format!(
+                "cylinder {{ <{x}, {y}, {z}>, <{}, {}, {z}>, {} }}",
+                x + size,
+                y + size * 2.0,
+                size * 0.4
+            ),
+            4 => format!(
+                "cone {{ <{x}, {y}, {z}>, {size}, <{x}, {}, {z}>, 0 }}",
+                y + size
+            ),
+            _ => format!(
+                "plane {{ <{}, 1, {}>, {} }}",
+                next() - 0.5,
+                next() - 0.5,
+                y - 1.0
+            ),
+        };
+        let finish = match (next() * 4.0) as u32 {
+            0 => "finish { reflection 0.8 }".to_string(),
+            1 => "finish { phong 1 phong_size 200 specular 0.5 roughness 0.001 }".to_string(),
+            _ => String::new(),
+        };
+        let pigment = if next() < 0.4 {
+            format!(
+                "pigment {{ color rgbf <1, 1, 1, {}> }} interior {{ ior {} }}",
+                next(),
+                1.0 + next()
+            )
+        } else {
+            format!(
+                "pigment {{ color rgb <{}, {}, {}> }}",
+                next(),
+                next(),
+                next()
+            )
+        };
+        out.push_str(&format!("object {{ {shape} {pigment} {finish} }}\n"));
+    }
+    out
+}
+
+#[test]
+fn random_scenes_render_without_nan_or_infinity() {
+    for seed in 0..40 {
+        let text = random_scene(seed);
+        let (f, s) = film(&text, 24, 18);
+        assert!(all_finite(&f, 24, 18), "seed {seed}:\n{text}");
+        assert!(s.deepest <= 8, "seed {seed}: level {}", s.deepest);
+    }
+}

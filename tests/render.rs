@@ -181,3 +181,31 @@ fn a_one_sample_area_light_is_a_point_light() {
     let soft = render_text(&scene("area_light <3, 0, 0>, <0, 0, 3>, 5, 5"), 80, 60);
     assert_ne!(point, soft);
 }
+
+/// The plan runs a kernel with every effect beyond direct light compiled out when the scene
+/// asks for no more; it must draw exactly what the general kernel draws.
+#[test]
+fn the_direct_only_kernel_draws_what_the_general_one_does() {
+    let diffuse = "camera { location <0, 2, -6> look_at 0 }
+        light_source { <-5, 8, -4> color rgb 1 }
+        light_source { <4, 3, -6> color rgb 0.3 spotlight point_at 0 radius 10 falloff 20 }
+        plane { y, -1 pigment { checker color rgb 1 color rgb 0.2 } }
+        sphere { 0, 1 pigment { color rgb <1, 0.5, 0.2> } finish { brilliance 2 } }
+        box { <1, -1, -1>, <2, 0.5, 0> pigment { rgb 0.7 } finish { ambient 0.3 } }";
+    let with_phong = diffuse.replace("brilliance 2", "brilliance 2 phong 1");
+    for (text, direct_only) in [(diffuse, true), (with_phong.as_str(), false)] {
+        let loaded = load_text(text, &root()).unwrap();
+        let p = prism::prepare(&loaded.scene, &prism::Antialias::off()).unwrap();
+        assert_eq!(p.plan.direct_only(), direct_only, "{text}");
+        let opts = RenderOptions {
+            width: 64,
+            height: 48,
+            aa: prism::Antialias::off(),
+        };
+        let (planned, s1) = prism::render(&p, &opts, None, None).unwrap();
+        let (general, s2) = prism::render::render_general(&p, &opts);
+        assert_eq!(planned, general);
+        assert_eq!(s1, s2);
+        assert!(s1.shadow_rays > 0);
+    }
+}

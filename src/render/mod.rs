@@ -59,6 +59,57 @@ pub fn render(
     cancel: Option<&AtomicBool>,
 ) -> Result<(Film, Stats), Cancelled> {
     let (w, h) = (opts.width, opts.height);
+    over_tiles(p, w, h, progress, cancel, |tracer, rect| {
+        sampling::tile(tracer, rect, w, h, &opts.aa)
+    })
+}
+
+/// Renders as `render` does but always with the general kernel, never the direct-only one the
+/// plan picks for scenes without reflection, transmission, highlights or area lights: what
+/// `examples/plan_cost.rs` compares the specialization with.
+pub fn render_general(p: &Prepared, opts: &RenderOptions) -> (Film, Stats) {
+    let (w, h) = (opts.width, opts.height);
+    let result = over_tiles(p, w, h, None, None, |tracer, rect| {
+        tracer.force_general = true;
+        sampling::tile(tracer, rect, w, h, &opts.aa)
+    });
+    match result {
+        Ok(r) => r,
+        Err(Cancelled) => unreachable!("nothing cancels this render"),
+    }
+}
+
+/// Renders one sample per pixel centre with `Tracer::camera_ray_baseline`: ambient, diffuse
+/// and opaque shadows only, no plan consulted, over the same tiles as `render`. The yardstick
+/// of `examples/plan_cost.rs`; its images are right only for scenes that ask for nothing more.
+pub fn render_baseline(p: &Prepared, width: u32, height: u32) -> (Film, Stats) {
+    let result = over_tiles(p, width, height, None, None, |tracer, (x0, y0, x1, y1)| {
+        let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let (sx, sy) =
+                    crate::scene::Camera::screen(x as f64 + 0.5, y as f64 + 0.5, width, height);
+                out.push(tracer.camera_ray_baseline(sx, sy));
+            }
+        }
+        out
+    });
+    match result {
+        Ok(r) => r,
+        Err(Cancelled) => unreachable!("nothing cancels a baseline render"),
+    }
+}
+
+/// Runs `shade_tile(tracer, (x0, y0, x1, y1))` over every tile in parallel, each tile with its
+/// own tracer, and assembles the film and the summed stats.
+fn over_tiles(
+    p: &Prepared,
+    w: u32,
+    h: u32,
+    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    cancel: Option<&AtomicBool>,
+    shade_tile: impl Fn(&mut tracer::Tracer<'_>, (u32, u32, u32, u32)) -> Vec<DVec3> + Sync,
+) -> Result<(Film, Stats), Cancelled> {
     let tiles_x = w.div_ceil(TILE);
     let tiles_y = h.div_ceil(TILE);
     let total = (tiles_x * tiles_y) as usize;
@@ -77,7 +128,7 @@ pub fn render(
             let y0 = ty * TILE;
             let x1 = (x0 + TILE).min(w);
             let y1 = (y0 + TILE).min(h);
-            let out: Vec<Vec3> = sampling::tile(&mut tracer, (x0, y0, x1, y1), w, h, &opts.aa)
+            let out: Vec<Vec3> = shade_tile(&mut tracer, (x0, y0, x1, y1))
                 .into_iter()
                 .map(|c| c.as_vec3())
                 .collect();

@@ -37,6 +37,16 @@ pub struct Plan {
 }
 
 impl Plan {
+    /// Nothing beyond ambient, diffuse and opaque shadows from point lights: the tracer then
+    /// runs a kernel with every other effect compiled out.
+    pub fn direct_only(&self) -> bool {
+        !self.reflection
+            && !self.transmission
+            && !self.highlights
+            && !self.transparent_shadows
+            && self.area_lights.is_empty()
+    }
+
     pub fn shadows(&self) -> bool {
         self.shadow_lights.iter().any(|&s| s)
     }
@@ -139,6 +149,15 @@ impl Plan {
             "supersampling:    {} — {}",
             on_off(self.aa.is_on()),
             self.aa.describe()
+        );
+        let _ = writeln!(
+            s,
+            "kernel:           {}",
+            if self.direct_only() {
+                "direct light only — every other effect is compiled out"
+            } else {
+                "general"
+            }
         );
         s
     }

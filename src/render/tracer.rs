@@ -82,6 +82,9 @@ pub struct Tracer<'a> {
     /// Rays continued straight through ior-1 surfaces on the current path: they do not count
     /// a trace level, so this bounds them (and the stack) on its own.
     straight: u32,
+    /// Trace with the general kernel even where the plan allows the direct-only one: for
+    /// `examples/plan_cost.rs`, which measures what the specialization saves.
+    pub force_general: bool,
     /// An area light's samples at the current point, traced at most once each.
     area_cache: Vec<Option<DVec3>>,
 }
@@ -114,6 +117,7 @@ impl<'a> Tracer<'a> {
             scratch: Vec::new(),
             straight: 0,
             area_cache: Vec::new(),
+            force_general: false,
         }
     }
 
@@ -122,7 +126,13 @@ impl<'a> Tracer<'a> {
         let ray = self.p.camera.ray(sx, sy);
         self.stats.camera_rays += 1;
         let inside = Interiors::from_slice(&self.p.camera_interiors);
-        self.trace(&ray, 0, 1.0, inside, RayKind::Camera, false).0
+        if self.p.plan.direct_only() && !self.force_general {
+            self.trace::<false>(&ray, 0, 1.0, inside, RayKind::Camera, false)
+                .0
+        } else {
+            self.trace::<true>(&ray, 0, 1.0, inside, RayKind::Camera, false)
+                .0
+        }
     }
 
     fn visible(prim: &Prim, kind: RayKind) -> bool {
@@ -148,6 +158,7 @@ impl<'a> Tracer<'a> {
     }
 
     /// The nearest hit before `tmax` among primitives visible to rays of `kind`.
+    #[inline(always)]
     pub fn closest(&mut self, ray: &Ray, tmax: f64, kind: RayKind) -> Option<Hit> {
         let p = self.p;
         let stats = &mut self.stats;
@@ -214,7 +225,10 @@ impl<'a> Tracer<'a> {
     /// Traces a ray. `level` is the trace level before this ray (0 for camera rays);
     /// `continued` rays (straight through an ior-1 surface) do not count a new level.
     /// Returns the colour and the distance to the hit (infinite on a miss).
-    pub fn trace(
+    ///
+    /// `FX` false compiles out every effect beyond ambient, diffuse and opaque shadows from
+    /// point lights; `camera_ray` takes that kernel when the plan says the scene has no more.
+    pub fn trace<const FX: bool>(
         &mut self,
         ray: &Ray,
         level: u32,
@@ -237,13 +251,20 @@ impl<'a> Tracer<'a> {
         self.straight += continued as u32;
         let out = match self.closest(ray, f64::INFINITY, kind) {
             None => (self.p.background, f64::INFINITY),
-            Some(h) => (self.shade(ray, &h, level, weight, inside), h.t),
+            Some(h) => (self.shade::<FX>(ray, &h, level, weight, inside), h.t),
         };
         self.straight -= continued as u32;
         out
     }
 
-    fn shade(&mut self, ray: &Ray, hit: &Hit, level: u32, weight: f64, inside: Interiors) -> DVec3 {
+    fn shade<const FX: bool>(
+        &mut self,
+        ray: &Ray,
+        hit: &Hit,
+        level: u32,
+        weight: f64,
+        inside: Interiors,
+    ) -> DVec3 {
         let p = self.p;
         let tex = &p.materials[hit.material as usize].texture;
         let fin = &tex.finish;
@@ -260,11 +281,16 @@ impl<'a> Tracer<'a> {
             ng = -ng;
         }
         let c = tex.pigment.colour_at(hit.point, hit.uv);
-        let att = shading::opacity(&c, p.legacy_opacity);
+        // Without transmission anywhere every colour is opaque.
+        let att = if FX && plan.transmission {
+            shading::opacity(&c, p.legacy_opacity)
+        } else {
+            1.0
+        };
         let mut col = shading::ambient(&c, fin, p.settings.ambient_light, att);
 
         // Direct light.
-        if fin.diffuse != 0.0 || fin.phong != 0.0 || fin.specular != 0.0 {
+        if fin.diffuse != 0.0 || (FX && (fin.phong != 0.0 || fin.specular != 0.0)) {
             for (li, light) in p.lights.iter().enumerate() {
                 let Some((l, dist, mut lc)) = light_at(light, hit.point) else {
                     continue;
@@ -278,13 +304,13 @@ impl<'a> Tracer<'a> {
                     // geometric normals disagree (a smooth mesh seen through a hole, a
                     // terminator) the shadow ray still skips only its own surface, as POV-Ray's
                     // depth tolerance makes it.
-                    if let Some(area) = &light.area {
+                    if let Some(area) = light.area.as_ref().filter(|_| FX) {
                         lc *= self.area_shadow(hit.point, ng, ray.origin, light, area);
                     } else {
                         let origin = offset_point(hit.point, ng, l, ray.origin);
                         let tmax =
                             dist * (1.0 - 1e-9) - offset_distance(light.position, DVec3::ZERO);
-                        lc *= self.shadow(origin, l, tmax);
+                        lc *= self.shadow::<FX>(origin, l, tmax);
                     }
                     if lc.max_element() <= 0.0 {
                         continue;
@@ -294,7 +320,7 @@ impl<'a> Tracer<'a> {
                     col += shading::diffuse(&c, fin, cos_l, att, lc);
                 }
                 // POV-Ray: a shadowless light is a fill light, and fill lights make no highlights.
-                if plan.highlights && !light.shadowless {
+                if FX && plan.highlights && !light.shadowless {
                     let h =
                         shading::phong(fin, ray.dir, n, l) + shading::specular(fin, ray.dir, n, l);
                     if h != 0.0 {
@@ -304,6 +330,9 @@ impl<'a> Tracer<'a> {
             }
         }
 
+        if !FX || (!plan.reflection && !plan.transmission) {
+            return col;
+        }
         let cos_i = -ray.dir.dot(n);
         let needs_eta = (plan.transmission && c.is_transparent()) || fin.reflection.fresnel;
         let crossing = needs_eta.then(|| inside.cross(hit.interior, &p.interiors));
@@ -334,7 +363,7 @@ impl<'a> Tracer<'a> {
                 if (eta - 1.0).abs() < 1e-10 {
                     let o = offset_point(hit.point, ng, ray.dir, ray.origin);
                     self.stats.transmitted_rays += 1;
-                    let (rc, d) = self.trace(
+                    let (rc, d) = self.trace::<true>(
                         &Ray::new(o, ray.dir),
                         level,
                         w,
@@ -348,7 +377,7 @@ impl<'a> Tracer<'a> {
                         Some(t) => {
                             let o = offset_point(hit.point, ng, t, ray.origin);
                             self.stats.refracted_rays += 1;
-                            let (rc, d) = self.trace(
+                            let (rc, d) = self.trace::<true>(
                                 &Ray::new(o, t),
                                 level,
                                 w,
@@ -365,7 +394,7 @@ impl<'a> Tracer<'a> {
                             let r = reflect(ray.dir, n);
                             let o = offset_point(hit.point, ng, r, ray.origin);
                             self.stats.reflected_rays += 1;
-                            let (rc, d) = self.trace(
+                            let (rc, d) = self.trace::<true>(
                                 &Ray::new(o, r),
                                 level,
                                 w,
@@ -385,7 +414,7 @@ impl<'a> Tracer<'a> {
             let r = reflect(ray.dir, n);
             let o = offset_point(hit.point, ng, r, ray.origin);
             self.stats.reflected_rays += 1;
-            let (rc, _) = self.trace(
+            let (rc, _) = self.trace::<true>(
                 &Ray::new(o, r),
                 level,
                 reflect_weight,
@@ -407,13 +436,13 @@ impl<'a> Tracer<'a> {
     /// The light reaching along a shadow ray from `origin` toward a light `tmax` away: 1 when
     /// nothing is in the way, 0 behind anything opaque, tinted by every transparent surface
     /// crossed (POV-Ray ignores refraction for shadows).
-    fn shadow(&mut self, origin: DVec3, dir: DVec3, tmax: f64) -> DVec3 {
+    fn shadow<const FX: bool>(&mut self, origin: DVec3, dir: DVec3, tmax: f64) -> DVec3 {
         self.stats.shadow_rays += 1;
         if tmax <= 0.0 {
             return DVec3::ONE;
         }
         let mut ray = Ray::new(origin, dir);
-        if !self.p.plan.transparent_shadows {
+        if !FX || !self.p.plan.transparent_shadows {
             return if self.occluded(&ray, tmax) {
                 DVec3::ZERO
             } else {
@@ -447,6 +476,49 @@ impl<'a> Tracer<'a> {
 }
 
 impl Tracer<'_> {
+    /// The colour through screen point (`sx`, `sy`) with every effect but ambient, diffuse and
+    /// opaque shadows from point lights compiled out: the baseline `examples/plan_cost.rs`
+    /// compares the planned tracer with on a scene that asks for nothing more. Not for images.
+    pub fn camera_ray_baseline(&mut self, sx: f64, sy: f64) -> DVec3 {
+        let p = self.p;
+        let ray = p.camera.ray(sx, sy);
+        self.stats.camera_rays += 1;
+        let Some(hit) = self.closest(&ray, f64::INFINITY, RayKind::Camera) else {
+            return p.background;
+        };
+        let tex = &p.materials[hit.material as usize].texture;
+        let fin = &tex.finish;
+        let n = if hit.shading.dot(ray.dir) > 0.0 {
+            -hit.shading
+        } else {
+            hit.shading
+        };
+        let ng = if hit.normal.dot(ray.dir) > 0.0 {
+            -hit.normal
+        } else {
+            hit.normal
+        };
+        let c = tex.pigment.colour_at(hit.point, hit.uv);
+        let mut col = shading::ambient(&c, fin, p.settings.ambient_light, 1.0);
+        for light in &p.lights {
+            let Some((l, dist, lc)) = light_at(light, hit.point) else {
+                continue;
+            };
+            let cos_l = n.dot(l);
+            if cos_l < 1e-10 {
+                continue;
+            }
+            let origin = offset_point(hit.point, ng, l, ray.origin);
+            let tmax = dist * (1.0 - 1e-9) - offset_distance(light.position, DVec3::ZERO);
+            self.stats.shadow_rays += 1;
+            if !light.shadowless && self.occluded(&Ray::new(origin, l), tmax) {
+                continue;
+            }
+            col += shading::diffuse(&c, fin, cos_l, 1.0, lc);
+        }
+        col
+    }
+
     /// How much of an area light reaches `point`: POV-Ray's recursive blocks over the sample
     /// grid. A block's four corner samples are traced (each sample once); the block is split in
     /// four while it spans more than one cell and it is above the `adaptive` level or two
@@ -561,7 +633,7 @@ impl Tracer<'_> {
             let dir = to / dist;
             let origin = offset_point(v.point, v.normal, dir, v.from);
             let tmax = (s - origin).dot(dir) * (1.0 - 1e-9) - offset_distance(s, DVec3::ZERO);
-            self.shadow(origin, dir, tmax)
+            self.shadow::<true>(origin, dir, tmax)
         };
         self.area_cache[k] = Some(t);
         t
@@ -584,6 +656,7 @@ fn jitter(p: DVec3, i: u32, j: u32, axis: u64) -> f64 {
 
 /// The direction to a light, its distance and its colour at `p` (fade and spot cone applied);
 /// `None` if no light arrives.
+#[inline]
 fn light_at(light: &Light, p: DVec3) -> Option<(DVec3, f64, DVec3)> {
     let (l, dist) = match light.kind {
         LightKind::Parallel { point_at } => {

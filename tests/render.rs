@@ -209,3 +209,33 @@ fn the_direct_only_kernel_draws_what_the_general_one_does() {
         assert!(s1.shadow_rays > 0);
     }
 }
+
+/// Every gallery scene loads without an error and renders to finite colours.
+#[test]
+fn every_gallery_scene_renders() {
+    let dir = root().join("scenes");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "scn") {
+            continue;
+        }
+        let loaded = prism::load(Input::File(&path), &LoadOptions::default())
+            .unwrap_or_else(|e| panic!("{}: {e:?}", path.display()));
+        let p = prism::prepare(&loaded.scene, &prism::Antialias::off()).unwrap();
+        let opts = RenderOptions {
+            width: 40,
+            height: 30,
+            aa: prism::Antialias::off(),
+        };
+        let (film, stats) = prism::render(&p, &opts, None, None).unwrap();
+        assert_eq!(stats.camera_rays, 40 * 30);
+        for y in 0..30 {
+            for x in 0..40 {
+                assert!(film.get(x, y).is_finite(), "{}", path.display());
+            }
+        }
+        n += 1;
+    }
+    assert!(n >= 10, "only {n} scenes in scenes/");
+}

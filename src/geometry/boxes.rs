@@ -59,13 +59,7 @@ impl BoxShape {
         };
         let mut normal = DVec3::ZERO;
         normal[axis] = if face_max { 1.0 } else { -1.0 };
-        LocalHit::new(
-            t,
-            point,
-            normal,
-            self.uv(point, axis, face_max),
-            axis as u32,
-        )
+        LocalHit::new(t, point, normal, DVec2::ZERO, axis as u32)
     }
 
     pub fn crossings(&self, ray: &Ray) -> Crossings {
@@ -94,7 +88,7 @@ impl BoxShape {
 
     /// POV-Ray's uv on a box: the faces unfolded into a cross over the unit square, u in
     /// quarters and v in thirds: -x, +z, +x, -z across the middle band, +y above +z, -y below.
-    fn uv(&self, p: DVec3, axis: usize, face_max: bool) -> DVec2 {
+    pub fn uv(&self, p: DVec3, axis: usize, face_max: bool) -> DVec2 {
         let e = (self.max - self.min).max(DVec3::splat(f64::MIN_POSITIVE));
         let s = ((p - self.min) / e).clamp(DVec3::ZERO, DVec3::ONE);
         let (u, v) = match (axis, face_max) {
@@ -167,7 +161,8 @@ mod tests {
                 .crossings(&Ray::new(o, -n))
                 .nearest(0.0, f64::INFINITY)
                 .unwrap();
-            h.uv
+            let axis = h.part as usize;
+            b.uv(h.point, axis, h.normal[axis] > 0.0)
         };
         let close = |a: DVec2, b: DVec2| (a - b).length() < 1e-12;
         // Middle band, v in 1/3..2/3: -x, +z, +x, -z across u.

@@ -130,6 +130,20 @@ impl Shape {
         )
     }
 
+    /// The surface coordinates of a hit on this shape (in its own space), computed only for
+    /// the materials that read them: the hit itself carries a mesh's interpolated uv only.
+    pub fn surface_uv(&self, h: &LocalHit) -> DVec2 {
+        match self {
+            Shape::Sphere(s) => s.uv(h.normal),
+            Shape::Box(b) => {
+                let axis = (h.part as usize).min(2);
+                b.uv(h.point, axis, h.normal[axis] > 0.0)
+            }
+            Shape::Torus(t) => t.uv(h.point, h.normal),
+            _ => h.uv,
+        }
+    }
+
     /// The nearest crossing with `tmin < t < tmax`.
     pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
         match self {

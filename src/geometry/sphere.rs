@@ -45,7 +45,7 @@ impl Sphere {
             t,
             self.centre + normal * self.radius,
             normal,
-            self.uv(normal),
+            DVec2::ZERO,
             0,
         )
     }
@@ -181,7 +181,8 @@ mod tests {
         let s = Sphere::new(DVec3::new(5.0, 1.0, 0.0), 2.0);
         let uv = |dir: DVec3| {
             let o = s.centre + dir * 10.0;
-            s.intersect(&ray(o, -dir), 0.0, f64::INFINITY).unwrap().uv
+            let h = s.intersect(&ray(o, -dir), 0.0, f64::INFINITY).unwrap();
+            s.uv(h.normal)
         };
         let close = |a: DVec2, b: DVec2| (a - b).length() < 1e-12;
         assert!(close(uv(DVec3::X), DVec2::new(0.0, 0.5)));

@@ -74,14 +74,20 @@ impl Torus {
             let ol = off.length();
             let normal = if ol > 0.0 { off / ol } else { DVec3::Y };
             let point = centre + normal * small;
-            // POV-Ray's uv: u around the y axis from -x toward +z, v around the tube, 0.5 on
-            // the outer equator and 0.75 on top.
-            let u = (p.z.atan2(-p.x) / std::f64::consts::TAU).rem_euclid(1.0);
-            let radial = normal.dot(centre / big.max(f64::MIN_POSITIVE));
-            let v = (normal.y.atan2(radial) / std::f64::consts::TAU + 0.5).rem_euclid(1.0);
-            out.push(LocalHit::new(t, point, normal, DVec2::new(u, v), 0));
+            out.push(LocalHit::new(t, point, normal, DVec2::ZERO, 0));
         }
         out
+    }
+
+    /// POV-Ray's uv at surface point `p` with normal `n`: u around the y axis from -x toward
+    /// +z, v around the tube, 0.5 on the outer equator and 0.75 on top.
+    pub fn uv(&self, p: DVec3, n: DVec3) -> DVec2 {
+        let u = (p.z.atan2(-p.x) / std::f64::consts::TAU).rem_euclid(1.0);
+        let ring = DVec3::new(p.x, 0.0, p.z);
+        let rl = ring.length();
+        let out = if rl > 0.0 { ring / rl } else { DVec3::X };
+        let v = (n.y.atan2(n.dot(out)) / std::f64::consts::TAU + 0.5).rem_euclid(1.0);
+        DVec2::new(u, v)
     }
 
     /// The surface counts as inside (POV-Ray's rule), to within rounding.
@@ -178,10 +184,8 @@ mod tests {
     fn uv_starts_at_minus_x_and_runs_around_the_tube_from_the_inside() {
         let t = Torus::new(1.0, 0.25);
         let hit = |o: DVec3, d: DVec3| {
-            t.crossings(&ray(o, d))
-                .nearest(0.0, f64::INFINITY)
-                .unwrap()
-                .uv
+            let h = t.crossings(&ray(o, d)).nearest(0.0, f64::INFINITY).unwrap();
+            t.uv(h.point, h.normal)
         };
         // The outer equator at -x: u 0, v 0.5; at +z: u 0.25.
         let uv = hit(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);

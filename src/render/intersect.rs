@@ -22,6 +22,9 @@ pub struct Leaf {
     pub slot_materials: Vec<u32>,
     pub interior: u32,
     pub inverse: bool,
+    /// Some material of the leaf reads surface coordinates (`uv_mapping`): only then are
+    /// they computed.
+    pub needs_uv: bool,
 }
 
 /// Solid geometry over parts. Differences are prepared as intersections with the later parts
@@ -104,8 +107,10 @@ impl Leaf {
             material: self.material_of(h.texture),
             interior: self.interior,
             prim: 0,
-            uv: if self.shape.has_uv() {
-                h.uv
+            uv: if !self.needs_uv {
+                glam::DVec2::ZERO
+            } else if self.shape.has_uv() {
+                self.shape.surface_uv(&h)
             } else {
                 glam::DVec2::new(point.x, point.y)
             },
@@ -277,6 +282,7 @@ mod tests {
             slot_materials: Vec::new(),
             interior: 0,
             inverse,
+            needs_uv: true,
         })
     }
 

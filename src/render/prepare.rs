@@ -139,6 +139,8 @@ impl Builder {
                     None => self.interior(Interior::default()),
                 };
                 let slot_materials = obj.mesh_textures.iter().map(|t| self.material(t)).collect();
+                let needs_uv = texture.pigment.uses_uv()
+                    || obj.mesh_textures.iter().any(|t| t.pigment.uses_uv());
                 Part::Leaf(Leaf {
                     shape: shape.clone(),
                     xform: (!obj.transform.is_identity()).then_some(obj.transform),
@@ -146,6 +148,7 @@ impl Builder {
                     slot_materials,
                     interior,
                     inverse,
+                    needs_uv,
                 })
             }
             Geometry::Csg(op, children) => {

@@ -102,6 +102,16 @@ impl Pigment {
         }
     }
 
+    /// Whether reading this pigment needs surface coordinates (`uv_mapping` on it or on a
+    /// pigment inside it).
+    pub fn uses_uv(&self) -> bool {
+        self.uv
+            || match &self.kind {
+                PigmentKind::Block { entries, .. } => entries.iter().any(Pigment::uses_uv),
+                _ => false,
+            }
+    }
+
     pub fn warp(&mut self, r: Repeat) {
         self.steps.push(Step::Repeat(r));
     }

@@ -30,35 +30,95 @@ fn brute_force(mesh: &Mesh, ray: &Ray) -> Option<f64> {
     best.is_finite().then_some(best)
 }
 
-/// BVH and octree agree with each other on 100,000 random rays, and with brute force on the
-/// first `brute` of them (brute force costs rays × triangles: the big meshes check fewer).
-fn agree(name: &str, brute: usize) {
+/// Every triangle, in runs of 16 neighbours (the mesh's own leaf order keeps a run close
+/// together); a run whose box, padded by a millionth of the mesh's size, the ray misses cannot
+/// hold the nearest hit, so it is skipped. This is brute force made affordable for 100,000 rays
+/// against 235,000 triangles; `exhaustive_search_equals_brute_force` checks it against the plain
+/// loop. It shares nothing with the BVH or the octree but the triangle test.
+struct Exhaustive<'a> {
+    mesh: &'a Mesh,
+    runs: Vec<(DVec3, DVec3, std::ops::Range<usize>)>,
+}
+
+impl<'a> Exhaustive<'a> {
+    fn new(mesh: &'a Mesh) -> Exhaustive<'a> {
+        let extent = (mesh.bounds.max - mesh.bounds.min).max_element();
+        let pad = DVec3::splat(extent * 1e-6);
+        let runs = (0..mesh.tris.len())
+            .step_by(16)
+            .map(|start| {
+                let range = start..(start + 16).min(mesh.tris.len());
+                let (mut lo, mut hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
+                for tri in &mesh.tris[range.clone()] {
+                    for &v in tri {
+                        lo = lo.min(v);
+                        hi = hi.max(v);
+                    }
+                }
+                (lo - pad, hi + pad, range)
+            })
+            .collect();
+        Exhaustive { mesh, runs }
+    }
+
+    fn crosses(ray: &Ray, lo: DVec3, hi: DVec3, tmax: f64) -> bool {
+        let (mut t0, mut t1) = (0.0f64, tmax);
+        for k in 0..3 {
+            let (o, d) = (ray.origin[k], ray.dir[k]);
+            if d == 0.0 {
+                if o < lo[k] || o > hi[k] {
+                    return false;
+                }
+                continue;
+            }
+            let (a, b) = ((lo[k] - o) / d, (hi[k] - o) / d);
+            t0 = t0.max(a.min(b));
+            t1 = t1.min(a.max(b));
+        }
+        t0 <= t1
+    }
+
+    fn nearest(&self, ray: &Ray) -> Option<f64> {
+        let shear = Shear::new(ray.dir);
+        let mut best = f64::INFINITY;
+        for (lo, hi, range) in &self.runs {
+            if !Self::crosses(ray, *lo, *hi, best) {
+                continue;
+            }
+            for [a, b, c] in &self.mesh.tris[range.clone()] {
+                if let Some((t, _)) = intersect(ray.origin, &shear, *a, *b, *c, 0.0, best) {
+                    best = t;
+                }
+            }
+        }
+        best.is_finite().then_some(best)
+    }
+}
+
+/// BVH and octree find exactly the exhaustive search's nearest hit on 100,000 random rays.
+fn agree(name: &str) {
     let mesh = asset(name);
     let octree = mesh.with_octree();
+    let reference = Exhaustive::new(&mesh);
     let rays = 100_000;
     let set = prism::bench::incoherent(&mesh, rays, 7);
-    let mismatches: Vec<String> = set
+    let results: Vec<(Option<f64>, Option<String>)> = set
         .rays
         .par_iter()
         .enumerate()
-        .filter_map(|(i, r)| {
+        .map(|(i, r)| {
+            let want = reference.nearest(r);
             let bvh = mesh.nearest(r, 0.0, f64::INFINITY).0.map(|h| h.t);
             let oct = octree.nearest(r, 0.0, f64::INFINITY).0.map(|h| h.t);
-            let want = if i < brute {
-                brute_force(&mesh, r)
-            } else {
-                bvh
-            };
-            (bvh != want || oct != want)
-                .then(|| format!("ray {i}: brute {want:?}, bvh {bvh:?}, octree {oct:?}"))
+            let bad = (bvh != want || oct != want)
+                .then(|| format!("ray {i}: exhaustive {want:?}, bvh {bvh:?}, octree {oct:?}"));
+            (want, bad)
         })
         .collect();
-    let hits = set.rays[..brute]
-        .iter()
-        .filter(|r| brute_force(&mesh, r).is_some())
-        .count();
+    let hits = results.iter().filter(|(w, _)| w.is_some()).count();
+    let mismatches: Vec<&String> = results.iter().filter_map(|(_, b)| b.as_ref()).collect();
     assert!(
-        hits > brute / 4,
+        hits > rays / 4,
         "{name}: only {hits} hits; the rays do not test much"
     );
     assert!(
@@ -70,28 +130,43 @@ fn agree(name: &str, brute: usize) {
 }
 
 #[test]
+fn exhaustive_search_equals_brute_force() {
+    for (name, n) in [("bunny.obj", 20_000), ("bunny_x64.obj", 1_000)] {
+        let mesh = asset(name);
+        let reference = Exhaustive::new(&mesh);
+        let set = prism::bench::incoherent(&mesh, n, 11);
+        let differ = set
+            .rays
+            .par_iter()
+            .filter(|r| reference.nearest(r) != brute_force(&mesh, r))
+            .count();
+        assert_eq!(differ, 0, "{name}");
+    }
+}
+
+#[test]
 fn bvh_and_octree_find_the_brute_force_nearest_hit_on_the_teapot() {
-    agree("teapot.obj", 100_000);
+    agree("teapot.obj");
 }
 
 #[test]
 fn bvh_and_octree_find_the_brute_force_nearest_hit_on_the_bunny() {
-    agree("bunny.obj", 100_000);
+    agree("bunny.obj");
 }
 
 #[test]
 fn bvh_and_octree_find_the_brute_force_nearest_hit_on_bunny_x4() {
-    agree("bunny_x4.obj", 25_000);
+    agree("bunny_x4.obj");
 }
 
 #[test]
 fn bvh_and_octree_find_the_brute_force_nearest_hit_on_bunny_x16() {
-    agree("bunny_x16.obj", 6_000);
+    agree("bunny_x16.obj");
 }
 
 #[test]
 fn bvh_and_octree_find_the_brute_force_nearest_hit_on_bunny_x64() {
-    agree("bunny_x64.obj", 1_500);
+    agree("bunny_x64.obj");
 }
 
 #[test]

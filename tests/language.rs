@@ -630,3 +630,77 @@ fn object_takes_an_object_written_in_place() {
     assert_eq!(l.scene.objects.len(), 2);
     assert_eq!(error_code("object { 3 }"), "prism::eval::type");
 }
+
+/// The numbers a scene's `#debug` lines print, one per line.
+fn debug_numbers(text: &str) -> Vec<f64> {
+    debug(text)
+        .lines()
+        .map(|l| l.trim().parse().expect("a number per line"))
+        .collect()
+}
+
+#[test]
+fn rand_advances_its_seed_stream_and_streams_repeat_by_seed() {
+    let draws = |seed: i32| {
+        debug_numbers(&format!(
+            "#declare R = seed({seed});
+             #declare I = 0;
+             #while (I < 5) #debug concat(str(rand(R), 0, 12), \"\\n\") #declare I = I + 1; #end"
+        ))
+    };
+    let a = draws(42);
+    assert_eq!(a.len(), 5);
+    assert!(a.iter().all(|r| (0.0..1.0).contains(r)), "{a:?}");
+    assert!(a.windows(2).all(|w| w[0] != w[1]), "rand repeats: {a:?}");
+    assert_eq!(draws(42), a, "the same seed gives the same sequence");
+    assert_ne!(draws(43), a, "another seed gives another sequence");
+    // A copy of the identifier, or a macro parameter, is the same stream.
+    let shared = debug_numbers(
+        "#declare R = seed(42);
+         #declare Q = R;
+         #macro Draw(S) rand(S) #end
+         #debug concat(str(rand(R), 0, 12), \"\\n\")
+         #debug concat(str(rand(Q), 0, 12), \"\\n\")
+         #debug concat(str(Draw(R), 0, 12), \"\\n\")",
+    );
+    assert_eq!(shared, a[..3]);
+}
+
+#[test]
+fn a_rand_placement_loop_puts_each_object_somewhere_else() {
+    let l = load_text(
+        "#declare R = seed(7);
+         #for (I, 1, 50)
+           sphere { 0, 0.1 translate <rand(R), rand(R), rand(R)> * 10 }
+         #end",
+        &root(),
+    )
+    .unwrap();
+    let mut centres: Vec<[u64; 3]> = l
+        .scene
+        .objects
+        .iter()
+        .map(|o| {
+            o.transform
+                .point(glam::DVec3::ZERO)
+                .to_array()
+                .map(f64::to_bits)
+        })
+        .collect();
+    assert_eq!(centres.len(), 50);
+    centres.sort();
+    centres.dedup();
+    assert_eq!(centres.len(), 50, "two spheres share a centre");
+}
+
+#[test]
+fn rand_of_anything_but_a_seed_stream_is_an_error() {
+    assert_eq!(
+        error_code("#declare X = rand(42);"),
+        "prism::eval::expected_seed"
+    );
+    assert_eq!(
+        error_code("#declare X = rand(\"a\");"),
+        "prism::eval::expected_seed"
+    );
+}

@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::value::{Value, VecN};
+use super::value::{RandomStream, Value, VecN};
 use super::{EResult, Evaluator};
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Arg, Expr};
@@ -122,7 +122,18 @@ impl Evaluator<'_> {
             }
             "seed" => {
                 let s = self.farg(args, 0)?;
-                return Ok(Value::Float(s.floor()));
+                return Ok(Value::Seed(std::rc::Rc::new(RandomStream::new(s))));
+            }
+            "rand" => {
+                return match self.arg_value(&args[0])? {
+                    Value::Seed(stream) => Ok(Value::Float(stream.next_unit())),
+                    other => Err(Diagnostic::error(
+                        "prism::eval::expected_seed",
+                        format!("`rand` takes a random stream, found {}", other.kind()),
+                    )
+                    .at(args[0].span(), "not a stream from `seed`")
+                    .help("make a stream once with `#declare R = seed(42);`, then call `rand(R)`")),
+                };
             }
             _ => {}
         }
@@ -258,14 +269,6 @@ impl Evaluator<'_> {
                     .at(args[1].span(), "this axis is <0, 0, 0>"));
                 }
                 vec3(Transform::axis_rotate(axis.normalize(), deg).vector(v))
-            }
-            "rand" => {
-                // A deterministic stream per seed value (not POV-Ray's sequence).
-                let s = self.farg(args, 0)?;
-                let mut x =
-                    (s.to_bits() ^ 0x9E37_79B9_7F4A_7C15).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-                x ^= x >> 31;
-                Value::Float((x >> 11) as f64 / (1u64 << 53) as f64)
             }
             "strlen" => Value::Float(self.sarg(args, 0)?.chars().count() as f64),
             "strupr" => Value::Str(self.sarg(args, 0)?.to_uppercase().into()),

@@ -96,6 +96,38 @@ pub enum Value {
     Macro(Rc<MacroDef>),
     /// A user-defined function: `#declare F = function(a) { a * a }`.
     Function(Rc<FunctionDef>),
+    /// A random stream from `seed(n)`. Copies share the state, so `rand(R)` advances `R`
+    /// wherever it was declared, as a POV-Ray seed identifier does.
+    Seed(Rc<RandomStream>),
+}
+
+/// The state of one `seed()` stream: SplitMix64 (Steele, Lea and Flood, "Fast splittable
+/// pseudorandom number generators", 2014). Prism's own sequence, not POV-Ray's.
+#[derive(Debug)]
+pub struct RandomStream {
+    state: std::cell::Cell<u64>,
+}
+
+impl RandomStream {
+    pub fn new(seed: f64) -> RandomStream {
+        // POV-Ray truncates the seed to an integer; negative seeds are valid and distinct.
+        let n = seed.floor() as i64;
+        RandomStream {
+            state: std::cell::Cell::new(n as u64),
+        }
+    }
+
+    /// The next number in [0, 1), advancing the stream.
+    pub fn next_unit(&self) -> f64 {
+        let s = self.state.get().wrapping_add(0x9E37_79B9_7F4A_7C15);
+        self.state.set(s);
+        let mut z = s;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        // The top 53 bits: exactly representable, and strictly below 1.
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
 }
 
 impl Value {
@@ -121,6 +153,7 @@ impl Value {
             Value::Array(_) => "an array",
             Value::Macro(_) => "a macro",
             Value::Function(_) => "a function",
+            Value::Seed(_) => "a random stream",
         }
     }
 

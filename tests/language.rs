@@ -704,3 +704,72 @@ fn rand_of_anything_but_a_seed_stream_is_an_error() {
         "prism::eval::expected_seed"
     );
 }
+
+#[test]
+fn inline_transform_blocks_act_like_the_transforms_they_hold() {
+    // Everywhere `transform Name` works, `transform { ... }` must give the same result as the
+    // transforms written out, in their order.
+    let with = |mods: &str| {
+        load_text(
+            &format!(
+                "camera {{ location <0, 0, -5> look_at 0 {mods} }}
+                 light_source {{ <0, 5, 0> color rgb 1 {mods} }}
+                 sphere {{ 0, 1 {mods}
+                   pigment {{ checker rgb 1, rgb 0 {mods} }} }}
+                 sphere {{ 0, 1 texture {{ pigment {{ rgb 1 }} {mods} }} }}
+                 #declare L = light_source {{ 0 color rgb 1 }}
+                 object {{ L {mods} }}"
+            ),
+            &root(),
+        )
+        .unwrap_or_else(|f| panic!("{}", f.diagnostics[0].plain(&f.sources)))
+        .scene
+    };
+    let block = with("transform { translate x rotate y*90 }");
+    let written = with("translate x rotate y*90");
+    let none = with("");
+    let o = |s: &prism::Scene, i: usize| s.objects[i].transform.point(glam::DVec3::ZERO);
+    let near = |a: glam::DVec3, b: glam::DVec3| (a - b).length() < 1e-12;
+    assert!(near(o(&block, 0), o(&written, 0)));
+    assert!(near(o(&block, 0), glam::DVec3::new(0.0, 0.0, -1.0)));
+    assert_eq!(block.objects[0].texture, written.objects[0].texture);
+    assert_ne!(block.objects[0].texture, none.objects[0].texture);
+    assert_eq!(block.objects[1].texture, written.objects[1].texture);
+    assert_ne!(block.objects[1].texture, none.objects[1].texture);
+    assert!(near(block.camera.location, written.camera.location));
+    assert!(!near(block.camera.location, none.camera.location));
+    assert_eq!(block.lights.len(), 2);
+    for i in 0..2 {
+        assert!(near(block.lights[i].position, written.lights[i].position));
+        assert!(!near(block.lights[i].position, none.lights[i].position));
+    }
+}
+
+#[test]
+fn inverse_inverts_the_whole_transform_block_wherever_it_stands() {
+    let centre = |text: &str| {
+        load_text(text, &root()).unwrap().scene.objects[0]
+            .transform
+            .point(glam::DVec3::ZERO)
+    };
+    // The inverse of "scale 2, then translate x" takes the origin to -x/2.
+    let want = glam::DVec3::new(-0.5, 0.0, 0.0);
+    for text in [
+        "sphere { 0, 1 transform { scale 2 translate x inverse } }",
+        "sphere { 0, 1 transform { inverse scale 2 translate x } }",
+        "sphere { 0, 1 transform { scale 2 inverse translate x } }",
+        "#declare T = transform { scale 2 translate x }
+         sphere { 0, 1 transform { T inverse } }",
+        "#declare T = transform { inverse scale 2 translate x }
+         sphere { 0, 1 transform T }",
+    ] {
+        assert_eq!(centre(text), want, "{text}");
+    }
+    // After the block's brace, `inverse` is the object's own flag, as in POV-Ray.
+    let l = load_text("sphere { 0, 1 transform { translate x } inverse }", &root()).unwrap();
+    assert_eq!(
+        l.scene.objects[0].transform.point(glam::DVec3::ZERO),
+        glam::DVec3::X
+    );
+    assert!(l.scene.objects[0].flags.inverse);
+}

@@ -702,9 +702,14 @@ impl Evaluator<'_> {
     pub(super) fn transform_block(&mut self, b: &Block) -> EResult<Transform> {
         self.in_block(&b.body, |ev| {
             let mut t = Transform::IDENTITY;
+            // POV-Ray 3.7: `inverse` anywhere in the block inverts the whole block.
+            let mut inverse = false;
             while let Some(el) = ev.next()? {
                 match &el {
-                    Element::Keyword(k) if k.name == "inverse" => t = t.inverse(),
+                    Element::Keyword(k) if k.name == "inverse" => inverse = true,
+                    Element::Block(bb) if bb.keyword.name == "transform" => {
+                        t = t.then(&ev.transform_block(bb)?);
+                    }
                     Element::Keyword(k) => match ev.transform_modifier(k)? {
                         Some(m) => t = t.then(&m),
                         None => {
@@ -742,7 +747,7 @@ impl Evaluator<'_> {
                     }
                 }
             }
-            Ok(t)
+            Ok(if inverse { t.inverse() } else { t })
         })
     }
 
@@ -764,6 +769,10 @@ impl Evaluator<'_> {
                         Value::Camera(spec) => c = (*spec).clone(),
                         other => return Err(type_error("a camera", &other, e.span())),
                     },
+                    Element::Block(bb) if bb.keyword.name == "transform" => {
+                        let t = ev.transform_block(bb)?;
+                        c.transform = Some(c.transform.map_or(t, |old| old.then(&t)));
+                    }
                     Element::Keyword(k) => match k.name {
                         "perspective" => c.projection = Projection::Perspective,
                         "orthographic" => c.projection = Projection::Orthographic,
@@ -828,6 +837,10 @@ impl Evaluator<'_> {
                             }
                             other => return Err(ev.unexpected_value_in(&other, e.span(), "light_source", LIGHT_KEYWORDS)),
                         }
+                    }
+                    Element::Block(bb) if bb.keyword.name == "transform" => {
+                        let t = ev.transform_block(bb)?;
+                        light.transform(&t);
                     }
                     Element::Keyword(k) => match k.name {
                         "shadowless" => light.shadowless = true,
@@ -1256,6 +1269,10 @@ impl Evaluator<'_> {
     fn light_modifiers_from_object(&mut self, mut l: Light) -> EResult<Light> {
         while let Some(el) = self.next()? {
             match &el {
+                Element::Block(b) if b.keyword.name == "transform" => {
+                    let t = self.transform_block(b)?;
+                    l.transform(&t);
+                }
                 Element::Keyword(k) => match self.transform_modifier(k)? {
                     Some(t) => l.transform(&t),
                     None => {
@@ -1285,6 +1302,10 @@ impl Evaluator<'_> {
                 Element::Block(b) => {
                     let k = b.keyword.name;
                     match k {
+                        "transform" => {
+                            let t = self.transform_block(b)?;
+                            obj.transform(&t);
+                        }
                         "pigment" => {
                             let p = self.pigment_block(b)?;
                             self.texture_mut(obj).pigment = p;
@@ -1441,6 +1462,10 @@ impl Evaluator<'_> {
                         other => return Err(type_error("a texture", &other, e.span())),
                     },
                     Element::Block(bb) => match bb.keyword.name {
+                        "transform" => {
+                            let m = ev.transform_block(bb)?;
+                            t.transform(&m);
+                        }
                         "pigment" => t.pigment = ev.pigment_block(bb)?,
                         "finish" => t.finish = ev.finish_block(bb, t.finish)?,
                         _ => {

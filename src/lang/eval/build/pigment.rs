@@ -247,6 +247,10 @@ impl Evaluator<'_> {
                         },
                     },
                     Element::Block(bb) => match bb.keyword.name {
+                        "transform" => {
+                            let t = ev.transform_block(bb)?;
+                            p.transform(&t);
+                        }
                         "color_map" | "colour_map" => {
                             mods.map = Some((ev.colour_map_block(bb)?, bb.keyword.span));
                         }

@@ -773,3 +773,69 @@ fn inverse_inverts_the_whole_transform_block_wherever_it_stands() {
     );
     assert!(l.scene.objects[0].flags.inverse);
 }
+
+#[test]
+fn light_modifiers_take_effect_in_any_order() {
+    let light = |body: &str| {
+        load_text(
+            &format!("light_source {{ <0, 5, 0> color rgb 1 {body} }}"),
+            &root(),
+        )
+        .unwrap()
+        .scene
+        .lights[0]
+    };
+    let spot = light("spotlight point_at <1, 0, 0> radius 10 falloff 20 tightness 5");
+    assert_eq!(
+        light("point_at <1, 0, 0> radius 10 falloff 20 tightness 5 spotlight"),
+        spot
+    );
+    assert_eq!(
+        light("radius 10 spotlight tightness 5 point_at <1, 0, 0> falloff 20"),
+        spot
+    );
+    let prism::scene::light::LightKind::Spot(s) = spot.kind else {
+        panic!("not a spotlight: {spot:?}");
+    };
+    assert_eq!(
+        (s.point_at, s.radius, s.falloff, s.tightness),
+        (glam::DVec3::X, 10.0, 20.0, 5.0)
+    );
+    // A transform moves an aim written before it, and not one written after.
+    let moved = light("point_at <1, 0, 0> translate y spotlight");
+    let prism::scene::light::LightKind::Spot(s) = moved.kind else {
+        panic!("not a spotlight: {moved:?}");
+    };
+    assert_eq!(s.point_at, glam::DVec3::new(1.0, 1.0, 0.0));
+    assert_eq!(
+        light("point_at <1, 0, 0> parallel").kind,
+        prism::scene::light::LightKind::Parallel {
+            point_at: glam::DVec3::X
+        }
+    );
+    let area = light("area_light <1, 0, 0>, <0, 0, 1>, 3, 3 adaptive 1 jitter circular orient");
+    assert_eq!(
+        light("adaptive 1 jitter circular orient area_light <1, 0, 0>, <0, 0, 1>, 3, 3"),
+        area
+    );
+    let a = area.area.unwrap();
+    assert_eq!(
+        (a.adaptive, a.jitter, a.circular, a.orient),
+        (Some(1), true, true, true)
+    );
+    // POV-Ray 3.7 refuses spot parameters before `spotlight`: Prism says so, once a keyword.
+    let warnings = |body: &str| -> Vec<&'static str> {
+        load_text(&format!("light_source {{ 0 color rgb 1 {body} }}"), &root())
+            .unwrap()
+            .warnings
+            .iter()
+            .map(|w| w.code)
+            .collect()
+    };
+    assert_eq!(
+        warnings("point_at x radius 10 spotlight"),
+        ["prism::compat::spot_order"; 2]
+    );
+    assert!(warnings("spotlight point_at x radius 10").is_empty());
+    assert!(warnings("parallel point_at x").is_empty());
+}

@@ -826,6 +826,41 @@ impl Evaluator<'_> {
                     }
                 }
             };
+            // POV-Ray takes a light's modifiers in any order: the spot parameters and area
+            // flags are kept aside (the aim moving with the light's transforms) and applied to
+            // the kind and area the block ends with.
+            let mut spot = Spot {
+                point_at: DVec3::Z,
+                radius: 30.0,
+                falloff: 45.0,
+                tightness: 0.0,
+            };
+            let mut kind = LightKindTag::Point;
+            match light.kind {
+                LightKind::Point => {}
+                LightKind::Spot(s) => {
+                    spot = s;
+                    kind = LightKindTag::Spot;
+                }
+                LightKind::Parallel { point_at } => {
+                    spot.point_at = point_at;
+                    kind = LightKindTag::Parallel;
+                }
+            }
+            light.kind = LightKind::Point;
+            let mut area_flags = light.area.map_or(
+                AreaFlags::default(),
+                |a| AreaFlags {
+                    adaptive: a.adaptive,
+                    jitter: a.jitter,
+                    circular: a.circular,
+                    orient: a.orient,
+                },
+            );
+            let move_light = |light: &mut Light, spot: &mut Spot, t: &Transform| {
+                light.transform(t);
+                spot.point_at = t.point(spot.point_at);
+            };
             while let Some(el) = ev.next()? {
                 match &el {
                     Element::Comma(_) => {}
@@ -840,37 +875,47 @@ impl Evaluator<'_> {
                     }
                     Element::Block(bb) if bb.keyword.name == "transform" => {
                         let t = ev.transform_block(bb)?;
-                        light.transform(&t);
+                        move_light(&mut light, &mut spot, &t);
                     }
                     Element::Keyword(k) => match k.name {
                         "shadowless" => light.shadowless = true,
                         "fade_distance" => light.fade_distance = ev.expect_float("the fade distance")?,
                         "fade_power" => light.fade_power = ev.expect_float("the fade power")?,
-                        "spotlight" => {
-                            light.kind = LightKind::Spot(Spot {
-                                point_at: DVec3::Z,
-                                radius: 30.0,
-                                falloff: 45.0,
-                                tightness: 0.0,
-                            })
-                        }
-                        "parallel" => light.kind = LightKind::Parallel { point_at: DVec3::Z },
-                        "point_at" => {
-                            let p = ev.expect_vector("the point the light aims at")?;
-                            match &mut light.kind {
-                                LightKind::Spot(s) => s.point_at = p,
-                                LightKind::Parallel { point_at } => *point_at = p,
-                                LightKind::Point => {}
+                        "spotlight" => kind = LightKindTag::Spot,
+                        "parallel" => kind = LightKindTag::Parallel,
+                        "point_at" | "radius" | "falloff" | "tightness"
+                            if matches!(kind, LightKindTag::Point) =>
+                        {
+                            // POV-Ray 3.7 stops with "cannot be used with standard light
+                            // source" here; Prism keeps the value for the kind named later.
+                            ev.warn(
+                                Diagnostic::warning(
+                                    "prism::compat::spot_order",
+                                    format!("`{}` before `spotlight` or `parallel`: POV-Ray 3.7 refuses this order", k.name),
+                                )
+                                .at(k.span, "Prism applies it, POV-Ray would not read the scene")
+                                .help("write `spotlight` (or `parallel`) before `point_at`, `radius`, `falloff` and `tightness`"),
+                            );
+                            if k.name == "point_at" {
+                                spot.point_at = ev.expect_vector("the point the light aims at")?;
+                            } else {
+                                let v = ev.expect_float("a spotlight angle")?;
+                                match k.name {
+                                    "radius" => spot.radius = v,
+                                    "falloff" => spot.falloff = v,
+                                    _ => spot.tightness = v,
+                                }
                             }
+                        }
+                        "point_at" => {
+                            spot.point_at = ev.expect_vector("the point the light aims at")?;
                         }
                         "radius" | "falloff" | "tightness" => {
                             let v = ev.expect_float("a spotlight angle")?;
-                            if let LightKind::Spot(s) = &mut light.kind {
-                                match k.name {
-                                    "radius" => s.radius = v,
-                                    "falloff" => s.falloff = v,
-                                    _ => s.tightness = v,
-                                }
+                            match k.name {
+                                "radius" => spot.radius = v,
+                                "falloff" => spot.falloff = v,
+                                _ => spot.tightness = v,
                             }
                         }
                         "area_light" => {
@@ -893,16 +938,15 @@ impl Evaluator<'_> {
                             let n1 = count(ev, "the samples along the first axis")?;
                             ev.skip_comma()?;
                             let n2 = count(ev, "the samples along the second axis")?;
-                            let keep = light.area;
                             light.area = Some(AreaLight {
                                 a,
                                 b,
                                 n1,
                                 n2,
-                                adaptive: keep.and_then(|k| k.adaptive),
-                                jitter: keep.is_some_and(|k| k.jitter),
-                                circular: keep.is_some_and(|k| k.circular),
-                                orient: keep.is_some_and(|k| k.orient),
+                                adaptive: None,
+                                jitter: false,
+                                circular: false,
+                                orient: false,
                             });
                         }
                         "adaptive" | "jitter" | "circular" | "orient" => {
@@ -912,15 +956,13 @@ impl Evaluator<'_> {
                             } else {
                                 None
                             };
-                            // POV-Ray accepts these on any light and ignores them without an
-                            // area_light.
-                            if let Some(a) = &mut light.area {
-                                match k.name {
-                                    "adaptive" => a.adaptive = adaptive,
-                                    "jitter" => a.jitter = true,
-                                    "circular" => a.circular = true,
-                                    _ => a.orient = true,
-                                }
+                            // POV-Ray accepts these on any light, before or after `area_light`,
+                            // and ignores them without one.
+                            match k.name {
+                                "adaptive" => area_flags.adaptive = adaptive,
+                                "jitter" => area_flags.jitter = true,
+                                "circular" => area_flags.circular = true,
+                                _ => area_flags.orient = true,
                             }
                         }
                         "area_illumination" => {
@@ -944,14 +986,25 @@ impl Evaluator<'_> {
                             return Err(unsupported(k));
                         }
                         _ => match ev.transform_modifier(k)? {
-                            Some(t) => {
-                                light.transform(&t);
-                            }
+                            Some(t) => move_light(&mut light, &mut spot, &t),
                             None => return Err(ev.unexpected(&el, "light_source", LIGHT_KEYWORDS)),
                         },
                     },
                     _ => return Err(ev.unexpected(&el, "light_source", LIGHT_KEYWORDS)),
                 }
+            }
+            light.kind = match kind {
+                LightKindTag::Point => LightKind::Point,
+                LightKindTag::Spot => LightKind::Spot(spot),
+                LightKindTag::Parallel => LightKind::Parallel {
+                    point_at: spot.point_at,
+                },
+            };
+            if let Some(a) = &mut light.area {
+                a.adaptive = area_flags.adaptive;
+                a.jitter = area_flags.jitter;
+                a.circular = area_flags.circular;
+                a.orient = area_flags.orient;
             }
             Ok(light)
         })
@@ -1821,4 +1874,21 @@ mod tests {
         };
         assert!(spec.resolve().is_err());
     }
+}
+
+/// Which kind a `light_source` block ends as (its parameters are gathered separately).
+#[derive(Clone, Copy)]
+enum LightKindTag {
+    Point,
+    Spot,
+    Parallel,
+}
+
+/// The area light flags written in a `light_source`, before or after its `area_light`.
+#[derive(Clone, Copy, Default)]
+struct AreaFlags {
+    adaptive: Option<u32>,
+    jitter: bool,
+    circular: bool,
+    orient: bool,
 }

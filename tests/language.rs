@@ -839,3 +839,27 @@ fn light_modifiers_take_effect_in_any_order() {
     assert!(warnings("spotlight point_at x radius 10").is_empty());
     assert!(warnings("parallel point_at x").is_empty());
 }
+
+#[test]
+fn a_second_texture_on_one_object_warns_that_only_the_last_is_used() {
+    let l = load_text(
+        "sphere { 0, 1 texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb <0, 0, 1> } } }
+         #declare S = sphere { 0, 1 texture { pigment { rgb <1, 0, 0> } } }
+         object { S texture { pigment { rgb <0, 1, 0> } } }",
+        &root(),
+    )
+    .unwrap();
+    let codes: Vec<_> = l.warnings.iter().map(|w| w.code).collect();
+    // Replacing a declared object's texture is not layering: one warning, for the sphere.
+    assert_eq!(codes, ["prism::compat::layered_texture"]);
+    let colour = |i: usize| {
+        l.scene.objects[i]
+            .texture
+            .as_ref()
+            .unwrap()
+            .pigment
+            .colour_at(glam::DVec3::ZERO, glam::DVec2::ZERO)
+    };
+    assert_eq!(colour(0).rgb, glam::DVec3::new(0.0, 0.0, 1.0));
+    assert_eq!(colour(1).rgb, glam::DVec3::new(0.0, 1.0, 0.0));
+}

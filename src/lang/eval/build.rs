@@ -1350,6 +1350,7 @@ impl Evaluator<'_> {
 
     /// The modifiers of any object (and, in CSG, its child objects), to the end of the block.
     pub(super) fn object_modifiers(&mut self, obj: &mut Object, block: &str) -> EResult<()> {
+        let mut texture_seen = false;
         while let Some(el) = self.next()? {
             match &el {
                 Element::Block(b) => {
@@ -1372,6 +1373,18 @@ impl Evaluator<'_> {
                             self.texture_mut(obj).finish = f;
                         }
                         "texture" => {
+                            if std::mem::replace(&mut texture_seen, true) {
+                                // POV-Ray layers a second texture over the first; Prism's
+                                // shading has one texture per surface.
+                                self.warn(
+                                    Diagnostic::warning(
+                                        "prism::compat::layered_texture",
+                                        "layered textures are not supported: only the last `texture` is used",
+                                    )
+                                    .at(b.keyword.span, "replaces the texture before it")
+                                    .help("write one texture: POV-Ray shows the earlier layers through the filter and transmit of the later ones"),
+                                );
+                            }
                             let t = self.texture_block(b, None)?;
                             obj.texture = Some(Arc::new(t));
                         }

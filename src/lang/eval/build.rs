@@ -542,7 +542,7 @@ impl Evaluator<'_> {
             None => Ok(()),
             Some(el) => Err(Diagnostic::error(
                 "prism::eval::unexpected",
-                format!("unexpected {} in `{block}`", describe(&el)),
+                format!("{} is not expected in `{block}`", describe(&el)),
             )
             .at(el.span(), "nothing more is expected here")),
         }
@@ -597,9 +597,10 @@ impl Evaluator<'_> {
             },
             other => Diagnostic::error(
                 "prism::eval::unexpected",
-                format!("unexpected {} in `{block}`", describe(other)),
+                format!("{} is not expected in `{block}`", describe(other)),
             )
-            .at(other.span(), "not expected here"),
+            .at(other.span(), "not expected here")
+            .help(format!("`{block}` takes: {}", valid.join(", "))),
         }
     }
 
@@ -876,6 +877,11 @@ impl Evaluator<'_> {
                     Element::Block(bb) if bb.keyword.name == "transform" => {
                         let t = ev.transform_block(bb)?;
                         move_light(&mut light, &mut spot, &t);
+                    }
+                    Element::Block(bb)
+                        if matches!(bb.keyword.name, "looks_like" | "photons" | "projected_through") =>
+                    {
+                        return Err(unsupported(&bb.keyword));
                     }
                     Element::Keyword(k) => match k.name {
                         "shadowless" => light.shadowless = true,
@@ -1509,6 +1515,14 @@ impl Evaluator<'_> {
     // -----------------------------------------------------------------------------------------
 
     pub(super) fn texture_block(&mut self, b: &Block, base: Option<Texture>) -> EResult<Texture> {
+        // A patterned texture (`texture { gradient x texture_map { ... } }`) starts with its
+        // pattern, which would otherwise be reported as not valid in a texture.
+        if let Some(map) = b.body.iter().find_map(|el| match el {
+            Element::Block(m) if m.keyword.name == "texture_map" => Some(m),
+            _ => None,
+        }) {
+            return Err(unsupported(&map.keyword));
+        }
         self.in_block(&b.body, |ev| {
             let mut t = base.unwrap_or_else(|| Texture {
                 pigment: ev.defaults.pigment.clone().unwrap_or_default(),

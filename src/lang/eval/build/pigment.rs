@@ -267,6 +267,7 @@ impl Evaluator<'_> {
                             .at(bb.keyword.span, "not supported yet")
                             .help("a pattern takes a color_map or a list of colours"));
                         }
+                        "function" => return Err(super::unsupported(&bb.keyword)),
                         _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
                     },
                     _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),

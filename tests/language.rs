@@ -863,3 +863,32 @@ fn a_second_texture_on_one_object_warns_that_only_the_last_is_used() {
     assert_eq!(colour(0).rgb, glam::DVec3::new(0.0, 0.0, 1.0));
     assert_eq!(colour(1).rgb, glam::DVec3::new(0.0, 1.0, 0.0));
 }
+
+#[test]
+fn materials_can_be_declared_and_used_in_objects() {
+    let l = load_text(
+        "#declare M = material { texture { pigment { rgb <1, 0, 0> } } interior { ior 1.5 } }
+         sphere { 0, 1 material { M } }
+         sphere { 0, 1 material { texture { pigment { rgb <0, 1, 0> } } interior { ior 1.3 } } }
+         sphere { 0, 1 material { M interior { ior 2 } } }",
+        &root(),
+    )
+    .unwrap_or_else(|f| panic!("{}", f.diagnostics[0].plain(&f.sources)));
+    let part = |i: usize| {
+        let o = &l.scene.objects[i];
+        let c = o
+            .texture
+            .as_ref()
+            .unwrap()
+            .pigment
+            .colour_at(glam::DVec3::ZERO, glam::DVec2::ZERO);
+        (c.rgb, o.interior.unwrap().ior)
+    };
+    assert_eq!(part(0), (glam::DVec3::X, 1.5));
+    assert_eq!(part(1), (glam::DVec3::Y, 1.3));
+    assert_eq!(part(2), (glam::DVec3::X, 2.0));
+    assert_eq!(
+        error_code("#declare P = pigment { rgb 1 }\nsphere { 0, 1 material { P } }"),
+        "prism::eval::type"
+    );
+}

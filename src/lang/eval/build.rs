@@ -10,7 +10,7 @@ use glam::DVec3;
 mod pigment;
 
 use super::expr::{colour_of, type_error};
-use super::value::Value;
+use super::value::{Material, Value};
 use super::{EResult, Evaluator};
 use crate::geometry::transform::Transform;
 use crate::geometry::{BoxShape, Cone, Disc, Plane, Shape, Sphere, Torus, Triangle};
@@ -452,6 +452,7 @@ impl Evaluator<'_> {
             "camera" => Value::Camera(Rc::new(self.camera_block(b, None)?)),
             "light_source" => Value::Light(Rc::new(self.light_block(b, None)?)),
             "transform" => Value::Transform(Rc::new(self.transform_block(b)?)),
+            "material" => Value::Material(Rc::new(self.material_value(b, None)?)),
             "color" | "colour" => {
                 return Err(Diagnostic::error(
                     "prism::parse::colour_block",
@@ -1492,21 +1493,48 @@ impl Evaluator<'_> {
         }))
     }
 
+    /// `material { ... }` in an object: its texture and interior replace the object's.
     fn material_block(&mut self, b: &Block, obj: &mut Object) -> EResult<()> {
+        let m = self.material_value(b, obj.interior)?;
+        if let Some(t) = m.texture {
+            obj.texture = Some(Arc::new(t));
+        }
+        if m.interior.is_some() {
+            obj.interior = m.interior;
+        }
+        Ok(())
+    }
+
+    /// A `material` block: `[MATERIAL_IDENTIFIER] [texture { ... }] [interior { ... }]`. An
+    /// interior block modifies `interior` (the object's, or the declared material's).
+    fn material_value(&mut self, b: &Block, interior: Option<Interior>) -> EResult<Material> {
         self.in_block(&b.body, |ev| {
+            let mut m = Material {
+                texture: None,
+                interior,
+            };
+            let mut first = true;
             while let Some(el) = ev.next()? {
+                let was_first = std::mem::replace(&mut first, false);
                 match &el {
+                    Element::Expr(e) if was_first && !ev.is_undeclared(e) => match ev.eval(e)? {
+                        Value::Material(d) => {
+                            m.texture = d.texture.clone().or(m.texture);
+                            m.interior = d.interior.or(m.interior);
+                        }
+                        other => return Err(type_error("a material", &other, e.span())),
+                    },
                     Element::Block(bb) if bb.keyword.name == "texture" => {
-                        obj.texture = Some(Arc::new(ev.texture_block(bb, None)?));
+                        m.texture = Some(ev.texture_block(bb, None)?);
                     }
                     Element::Block(bb) if bb.keyword.name == "interior" => {
-                        let base = obj.interior.unwrap_or_default();
-                        obj.interior = Some(ev.interior_block(bb, base)?);
+                        let base = m.interior.unwrap_or_default();
+                        m.interior = Some(ev.interior_block(bb, base)?);
                     }
                     _ => return Err(ev.unexpected(&el, "material", &["texture", "interior"])),
                 }
             }
-            Ok(())
+            Ok(m)
         })
     }
 

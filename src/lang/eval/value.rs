@@ -96,9 +96,18 @@ pub enum Value {
     Macro(Rc<MacroDef>),
     /// A user-defined function: `#declare F = function(a) { a * a }`.
     Function(Rc<FunctionDef>),
+    /// `material { texture { ... } interior { ... } }`: either part may be missing.
+    Material(Rc<Material>),
     /// A random stream from `seed(n)`. Copies share the state, so `rand(R)` advances `R`
     /// wherever it was declared, as a POV-Ray seed identifier does.
     Seed(Rc<RandomStream>),
+}
+
+/// A declared material: the texture and interior it gives an object.
+#[derive(Clone, Debug, Default)]
+pub struct Material {
+    pub texture: Option<Texture>,
+    pub interior: Option<Interior>,
 }
 
 /// The state of one `seed()` stream: SplitMix64 (Steele, Lea and Flood, "Fast splittable
@@ -154,6 +163,7 @@ impl Value {
             Value::Macro(_) => "a macro",
             Value::Function(_) => "a function",
             Value::Seed(_) => "a random stream",
+            Value::Material(_) => "a material",
         }
     }
 

@@ -892,3 +892,20 @@ fn materials_can_be_declared_and_used_in_objects() {
         "prism::eval::type"
     );
 }
+
+#[test]
+fn an_orthographic_angle_sizes_the_view_at_the_look_at_distance() {
+    let cam = |text: &str| load_text(text, &root()).unwrap().scene.camera;
+    // POV-Ray 3.7: as wide as a perspective camera of that angle sees at look_at (measured
+    // against POV-Ray's renders of a sphere).
+    let c = cam("camera { orthographic location <0, 0, -5> look_at 0 angle 60 }");
+    let width = 2.0 * 5.0 * 30f64.to_radians().tan();
+    assert!((c.right.length() - width).abs() < 1e-9, "{:?}", c.right);
+    assert!((c.up.length() - width / 1.33).abs() < 1e-9, "{:?}", c.up);
+    // Without look_at the distance is to POV-Ray's default look_at, <0, 0, 1>.
+    let c = cam("camera { orthographic location <0, 0, -5> angle 60 }");
+    assert!((c.right.length() - 6.0 / 5.0 * width).abs() < 1e-9);
+    // A perspective camera's angle still sets only its direction's length.
+    let c = cam("camera { location <0, 0, -5> look_at 0 angle 60 }");
+    assert!((c.right.length() - 1.33).abs() < 1e-12);
+}

@@ -239,8 +239,8 @@ impl Default for CameraSpec {
 
 impl CameraSpec {
     /// POV-Ray's order: right and direction as given, then `angle` (only the direction's
-    /// length), then `look_at` (turning all three, keeping their lengths and the handedness),
-    /// then the transforms.
+    /// length; for an orthographic camera, the size of the view), then `look_at` (turning all
+    /// three, keeping their lengths and the handedness), then the transforms.
     pub fn resolve(&self) -> Result<Camera, String> {
         let mut d = self.direction;
         let mut r = self.right;
@@ -276,6 +276,25 @@ impl CameraSpec {
             d = dn * dl;
             r = rn * if handed > 0.0 { rl } else { -rl };
             u = un * ul;
+        }
+        // POV-Ray 3.7: an orthographic camera's `angle` sets the view's width to what a
+        // perspective camera of that angle sees at the look_at point (default <0, 0, 1>),
+        // keeping the up/right aspect.
+        if let Some(angle) = self.angle
+            && self.projection == Projection::Orthographic
+        {
+            if !(angle > 0.0 && angle < 180.0) {
+                return Err(format!(
+                    "an orthographic camera's angle must be between 0 and 180, found {angle}"
+                ));
+            }
+            let dist = (self.look_at.unwrap_or(DVec3::Z) - self.location).length();
+            let width = 2.0 * dist * (angle.to_radians() / 2.0).tan();
+            if dist > 0.0 && r.length() > 0.0 {
+                let k = width / r.length();
+                r *= k;
+                u *= k;
+            }
         }
         let mut cam = Camera {
             projection: self.projection,

@@ -630,3 +630,282 @@ fn object_takes_an_object_written_in_place() {
     assert_eq!(l.scene.objects.len(), 2);
     assert_eq!(error_code("object { 3 }"), "prism::eval::type");
 }
+
+/// The numbers a scene's `#debug` lines print, one per line.
+fn debug_numbers(text: &str) -> Vec<f64> {
+    debug(text)
+        .lines()
+        .map(|l| l.trim().parse().expect("a number per line"))
+        .collect()
+}
+
+#[test]
+fn rand_advances_its_seed_stream_and_streams_repeat_by_seed() {
+    let draws = |seed: i32| {
+        debug_numbers(&format!(
+            "#declare R = seed({seed});
+             #declare I = 0;
+             #while (I < 5) #debug concat(str(rand(R), 0, 12), \"\\n\") #declare I = I + 1; #end"
+        ))
+    };
+    let a = draws(42);
+    assert_eq!(a.len(), 5);
+    assert!(a.iter().all(|r| (0.0..1.0).contains(r)), "{a:?}");
+    assert!(a.windows(2).all(|w| w[0] != w[1]), "rand repeats: {a:?}");
+    assert_eq!(draws(42), a, "the same seed gives the same sequence");
+    assert_ne!(draws(43), a, "another seed gives another sequence");
+    // A copy of the identifier, or a macro parameter, is the same stream.
+    let shared = debug_numbers(
+        "#declare R = seed(42);
+         #declare Q = R;
+         #macro Draw(S) rand(S) #end
+         #debug concat(str(rand(R), 0, 12), \"\\n\")
+         #debug concat(str(rand(Q), 0, 12), \"\\n\")
+         #debug concat(str(Draw(R), 0, 12), \"\\n\")",
+    );
+    assert_eq!(shared, a[..3]);
+}
+
+#[test]
+fn a_rand_placement_loop_puts_each_object_somewhere_else() {
+    let l = load_text(
+        "#declare R = seed(7);
+         #for (I, 1, 50)
+           sphere { 0, 0.1 translate <rand(R), rand(R), rand(R)> * 10 }
+         #end",
+        &root(),
+    )
+    .unwrap();
+    let mut centres: Vec<[u64; 3]> = l
+        .scene
+        .objects
+        .iter()
+        .map(|o| {
+            o.transform
+                .point(glam::DVec3::ZERO)
+                .to_array()
+                .map(f64::to_bits)
+        })
+        .collect();
+    assert_eq!(centres.len(), 50);
+    centres.sort();
+    centres.dedup();
+    assert_eq!(centres.len(), 50, "two spheres share a centre");
+}
+
+#[test]
+fn rand_of_anything_but_a_seed_stream_is_an_error() {
+    assert_eq!(
+        error_code("#declare X = rand(42);"),
+        "prism::eval::expected_seed"
+    );
+    assert_eq!(
+        error_code("#declare X = rand(\"a\");"),
+        "prism::eval::expected_seed"
+    );
+}
+
+#[test]
+fn inline_transform_blocks_act_like_the_transforms_they_hold() {
+    // Everywhere `transform Name` works, `transform { ... }` must give the same result as the
+    // transforms written out, in their order.
+    let with = |mods: &str| {
+        load_text(
+            &format!(
+                "camera {{ location <0, 0, -5> look_at 0 {mods} }}
+                 light_source {{ <0, 5, 0> color rgb 1 {mods} }}
+                 sphere {{ 0, 1 {mods}
+                   pigment {{ checker rgb 1, rgb 0 {mods} }} }}
+                 sphere {{ 0, 1 texture {{ pigment {{ rgb 1 }} {mods} }} }}
+                 #declare L = light_source {{ 0 color rgb 1 }}
+                 object {{ L {mods} }}"
+            ),
+            &root(),
+        )
+        .unwrap_or_else(|f| panic!("{}", f.diagnostics[0].plain(&f.sources)))
+        .scene
+    };
+    let block = with("transform { translate x rotate y*90 }");
+    let written = with("translate x rotate y*90");
+    let none = with("");
+    let o = |s: &prism::Scene, i: usize| s.objects[i].transform.point(glam::DVec3::ZERO);
+    let near = |a: glam::DVec3, b: glam::DVec3| (a - b).length() < 1e-12;
+    assert!(near(o(&block, 0), o(&written, 0)));
+    assert!(near(o(&block, 0), glam::DVec3::new(0.0, 0.0, -1.0)));
+    assert_eq!(block.objects[0].texture, written.objects[0].texture);
+    assert_ne!(block.objects[0].texture, none.objects[0].texture);
+    assert_eq!(block.objects[1].texture, written.objects[1].texture);
+    assert_ne!(block.objects[1].texture, none.objects[1].texture);
+    assert!(near(block.camera.location, written.camera.location));
+    assert!(!near(block.camera.location, none.camera.location));
+    assert_eq!(block.lights.len(), 2);
+    for i in 0..2 {
+        assert!(near(block.lights[i].position, written.lights[i].position));
+        assert!(!near(block.lights[i].position, none.lights[i].position));
+    }
+}
+
+#[test]
+fn inverse_inverts_the_whole_transform_block_wherever_it_stands() {
+    let centre = |text: &str| {
+        load_text(text, &root()).unwrap().scene.objects[0]
+            .transform
+            .point(glam::DVec3::ZERO)
+    };
+    // The inverse of "scale 2, then translate x" takes the origin to -x/2.
+    let want = glam::DVec3::new(-0.5, 0.0, 0.0);
+    for text in [
+        "sphere { 0, 1 transform { scale 2 translate x inverse } }",
+        "sphere { 0, 1 transform { inverse scale 2 translate x } }",
+        "sphere { 0, 1 transform { scale 2 inverse translate x } }",
+        "#declare T = transform { scale 2 translate x }
+         sphere { 0, 1 transform { T inverse } }",
+        "#declare T = transform { inverse scale 2 translate x }
+         sphere { 0, 1 transform T }",
+    ] {
+        assert_eq!(centre(text), want, "{text}");
+    }
+    // After the block's brace, `inverse` is the object's own flag, as in POV-Ray.
+    let l = load_text("sphere { 0, 1 transform { translate x } inverse }", &root()).unwrap();
+    assert_eq!(
+        l.scene.objects[0].transform.point(glam::DVec3::ZERO),
+        glam::DVec3::X
+    );
+    assert!(l.scene.objects[0].flags.inverse);
+}
+
+#[test]
+fn light_modifiers_take_effect_in_any_order() {
+    let light = |body: &str| {
+        load_text(
+            &format!("light_source {{ <0, 5, 0> color rgb 1 {body} }}"),
+            &root(),
+        )
+        .unwrap()
+        .scene
+        .lights[0]
+    };
+    let spot = light("spotlight point_at <1, 0, 0> radius 10 falloff 20 tightness 5");
+    assert_eq!(
+        light("point_at <1, 0, 0> radius 10 falloff 20 tightness 5 spotlight"),
+        spot
+    );
+    assert_eq!(
+        light("radius 10 spotlight tightness 5 point_at <1, 0, 0> falloff 20"),
+        spot
+    );
+    let prism::scene::light::LightKind::Spot(s) = spot.kind else {
+        panic!("not a spotlight: {spot:?}");
+    };
+    assert_eq!(
+        (s.point_at, s.radius, s.falloff, s.tightness),
+        (glam::DVec3::X, 10.0, 20.0, 5.0)
+    );
+    // A transform moves an aim written before it, and not one written after.
+    let moved = light("point_at <1, 0, 0> translate y spotlight");
+    let prism::scene::light::LightKind::Spot(s) = moved.kind else {
+        panic!("not a spotlight: {moved:?}");
+    };
+    assert_eq!(s.point_at, glam::DVec3::new(1.0, 1.0, 0.0));
+    assert_eq!(
+        light("point_at <1, 0, 0> parallel").kind,
+        prism::scene::light::LightKind::Parallel {
+            point_at: glam::DVec3::X
+        }
+    );
+    let area = light("area_light <1, 0, 0>, <0, 0, 1>, 3, 3 adaptive 1 jitter circular orient");
+    assert_eq!(
+        light("adaptive 1 jitter circular orient area_light <1, 0, 0>, <0, 0, 1>, 3, 3"),
+        area
+    );
+    let a = area.area.unwrap();
+    assert_eq!(
+        (a.adaptive, a.jitter, a.circular, a.orient),
+        (Some(1), true, true, true)
+    );
+    // POV-Ray 3.7 refuses spot parameters before `spotlight`: Prism says so, once a keyword.
+    let warnings = |body: &str| -> Vec<&'static str> {
+        load_text(&format!("light_source {{ 0 color rgb 1 {body} }}"), &root())
+            .unwrap()
+            .warnings
+            .iter()
+            .map(|w| w.code)
+            .collect()
+    };
+    assert_eq!(
+        warnings("point_at x radius 10 spotlight"),
+        ["prism::compat::spot_order"; 2]
+    );
+    assert!(warnings("spotlight point_at x radius 10").is_empty());
+    assert!(warnings("parallel point_at x").is_empty());
+}
+
+#[test]
+fn a_second_texture_on_one_object_warns_that_only_the_last_is_used() {
+    let l = load_text(
+        "sphere { 0, 1 texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb <0, 0, 1> } } }
+         #declare S = sphere { 0, 1 texture { pigment { rgb <1, 0, 0> } } }
+         object { S texture { pigment { rgb <0, 1, 0> } } }",
+        &root(),
+    )
+    .unwrap();
+    let codes: Vec<_> = l.warnings.iter().map(|w| w.code).collect();
+    // Replacing a declared object's texture is not layering: one warning, for the sphere.
+    assert_eq!(codes, ["prism::compat::layered_texture"]);
+    let colour = |i: usize| {
+        l.scene.objects[i]
+            .texture
+            .as_ref()
+            .unwrap()
+            .pigment
+            .colour_at(glam::DVec3::ZERO, glam::DVec2::ZERO)
+    };
+    assert_eq!(colour(0).rgb, glam::DVec3::new(0.0, 0.0, 1.0));
+    assert_eq!(colour(1).rgb, glam::DVec3::new(0.0, 1.0, 0.0));
+}
+
+#[test]
+fn materials_can_be_declared_and_used_in_objects() {
+    let l = load_text(
+        "#declare M = material { texture { pigment { rgb <1, 0, 0> } } interior { ior 1.5 } }
+         sphere { 0, 1 material { M } }
+         sphere { 0, 1 material { texture { pigment { rgb <0, 1, 0> } } interior { ior 1.3 } } }
+         sphere { 0, 1 material { M interior { ior 2 } } }",
+        &root(),
+    )
+    .unwrap_or_else(|f| panic!("{}", f.diagnostics[0].plain(&f.sources)));
+    let part = |i: usize| {
+        let o = &l.scene.objects[i];
+        let c = o
+            .texture
+            .as_ref()
+            .unwrap()
+            .pigment
+            .colour_at(glam::DVec3::ZERO, glam::DVec2::ZERO);
+        (c.rgb, o.interior.unwrap().ior)
+    };
+    assert_eq!(part(0), (glam::DVec3::X, 1.5));
+    assert_eq!(part(1), (glam::DVec3::Y, 1.3));
+    assert_eq!(part(2), (glam::DVec3::X, 2.0));
+    assert_eq!(
+        error_code("#declare P = pigment { rgb 1 }\nsphere { 0, 1 material { P } }"),
+        "prism::eval::type"
+    );
+}
+
+#[test]
+fn an_orthographic_angle_sizes_the_view_at_the_look_at_distance() {
+    let cam = |text: &str| load_text(text, &root()).unwrap().scene.camera;
+    // POV-Ray 3.7: as wide as a perspective camera of that angle sees at look_at (measured
+    // against POV-Ray's renders of a sphere).
+    let c = cam("camera { orthographic location <0, 0, -5> look_at 0 angle 60 }");
+    let width = 2.0 * 5.0 * 30f64.to_radians().tan();
+    assert!((c.right.length() - width).abs() < 1e-9, "{:?}", c.right);
+    assert!((c.up.length() - width / 1.33).abs() < 1e-9, "{:?}", c.up);
+    // Without look_at the distance is to POV-Ray's default look_at, <0, 0, 1>.
+    let c = cam("camera { orthographic location <0, 0, -5> angle 60 }");
+    assert!((c.right.length() - 6.0 / 5.0 * width).abs() < 1e-9);
+    // A perspective camera's angle still sets only its direction's length.
+    let c = cam("camera { location <0, 0, -5> look_at 0 angle 60 }");
+    assert!((c.right.length() - 1.33).abs() < 1e-12);
+}

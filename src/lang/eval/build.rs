@@ -10,7 +10,7 @@ use glam::DVec3;
 mod pigment;
 
 use super::expr::{colour_of, type_error};
-use super::value::Value;
+use super::value::{Material, Value};
 use super::{EResult, Evaluator};
 use crate::geometry::transform::Transform;
 use crate::geometry::{BoxShape, Cone, Disc, Plane, Shape, Sphere, Torus, Triangle};
@@ -239,8 +239,8 @@ impl Default for CameraSpec {
 
 impl CameraSpec {
     /// POV-Ray's order: right and direction as given, then `angle` (only the direction's
-    /// length), then `look_at` (turning all three, keeping their lengths and the handedness),
-    /// then the transforms.
+    /// length; for an orthographic camera, the size of the view), then `look_at` (turning all
+    /// three, keeping their lengths and the handedness), then the transforms.
     pub fn resolve(&self) -> Result<Camera, String> {
         let mut d = self.direction;
         let mut r = self.right;
@@ -276,6 +276,25 @@ impl CameraSpec {
             d = dn * dl;
             r = rn * if handed > 0.0 { rl } else { -rl };
             u = un * ul;
+        }
+        // POV-Ray 3.7: an orthographic camera's `angle` sets the view's width to what a
+        // perspective camera of that angle sees at the look_at point (default <0, 0, 1>),
+        // keeping the up/right aspect.
+        if let Some(angle) = self.angle
+            && self.projection == Projection::Orthographic
+        {
+            if !(angle > 0.0 && angle < 180.0) {
+                return Err(format!(
+                    "an orthographic camera's angle must be between 0 and 180, found {angle}"
+                ));
+            }
+            let dist = (self.look_at.unwrap_or(DVec3::Z) - self.location).length();
+            let width = 2.0 * dist * (angle.to_radians() / 2.0).tan();
+            if dist > 0.0 && r.length() > 0.0 {
+                let k = width / r.length();
+                r *= k;
+                u *= k;
+            }
         }
         let mut cam = Camera {
             projection: self.projection,
@@ -452,6 +471,7 @@ impl Evaluator<'_> {
             "camera" => Value::Camera(Rc::new(self.camera_block(b, None)?)),
             "light_source" => Value::Light(Rc::new(self.light_block(b, None)?)),
             "transform" => Value::Transform(Rc::new(self.transform_block(b)?)),
+            "material" => Value::Material(Rc::new(self.material_value(b, None)?)),
             "color" | "colour" => {
                 return Err(Diagnostic::error(
                     "prism::parse::colour_block",
@@ -542,7 +562,7 @@ impl Evaluator<'_> {
             None => Ok(()),
             Some(el) => Err(Diagnostic::error(
                 "prism::eval::unexpected",
-                format!("unexpected {} in `{block}`", describe(&el)),
+                format!("{} is not expected in `{block}`", describe(&el)),
             )
             .at(el.span(), "nothing more is expected here")),
         }
@@ -597,9 +617,10 @@ impl Evaluator<'_> {
             },
             other => Diagnostic::error(
                 "prism::eval::unexpected",
-                format!("unexpected {} in `{block}`", describe(other)),
+                format!("{} is not expected in `{block}`", describe(other)),
             )
-            .at(other.span(), "not expected here"),
+            .at(other.span(), "not expected here")
+            .help(format!("`{block}` takes: {}", valid.join(", "))),
         }
     }
 
@@ -702,9 +723,14 @@ impl Evaluator<'_> {
     pub(super) fn transform_block(&mut self, b: &Block) -> EResult<Transform> {
         self.in_block(&b.body, |ev| {
             let mut t = Transform::IDENTITY;
+            // POV-Ray 3.7: `inverse` anywhere in the block inverts the whole block.
+            let mut inverse = false;
             while let Some(el) = ev.next()? {
                 match &el {
-                    Element::Keyword(k) if k.name == "inverse" => t = t.inverse(),
+                    Element::Keyword(k) if k.name == "inverse" => inverse = true,
+                    Element::Block(bb) if bb.keyword.name == "transform" => {
+                        t = t.then(&ev.transform_block(bb)?);
+                    }
                     Element::Keyword(k) => match ev.transform_modifier(k)? {
                         Some(m) => t = t.then(&m),
                         None => {
@@ -742,7 +768,7 @@ impl Evaluator<'_> {
                     }
                 }
             }
-            Ok(t)
+            Ok(if inverse { t.inverse() } else { t })
         })
     }
 
@@ -764,6 +790,10 @@ impl Evaluator<'_> {
                         Value::Camera(spec) => c = (*spec).clone(),
                         other => return Err(type_error("a camera", &other, e.span())),
                     },
+                    Element::Block(bb) if bb.keyword.name == "transform" => {
+                        let t = ev.transform_block(bb)?;
+                        c.transform = Some(c.transform.map_or(t, |old| old.then(&t)));
+                    }
                     Element::Keyword(k) => match k.name {
                         "perspective" => c.projection = Projection::Perspective,
                         "orthographic" => c.projection = Projection::Orthographic,
@@ -817,6 +847,41 @@ impl Evaluator<'_> {
                     }
                 }
             };
+            // POV-Ray takes a light's modifiers in any order: the spot parameters and area
+            // flags are kept aside (the aim moving with the light's transforms) and applied to
+            // the kind and area the block ends with.
+            let mut spot = Spot {
+                point_at: DVec3::Z,
+                radius: 30.0,
+                falloff: 45.0,
+                tightness: 0.0,
+            };
+            let mut kind = LightKindTag::Point;
+            match light.kind {
+                LightKind::Point => {}
+                LightKind::Spot(s) => {
+                    spot = s;
+                    kind = LightKindTag::Spot;
+                }
+                LightKind::Parallel { point_at } => {
+                    spot.point_at = point_at;
+                    kind = LightKindTag::Parallel;
+                }
+            }
+            light.kind = LightKind::Point;
+            let mut area_flags = light.area.map_or(
+                AreaFlags::default(),
+                |a| AreaFlags {
+                    adaptive: a.adaptive,
+                    jitter: a.jitter,
+                    circular: a.circular,
+                    orient: a.orient,
+                },
+            );
+            let move_light = |light: &mut Light, spot: &mut Spot, t: &Transform| {
+                light.transform(t);
+                spot.point_at = t.point(spot.point_at);
+            };
             while let Some(el) = ev.next()? {
                 match &el {
                     Element::Comma(_) => {}
@@ -829,35 +894,54 @@ impl Evaluator<'_> {
                             other => return Err(ev.unexpected_value_in(&other, e.span(), "light_source", LIGHT_KEYWORDS)),
                         }
                     }
+                    Element::Block(bb) if bb.keyword.name == "transform" => {
+                        let t = ev.transform_block(bb)?;
+                        move_light(&mut light, &mut spot, &t);
+                    }
+                    Element::Block(bb)
+                        if matches!(bb.keyword.name, "looks_like" | "photons" | "projected_through") =>
+                    {
+                        return Err(unsupported(&bb.keyword));
+                    }
                     Element::Keyword(k) => match k.name {
                         "shadowless" => light.shadowless = true,
                         "fade_distance" => light.fade_distance = ev.expect_float("the fade distance")?,
                         "fade_power" => light.fade_power = ev.expect_float("the fade power")?,
-                        "spotlight" => {
-                            light.kind = LightKind::Spot(Spot {
-                                point_at: DVec3::Z,
-                                radius: 30.0,
-                                falloff: 45.0,
-                                tightness: 0.0,
-                            })
-                        }
-                        "parallel" => light.kind = LightKind::Parallel { point_at: DVec3::Z },
-                        "point_at" => {
-                            let p = ev.expect_vector("the point the light aims at")?;
-                            match &mut light.kind {
-                                LightKind::Spot(s) => s.point_at = p,
-                                LightKind::Parallel { point_at } => *point_at = p,
-                                LightKind::Point => {}
+                        "spotlight" => kind = LightKindTag::Spot,
+                        "parallel" => kind = LightKindTag::Parallel,
+                        "point_at" | "radius" | "falloff" | "tightness"
+                            if matches!(kind, LightKindTag::Point) =>
+                        {
+                            // POV-Ray 3.7 stops with "cannot be used with standard light
+                            // source" here; Prism keeps the value for the kind named later.
+                            ev.warn(
+                                Diagnostic::warning(
+                                    "prism::compat::spot_order",
+                                    format!("`{}` before `spotlight` or `parallel`: POV-Ray 3.7 refuses this order", k.name),
+                                )
+                                .at(k.span, "Prism applies it, POV-Ray would not read the scene")
+                                .help("write `spotlight` (or `parallel`) before `point_at`, `radius`, `falloff` and `tightness`"),
+                            );
+                            if k.name == "point_at" {
+                                spot.point_at = ev.expect_vector("the point the light aims at")?;
+                            } else {
+                                let v = ev.expect_float("a spotlight angle")?;
+                                match k.name {
+                                    "radius" => spot.radius = v,
+                                    "falloff" => spot.falloff = v,
+                                    _ => spot.tightness = v,
+                                }
                             }
+                        }
+                        "point_at" => {
+                            spot.point_at = ev.expect_vector("the point the light aims at")?;
                         }
                         "radius" | "falloff" | "tightness" => {
                             let v = ev.expect_float("a spotlight angle")?;
-                            if let LightKind::Spot(s) = &mut light.kind {
-                                match k.name {
-                                    "radius" => s.radius = v,
-                                    "falloff" => s.falloff = v,
-                                    _ => s.tightness = v,
-                                }
+                            match k.name {
+                                "radius" => spot.radius = v,
+                                "falloff" => spot.falloff = v,
+                                _ => spot.tightness = v,
                             }
                         }
                         "area_light" => {
@@ -880,16 +964,15 @@ impl Evaluator<'_> {
                             let n1 = count(ev, "the samples along the first axis")?;
                             ev.skip_comma()?;
                             let n2 = count(ev, "the samples along the second axis")?;
-                            let keep = light.area;
                             light.area = Some(AreaLight {
                                 a,
                                 b,
                                 n1,
                                 n2,
-                                adaptive: keep.and_then(|k| k.adaptive),
-                                jitter: keep.is_some_and(|k| k.jitter),
-                                circular: keep.is_some_and(|k| k.circular),
-                                orient: keep.is_some_and(|k| k.orient),
+                                adaptive: None,
+                                jitter: false,
+                                circular: false,
+                                orient: false,
                             });
                         }
                         "adaptive" | "jitter" | "circular" | "orient" => {
@@ -899,15 +982,13 @@ impl Evaluator<'_> {
                             } else {
                                 None
                             };
-                            // POV-Ray accepts these on any light and ignores them without an
-                            // area_light.
-                            if let Some(a) = &mut light.area {
-                                match k.name {
-                                    "adaptive" => a.adaptive = adaptive,
-                                    "jitter" => a.jitter = true,
-                                    "circular" => a.circular = true,
-                                    _ => a.orient = true,
-                                }
+                            // POV-Ray accepts these on any light, before or after `area_light`,
+                            // and ignores them without one.
+                            match k.name {
+                                "adaptive" => area_flags.adaptive = adaptive,
+                                "jitter" => area_flags.jitter = true,
+                                "circular" => area_flags.circular = true,
+                                _ => area_flags.orient = true,
                             }
                         }
                         "area_illumination" => {
@@ -931,14 +1012,25 @@ impl Evaluator<'_> {
                             return Err(unsupported(k));
                         }
                         _ => match ev.transform_modifier(k)? {
-                            Some(t) => {
-                                light.transform(&t);
-                            }
+                            Some(t) => move_light(&mut light, &mut spot, &t),
                             None => return Err(ev.unexpected(&el, "light_source", LIGHT_KEYWORDS)),
                         },
                     },
                     _ => return Err(ev.unexpected(&el, "light_source", LIGHT_KEYWORDS)),
                 }
+            }
+            light.kind = match kind {
+                LightKindTag::Point => LightKind::Point,
+                LightKindTag::Spot => LightKind::Spot(spot),
+                LightKindTag::Parallel => LightKind::Parallel {
+                    point_at: spot.point_at,
+                },
+            };
+            if let Some(a) = &mut light.area {
+                a.adaptive = area_flags.adaptive;
+                a.jitter = area_flags.jitter;
+                a.circular = area_flags.circular;
+                a.orient = area_flags.orient;
             }
             Ok(light)
         })
@@ -1256,6 +1348,10 @@ impl Evaluator<'_> {
     fn light_modifiers_from_object(&mut self, mut l: Light) -> EResult<Light> {
         while let Some(el) = self.next()? {
             match &el {
+                Element::Block(b) if b.keyword.name == "transform" => {
+                    let t = self.transform_block(b)?;
+                    l.transform(&t);
+                }
                 Element::Keyword(k) => match self.transform_modifier(k)? {
                     Some(t) => l.transform(&t),
                     None => {
@@ -1280,11 +1376,16 @@ impl Evaluator<'_> {
 
     /// The modifiers of any object (and, in CSG, its child objects), to the end of the block.
     pub(super) fn object_modifiers(&mut self, obj: &mut Object, block: &str) -> EResult<()> {
+        let mut texture_seen = false;
         while let Some(el) = self.next()? {
             match &el {
                 Element::Block(b) => {
                     let k = b.keyword.name;
                     match k {
+                        "transform" => {
+                            let t = self.transform_block(b)?;
+                            obj.transform(&t);
+                        }
                         "pigment" => {
                             let p = self.pigment_block(b)?;
                             self.texture_mut(obj).pigment = p;
@@ -1298,6 +1399,18 @@ impl Evaluator<'_> {
                             self.texture_mut(obj).finish = f;
                         }
                         "texture" => {
+                            if std::mem::replace(&mut texture_seen, true) {
+                                // POV-Ray layers a second texture over the first; Prism's
+                                // shading has one texture per surface.
+                                self.warn(
+                                    Diagnostic::warning(
+                                        "prism::compat::layered_texture",
+                                        "layered textures are not supported: only the last `texture` is used",
+                                    )
+                                    .at(b.keyword.span, "replaces the texture before it")
+                                    .help("write one texture: POV-Ray shows the earlier layers through the filter and transmit of the later ones"),
+                                );
+                            }
                             let t = self.texture_block(b, None)?;
                             obj.texture = Some(Arc::new(t));
                         }
@@ -1367,7 +1480,17 @@ impl Evaluator<'_> {
                     "hollow" => {
                         obj.flags.hollow = self.optional_float(1.0).map(super::value::truthy)?;
                     }
-                    "double_illuminate" => obj.flags.double_illuminate = true,
+                    "double_illuminate" => {
+                        obj.flags.double_illuminate = true;
+                        self.warn(
+                            Diagnostic::warning(
+                                "prism::compat::double_illuminate",
+                                "`double_illuminate` has no effect in Prism",
+                            )
+                            .at(k.span, "ignored")
+                            .help("Prism lights a surface only on the side that faces the light; POV-Ray also lights the shadow side"),
+                        );
+                    }
                     "sturm" if matches!(block, "torus") => {}
                     "open" if matches!(obj.geometry, Geometry::Shape(Shape::Cone(_))) => {
                         if let Geometry::Shape(Shape::Cone(c)) = &mut obj.geometry {
@@ -1399,21 +1522,48 @@ impl Evaluator<'_> {
         }))
     }
 
+    /// `material { ... }` in an object: its texture and interior replace the object's.
     fn material_block(&mut self, b: &Block, obj: &mut Object) -> EResult<()> {
+        let m = self.material_value(b, obj.interior)?;
+        if let Some(t) = m.texture {
+            obj.texture = Some(Arc::new(t));
+        }
+        if m.interior.is_some() {
+            obj.interior = m.interior;
+        }
+        Ok(())
+    }
+
+    /// A `material` block: `[MATERIAL_IDENTIFIER] [texture { ... }] [interior { ... }]`. An
+    /// interior block modifies `interior` (the object's, or the declared material's).
+    fn material_value(&mut self, b: &Block, interior: Option<Interior>) -> EResult<Material> {
         self.in_block(&b.body, |ev| {
+            let mut m = Material {
+                texture: None,
+                interior,
+            };
+            let mut first = true;
             while let Some(el) = ev.next()? {
+                let was_first = std::mem::replace(&mut first, false);
                 match &el {
+                    Element::Expr(e) if was_first && !ev.is_undeclared(e) => match ev.eval(e)? {
+                        Value::Material(d) => {
+                            m.texture = d.texture.clone().or(m.texture);
+                            m.interior = d.interior.or(m.interior);
+                        }
+                        other => return Err(type_error("a material", &other, e.span())),
+                    },
                     Element::Block(bb) if bb.keyword.name == "texture" => {
-                        obj.texture = Some(Arc::new(ev.texture_block(bb, None)?));
+                        m.texture = Some(ev.texture_block(bb, None)?);
                     }
                     Element::Block(bb) if bb.keyword.name == "interior" => {
-                        let base = obj.interior.unwrap_or_default();
-                        obj.interior = Some(ev.interior_block(bb, base)?);
+                        let base = m.interior.unwrap_or_default();
+                        m.interior = Some(ev.interior_block(bb, base)?);
                     }
                     _ => return Err(ev.unexpected(&el, "material", &["texture", "interior"])),
                 }
             }
-            Ok(())
+            Ok(m)
         })
     }
 
@@ -1422,6 +1572,14 @@ impl Evaluator<'_> {
     // -----------------------------------------------------------------------------------------
 
     pub(super) fn texture_block(&mut self, b: &Block, base: Option<Texture>) -> EResult<Texture> {
+        // A patterned texture (`texture { gradient x texture_map { ... } }`) starts with its
+        // pattern, which would otherwise be reported as not valid in a texture.
+        if let Some(map) = b.body.iter().find_map(|el| match el {
+            Element::Block(m) if m.keyword.name == "texture_map" => Some(m),
+            _ => None,
+        }) {
+            return Err(unsupported(&map.keyword));
+        }
         self.in_block(&b.body, |ev| {
             let mut t = base.unwrap_or_else(|| Texture {
                 pigment: ev.defaults.pigment.clone().unwrap_or_default(),
@@ -1441,6 +1599,10 @@ impl Evaluator<'_> {
                         other => return Err(type_error("a texture", &other, e.span())),
                     },
                     Element::Block(bb) => match bb.keyword.name {
+                        "transform" => {
+                            let m = ev.transform_block(bb)?;
+                            t.transform(&m);
+                        }
                         "pigment" => t.pigment = ev.pigment_block(bb)?,
                         "finish" => t.finish = ev.finish_block(bb, t.finish)?,
                         _ => {
@@ -1796,4 +1958,21 @@ mod tests {
         };
         assert!(spec.resolve().is_err());
     }
+}
+
+/// Which kind a `light_source` block ends as (its parameters are gathered separately).
+#[derive(Clone, Copy)]
+enum LightKindTag {
+    Point,
+    Spot,
+    Parallel,
+}
+
+/// The area light flags written in a `light_source`, before or after its `area_light`.
+#[derive(Clone, Copy, Default)]
+struct AreaFlags {
+    adaptive: Option<u32>,
+    jitter: bool,
+    circular: bool,
+    orient: bool,
 }

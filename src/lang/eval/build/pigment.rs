@@ -247,6 +247,10 @@ impl Evaluator<'_> {
                         },
                     },
                     Element::Block(bb) => match bb.keyword.name {
+                        "transform" => {
+                            let t = ev.transform_block(bb)?;
+                            p.transform(&t);
+                        }
                         "color_map" | "colour_map" => {
                             mods.map = Some((ev.colour_map_block(bb)?, bb.keyword.span));
                         }
@@ -263,6 +267,7 @@ impl Evaluator<'_> {
                             .at(bb.keyword.span, "not supported yet")
                             .help("a pattern takes a color_map or a list of colours"));
                         }
+                        "function" => return Err(super::unsupported(&bb.keyword)),
                         _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
                     },
                     _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),

@@ -348,6 +348,8 @@ fn main() {
         }
     }
 
+    // A warm-up, so the first rung does not pay for the thread pool and the page cache.
+    render(&scene, &start, width, height, 1);
     let mut measured = Vec::new();
     for (knob, label, setting) in ladder {
         eprintln!("  {label}");

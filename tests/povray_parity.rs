@@ -80,6 +80,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("27_uv_mapping", "27_uv_mapping", 320, 240, Aa::Off),
     ("28_bunny_uv", "28_bunny_uv", 320, 240, Aa::Off),
     ("29_area_lights", "29_area_lights", 320, 240, Aa::Off),
+    ("30_adc_bailout", "30_adc_bailout", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

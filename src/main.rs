@@ -57,7 +57,10 @@ struct BenchArgs {
 
 #[derive(Clone, Copy, clap::ValueEnum)]
 enum AccelArg {
+    /// The BVH, four children a node.
     Bvh,
+    /// The same BVH traversed as a binary tree.
+    Bvh2,
     Octree,
 }
 
@@ -463,6 +466,11 @@ fn bench_rays(a: &BenchArgs) -> ExitCode {
                 let rebuilt = prism::accel::tri_bvh::TriBvh::build(&corners);
                 let _ = rebuilt;
                 mesh
+            }
+            AccelArg::Bvh2 => {
+                let mut m = mesh;
+                m.accel = prism::geometry::mesh::AccelKind::Bvh2;
+                m
             }
             AccelArg::Octree => mesh.with_octree(),
         };

@@ -95,10 +95,12 @@ impl<'a> Exhaustive<'a> {
     }
 }
 
-/// BVH and octree find exactly the exhaustive search's nearest hit on 100,000 random rays.
+/// The BVH (4-wide and binary traversals) and the octree find exactly the exhaustive search's
+/// nearest hit on 100,000 random rays.
 fn agree(name: &str) {
     let mesh = asset(name);
     let octree = mesh.with_octree();
+    let binary = mesh.traversed_by(prism::geometry::mesh::AccelKind::Bvh2);
     let reference = Exhaustive::new(&mesh);
     let rays = 100_000;
     let set = prism::bench::incoherent(&mesh, rays, 7);
@@ -110,8 +112,10 @@ fn agree(name: &str) {
             let want = reference.nearest(r);
             let bvh = mesh.nearest(r, 0.0, f64::INFINITY).0.map(|h| h.t);
             let oct = octree.nearest(r, 0.0, f64::INFINITY).0.map(|h| h.t);
-            let bad = (bvh != want || oct != want)
-                .then(|| format!("ray {i}: exhaustive {want:?}, bvh {bvh:?}, octree {oct:?}"));
+            let bin = binary.nearest(r, 0.0, f64::INFINITY).0.map(|h| h.t);
+            let bad = (bvh != want || oct != want || bin != want).then(|| {
+                format!("ray {i}: exhaustive {want:?}, bvh {bvh:?}, binary {bin:?}, octree {oct:?}")
+            });
             (want, bad)
         })
         .collect();

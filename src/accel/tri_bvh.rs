@@ -9,6 +9,7 @@
 use glam::{DVec3, Vec3A, Vec4};
 
 use super::simd;
+use super::wide::WideBvh;
 use crate::math::Aabb;
 
 const BINS: usize = 16;
@@ -88,6 +89,8 @@ impl Node {
 #[derive(Clone, Debug, Default)]
 pub struct TriBvh {
     pub nodes: Vec<Node>,
+    /// The same tree collapsed to four children a node: what rays traverse.
+    pub wide: WideBvh,
 }
 
 /// f32 bounds that contain the f64 ones.
@@ -224,7 +227,12 @@ impl TriBvh {
         let order = items.iter().map(|it| it.index).collect();
         let mut nodes = Vec::with_capacity(2 * tris.len() / MAX_LEAF + 1);
         flatten(&tree, &mut nodes);
-        (TriBvh { nodes }, order)
+        let mut bvh = TriBvh {
+            nodes,
+            wide: WideBvh::default(),
+        };
+        bvh.wide = WideBvh::collapse(&bvh);
+        (bvh, order)
     }
 
     pub fn bounds(&self) -> Aabb {
@@ -252,13 +260,28 @@ impl TriBvh {
 
     /// Visits the leaves whose boxes the ray enters before `tmax`, nearest first.
     /// `leaf(first, count, tmax)` tests the leaf's triangles and returns the new `tmax` (the
-    /// same value if nothing closer was hit), or `None` to stop (any-hit queries).
+    /// same value if nothing closer was hit), or `None` to stop (any-hit queries). Through the
+    /// 4-wide tree.
+    #[inline]
+    pub fn traverse(
+        &self,
+        origin: DVec3,
+        dir: DVec3,
+        tmax: f64,
+        leaf: impl FnMut(usize, usize, f64) -> Option<f64>,
+    ) {
+        if let Some(root) = self.nodes.first() {
+            self.wide.traverse(root, origin, dir, tmax, leaf);
+        }
+    }
+
+    /// As `traverse`, through the binary tree, both children of a node tested in one pass.
     ///
     /// Boxes are tested in f32 from a point moved along the ray to where it enters the root box
     /// (so the origin's rounding is relative to the mesh, however far away the ray starts); the
     /// leaf tests see the caller's f64 ray and distances.
     #[inline]
-    pub fn traverse(
+    pub fn traverse_binary(
         &self,
         origin: DVec3,
         dir: DVec3,

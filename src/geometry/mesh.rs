@@ -34,8 +34,11 @@ pub struct MeshTriangle {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum AccelKind {
+    /// The BVH, traversed four children at a time.
     #[default]
     Bvh,
+    /// The same BVH traversed as a binary tree (for the benchmark's comparison).
+    Bvh2,
     Octree,
 }
 
@@ -101,6 +104,24 @@ impl Mesh {
         }
     }
 
+    /// The same triangles and tree, traversed as `accel` says (for benchmarks and tests).
+    pub fn traversed_by(&self, accel: AccelKind) -> Mesh {
+        if accel == AccelKind::Octree {
+            return self.with_octree();
+        }
+        Mesh {
+            tris: self.tris.clone(),
+            attrs: self.attrs.clone(),
+            normals: self.normals.clone(),
+            uvs: self.uvs.clone(),
+            bvh: self.bvh.clone(),
+            octree: None,
+            accel,
+            inside_vector: self.inside_vector,
+            bounds: self.bounds,
+        }
+    }
+
     /// The same triangles traced with the report's octree (for the benchmark baseline).
     pub fn with_octree(&self) -> Mesh {
         Mesh {
@@ -150,6 +171,12 @@ impl Mesh {
                 o.traverse(ray.origin, ray.dir, tmax, |tri, tmax| {
                     test(tri, 1, tmax, &mut best)
                 });
+            }
+            (_, AccelKind::Bvh2) => {
+                self.bvh
+                    .traverse_binary(ray.origin, ray.dir, tmax, |first, count, tmax| {
+                        Some(test(first, count, tmax, &mut best))
+                    });
             }
             _ => {
                 self.bvh

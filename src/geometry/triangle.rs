@@ -60,7 +60,13 @@ pub fn intersect(
     tmax: f64,
 ) -> Option<(f64, DVec3)> {
     let s = shear;
-    let (pa, pb, pc) = (a - origin, b - origin, c - origin);
+    // Arrays, not vectors: indexing an array by a run-time axis is one load, a vector's is a
+    // branch on the axis.
+    let (pa, pb, pc) = (
+        (a - origin).to_array(),
+        (b - origin).to_array(),
+        (c - origin).to_array(),
+    );
     let ax = pa[s.kx] - s.sx * pa[s.kz];
     let ay = pa[s.ky] - s.sy * pa[s.kz];
     let bx = pb[s.kx] - s.sx * pb[s.kz];

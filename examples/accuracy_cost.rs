@@ -1,22 +1,22 @@
 //! What accuracy costs in time: renders a scene over a ladder of settings, one knob at a time
-//! from the scene's own settings without antialiasing, and measures each render's time and its
+//! from the scene's own settings without antialiasing (or with `--start-aa N`), and measures each render's time and its
 //! error against a converged reference render. Prints a Markdown table and, with `--svg FILE`,
 //! plots error against time with the Pareto front (the settings no other is both faster and
 //! more accurate than) marked.
 //!
 //!   cargo run --release --example accuracy_cost -- SCENE [--width W] [--height H]
-//!       [--svg FILE] [--include-path DIR] [--ref-aa N] [--runs N]
+//!       [--svg FILE] [--include-path DIR] [--ref-aa N] [--start-aa N] [--runs N]
 //!
 //! The knobs: supersamples per pixel side (`--aa 1..8`), adaptive antialiasing (methods 1 and 2
 //! at thresholds 0.3, 0.1, 0.03), area-light samples per side (when the scene has area lights),
 //! `max_trace_level` and `adc_bailout` (when something reflects or refracts). The reference:
-//! `--aa 12 --jitter 1` (or `--ref-aa N`), area lights at 17 samples a side or more, max_trace_level 20 and
-//! adc_bailout 1e-5. The error is the root-mean-square difference of the 8-bit output images,
-//! channels in 0..1, the measure the POV-Ray parity tests use. Times are the best of `--runs`
-//! (default 3, and at least a second of them) renders, on all cores, from the scene prepared
-//! afresh (so the BVH build is in). "Error removed per second" is how much lower than the
-//! start's error a setting's is, per second it adds to the start's time: the knob with the
-//! largest buys the most accuracy per second.
+//! `--aa 12 --jitter 1` (or `--ref-aa N`), area lights at 17 samples a side or more,
+//! max_trace_level 20 and adc_bailout 1e-5. The error is the root-mean-square difference of the
+//! 8-bit output images, channels in 0..1, the measure the POV-Ray parity tests use. Each time is
+//! the best over `--runs` rounds (default 3) through the whole ladder, renders on all cores from
+//! the scene prepared afresh (so the BVH build is in). "Error removed per second" is how much
+//! lower than the start's error a setting's is, per second it adds to the start's time: the
+//! knob with the largest buys the most accuracy per second.
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -63,36 +63,22 @@ fn apply(scene: &Scene, s: &Setting) -> Scene {
     scene
 }
 
-fn render(
-    scene: &Scene,
-    s: &Setting,
-    width: u32,
-    height: u32,
-    runs: u32,
-) -> (RgbImage, Duration, Stats) {
+/// Renders once from the scene prepared afresh (the BVH build counts): the image, the time
+/// and what was traced.
+fn render(scene: &Scene, s: &Setting, width: u32, height: u32) -> (RgbImage, Duration, Stats) {
     let scene = apply(scene, s);
     let opts = RenderOptions {
         width,
         height,
         aa: s.aa,
     };
-    let mut best = Duration::MAX;
-    let mut out = None;
-    // At least `runs` renders and at least a second of them: short renders are the noisiest.
-    let begun = Instant::now();
-    let mut done = 0;
-    while done < runs.max(1) || begun.elapsed() < Duration::from_secs(1) {
-        done += 1;
-        let t = Instant::now();
-        let p = prism::prepare(&scene, &s.aa).expect("the scene prepared once already");
-        let (film, stats) = prism::render(&p, &opts, None, None).expect("not cancelled");
-        best = best.min(t.elapsed());
-        out = Some((film, stats));
-    }
-    let (film, stats) = out.expect("at least one run");
+    let t = Instant::now();
+    let p = prism::prepare(&scene, &s.aa).expect("the scene prepared once already");
+    let (film, stats) = prism::render(&p, &opts, None, None).expect("not cancelled");
+    let time = t.elapsed();
     (
         prism::output::to_rgb8(&film, scene.settings.output_gamma()),
-        best,
+        time,
         stats,
     )
 }
@@ -155,7 +141,13 @@ fn plot(
         (lo.min(ms(p.time)), hi.max(ms(p.time)))
     });
     // A render equal to the reference has error 0; plot it at the floor of the axis.
-    let floor = 1e-4;
+    let floor = points
+        .iter()
+        .map(|p| p.error)
+        .filter(|&e| e > 0.0)
+        .fold(f64::MAX, f64::min)
+        .min(1.0)
+        * 0.5;
     let emax = points.iter().map(|p| p.error).fold(floor, f64::max);
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 18))
@@ -170,6 +162,8 @@ fn plot(
         .configure_mesh()
         .x_desc("render time (ms)")
         .y_desc("RMSE against the reference")
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.1e}"))
         .draw()?;
     let mut knobs: Vec<&str> = points.iter().map(|p| p.knob).collect();
     knobs.dedup();
@@ -211,7 +205,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let Some(scene_path) = args.first().filter(|a| !a.starts_with("--")) else {
         eprintln!(
-            "usage: accuracy_cost SCENE [--width W] [--height H] [--svg FILE] [--include-path DIR] [--ref-aa N] [--runs N]"
+            "usage: accuracy_cost SCENE [--width W] [--height H] [--svg FILE] [--include-path DIR] [--ref-aa N] [--start-aa N] [--runs N]"
         );
         std::process::exit(2);
     };
@@ -233,6 +227,7 @@ fn main() {
     let height = number("--height", 240);
     let runs = number("--runs", 3);
     let ref_aa = number("--ref-aa", 12);
+    let start_aa = number("--start-aa", 1);
     let options = LoadOptions {
         include_paths: value("--include-path")
             .map(PathBuf::from)
@@ -261,7 +256,7 @@ fn main() {
     let recursive = plan.reflection || plan.transmission;
 
     let start = Setting {
-        aa: Antialias::off(),
+        aa: Antialias::grid(start_aa),
         area: None,
         max_trace_level: None,
         adc_bailout: None,
@@ -279,12 +274,12 @@ fn main() {
         adc_bailout: Some(1e-5),
     };
     eprintln!("rendering the reference ({width}×{height}, --aa {ref_aa}) …");
-    let (ref_image, ref_time, ref_stats) = render(&scene, &reference, width, height, 1);
+    let (ref_image, ref_time, ref_stats) = render(&scene, &reference, width, height);
 
     let mut ladder: Vec<(&'static str, String, Setting)> = Vec::new();
     for n in 1..=8 {
-        let label = if n == 1 {
-            "one ray per pixel (the start)".to_string()
+        let label = if n == start_aa.max(1) {
+            format!("--aa {n} (the start)")
         } else {
             format!("--aa {n}")
         };
@@ -349,18 +344,31 @@ fn main() {
     }
 
     // A warm-up, so the first rung does not pay for the thread pool and the page cache.
-    render(&scene, &start, width, height, 1);
+    render(&scene, &start, width, height);
     let mut measured = Vec::new();
-    for (knob, label, setting) in ladder {
+    for (knob, label, setting) in &ladder {
         eprintln!("  {label}");
-        let (img, time, stats) = render(&scene, &setting, width, height, runs);
+        let (img, time, stats) = render(&scene, setting, width, height);
         measured.push(Measured {
             knob,
-            label,
+            label: label.clone(),
             time,
             error: rmse(&img, &ref_image),
             rays: stats.total_rays(),
         });
+    }
+    // Timing rounds over the whole ladder, each rung's best kept: a slow spell of a shared
+    // machine then costs every rung alike instead of the few that ran during it. Short rungs
+    // repeat within a round until they have run for 0.2 s.
+    for round in 1..runs.max(1) {
+        eprintln!("  timing round {} of {}", round + 1, runs.max(1));
+        for (m, (_, _, setting)) in measured.iter_mut().zip(&ladder) {
+            let begun = Instant::now();
+            while begun.elapsed() < Duration::from_millis(200) {
+                let (_, time, _) = render(&scene, setting, width, height);
+                m.time = m.time.min(time);
+            }
+        }
     }
     let front = pareto(&measured);
 
@@ -379,13 +387,15 @@ fn main() {
         ms(ref_time),
         ref_stats.total_rays()
     );
-    let (t0, e0) = (measured[0].time.as_secs_f64(), measured[0].error);
+    // The start is the supersampling rung with the start's grid.
+    let s0 = (start_aa.clamp(1, 8) - 1) as usize;
+    let (t0, e0) = (measured[s0].time.as_secs_f64(), measured[s0].error);
     println!("| knob | setting | time | rays | RMSE | error removed per second | Pareto |");
     println!("|---|---|---:|---:|---:|---:|:---:|");
     for (i, m) in measured.iter().enumerate() {
         let extra = m.time.as_secs_f64() - t0;
         // Below 5% of the start's time the difference is within the timing noise.
-        let gain = if extra > 0.05 * t0 && i > 0 {
+        let gain = if extra > 0.05 * t0 && i != s0 {
             format!("{:.4}", (e0 - m.error) / extra)
         } else {
             "—".to_string()

@@ -12,7 +12,8 @@ trap 'rm -rf "$out"' EXIT
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 wall() { local s e; s=$(date +%s.%N); "$@" >/dev/null 2>&1; e=$(date +%s.%N); echo "$e - $s" | bc; }
 prism_args=(render "$scene" -o "$out/prism.png" --width "$w" --height "$h")
-pov_args=(+I"$scene" +O"$out/pov.png" +W"$w" +H"$h" -D -A +WT2 -V)
+# POV-Ray looks for includes from the current folder, not the scene's: give it the scene's.
+pov_args=(+I"$scene" +L"$(dirname "$scene")" +O"$out/pov.png" +W"$w" +H"$h" -D -A +WT2 -V)
 if [ -n "$inc" ]; then prism_args+=(--include-path "$inc"); pov_args+=(+L"$inc"); fi
 wall "$prism" "${prism_args[@]}" -q >/dev/null
 wall povray "${pov_args[@]}" >/dev/null

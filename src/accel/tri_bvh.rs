@@ -16,6 +16,11 @@ const BINS: usize = 16;
 pub const MAX_LEAF: usize = 4;
 /// The traversal stack; the build keeps the depth below it.
 pub const STACK: usize = 64;
+/// Below this depth nodes split at the object median instead of by the SAH: a skewed SAH (a
+/// mesh of nested triangles peels one off per level) could otherwise reach the depth cap with a
+/// leaf of any size. Halving from here reaches leaves of `MAX_LEAF` within 26 levels for any
+/// mesh under 2^28 triangles, inside `STACK - 4`.
+const MEDIAN_DEPTH: usize = STACK - 4 - 28;
 /// Subtrees at least this large are built on another thread.
 const PARALLEL: usize = 4096;
 
@@ -428,7 +433,7 @@ impl TriBvh {
 
 /// `1 / x`, finite: a zero becomes a huge value of the same sign.
 #[inline]
-fn finite_recip(x: f64) -> f32 {
+pub(super) fn finite_recip(x: f64) -> f32 {
     let r = (1.0 / x) as f32;
     if r.is_finite() {
         r
@@ -439,7 +444,7 @@ fn finite_recip(x: f64) -> f32 {
 
 /// A distance along the ray, from the shifted f32 origin, rounded up so no box is cut short.
 #[inline]
-fn to_local(t: f64, shift: f64) -> f32 {
+pub(super) fn to_local(t: f64, shift: f64) -> f32 {
     if t.is_infinite() {
         return f32::INFINITY;
     }
@@ -512,7 +517,7 @@ fn build_tree(items: &mut [Item], ext: Extent, first: usize, depth: usize) -> Tr
             }
         }
     }
-    let (mid, axis, left_ext, right_ext) = if best.0.is_finite() {
+    let (mid, axis, left_ext, right_ext) = if best.0.is_finite() && depth < MEDIAN_DEPTH {
         let (_, axis, split) = best;
         let (a_lo, a_scale) = (lo[axis], scale[axis]);
         let mut le = Extent {
@@ -536,7 +541,7 @@ fn build_tree(items: &mut [Item], ext: Extent, first: usize, depth: usize) -> Tr
         }
         (l, axis, le, re)
     } else {
-        // Coincident centres: halve the list along the widest axis.
+        // Coincident centres, or deep in the tree: halve the list along the widest axis.
         let axis = if size.x >= size.y && size.x >= size.z {
             0
         } else if size.y >= size.z {

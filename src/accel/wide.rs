@@ -7,14 +7,15 @@
 
 use glam::{BVec4A, DVec3, Vec4};
 
-use super::tri_bvh::{Node, TriBvh};
+use super::tri_bvh::{self, Node, TriBvh, finite_recip, to_local};
 
 /// A child slot: an inner node's index, or a leaf's first triangle and count.
 const LEAF: u32 = 1 << 31;
 const COUNT_SHIFT: u32 = 28;
 const FIRST_MASK: u32 = (1 << COUNT_SHIFT) - 1;
-/// Most entries on the traversal stack: three per level of a tree at most 60 levels deep.
-const STACK: usize = 192;
+/// Most entries on the traversal stack: three per level of a tree no deeper than the binary
+/// one.
+const STACK: usize = 3 * tri_bvh::STACK;
 
 /// Four children's boxes in lanes, then their slots (`EMPTY` where there is no child).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,7 +58,12 @@ pub struct WideBvh {
 }
 
 fn leaf_slot(n: &Node) -> u32 {
-    debug_assert!(n.offset() <= FIRST_MASK && n.count() < 8);
+    // The builder's own invariant: leaves of at most MAX_LEAF (4) triangles, and meshes far
+    // below 2^28 triangles (Prism's limit is 50 million).
+    assert!(
+        n.offset() <= FIRST_MASK && n.count() < 8,
+        "a leaf the slot cannot hold"
+    );
     LEAF | (n.count() as u32) << COUNT_SHIFT | n.offset()
 }
 
@@ -74,8 +80,6 @@ impl WideBvh {
         let Some(root) = bin.nodes.first() else {
             return out;
         };
-        // Tiny meshes have no more than offsets and counts in 28 and 3 bits; Prism's limits
-        // keep meshes far below.
         if root.count() > 0 {
             let mut n = Node4::empty();
             n.set(0, root, leaf_slot(root));
@@ -236,27 +240,6 @@ impl WideBvh {
             }
         }
     }
-}
-
-/// `1 / x`, finite: a zero becomes a huge value of the same sign (0 * inf would be NaN).
-#[inline]
-fn finite_recip(x: f64) -> f32 {
-    let r = (1.0 / x) as f32;
-    if r.is_finite() {
-        r
-    } else {
-        1e30f32.copysign(x as f32)
-    }
-}
-
-/// A distance along the ray, from the shifted f32 origin, rounded up so no box is cut short.
-#[inline]
-fn to_local(t: f64, shift: f64) -> f32 {
-    if t.is_infinite() {
-        return f32::INFINITY;
-    }
-    let l = (t - shift) as f32;
-    l.next_up().max(0.0) * (1.0 + 4.0 * f32::EPSILON)
 }
 
 #[cfg(test)]

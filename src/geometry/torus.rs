@@ -82,8 +82,11 @@ impl Torus {
     /// POV-Ray's uv at surface point `p` with normal `n`: u around the y axis from -x toward
     /// +z, v around the tube, 0.5 on the outer equator and 0.75 on top.
     pub fn uv(&self, p: DVec3, n: DVec3) -> DVec2 {
-        let u = (p.z.atan2(-p.x) / std::f64::consts::TAU).rem_euclid(1.0);
-        let ring = DVec3::new(p.x, 0.0, p.z);
+        // From the point of the ring the tube is around, not the surface point: on a spindle
+        // torus (minor > major) the surface point's side of the y axis can differ.
+        let c = p - n * self.minor;
+        let u = (c.z.atan2(-c.x) / std::f64::consts::TAU).rem_euclid(1.0);
+        let ring = DVec3::new(c.x, 0.0, c.z);
         let rl = ring.length();
         let out = if rl > 0.0 { ring / rl } else { DVec3::X };
         let v = (n.y.atan2(n.dot(out)) / std::f64::consts::TAU + 0.5).rem_euclid(1.0);

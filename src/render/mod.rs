@@ -70,7 +70,7 @@ pub fn render(
 pub fn render_general(p: &Prepared, opts: &RenderOptions) -> (Film, Stats) {
     let (w, h) = (opts.width, opts.height);
     let result = over_tiles(p, w, h, None, None, |tracer, rect| {
-        tracer.force_general = true;
+        tracer.general = true;
         sampling::tile(tracer, rect, w, h, &opts.aa)
     });
     match result {

@@ -82,9 +82,10 @@ pub struct Tracer<'a> {
     /// Rays continued straight through ior-1 surfaces on the current path: they do not count
     /// a trace level, so this bounds them (and the stack) on its own.
     straight: u32,
-    /// Trace with the general kernel even where the plan allows the direct-only one: for
+    /// Trace with the general kernel: set from the plan once (`Plan::direct_only` scenes get
+    /// the kernel with every other effect compiled out); `render_general` sets it for
     /// `examples/plan_cost.rs`, which measures what the specialization saves.
-    pub force_general: bool,
+    pub general: bool,
     /// An area light's samples at the current point, traced at most once each.
     area_cache: Vec<Option<DVec3>>,
 }
@@ -117,7 +118,7 @@ impl<'a> Tracer<'a> {
             scratch: Vec::new(),
             straight: 0,
             area_cache: Vec::new(),
-            force_general: false,
+            general: !p.plan.direct_only(),
         }
     }
 
@@ -126,7 +127,7 @@ impl<'a> Tracer<'a> {
         let ray = self.p.camera.ray(sx, sy);
         self.stats.camera_rays += 1;
         let inside = Interiors::from_slice(&self.p.camera_interiors);
-        if self.p.plan.direct_only() && !self.force_general {
+        if !self.general {
             self.trace::<false>(&ray, 0, 1.0, inside, RayKind::Camera, false)
                 .0
         } else {
@@ -304,7 +305,7 @@ impl<'a> Tracer<'a> {
                     // geometric normals disagree (a smooth mesh seen through a hole, a
                     // terminator) the shadow ray still skips only its own surface, as POV-Ray's
                     // depth tolerance makes it.
-                    if let Some(area) = light.area.as_ref().filter(|_| FX) {
+                    if let Some(area) = &light.area {
                         lc *= self.area_shadow(hit.point, ng, ray.origin, light, area);
                     } else {
                         let origin = offset_point(hit.point, ng, l, ray.origin);

@@ -125,15 +125,9 @@ impl Mesh {
     /// The same triangles traced with the report's octree (for the benchmark baseline).
     pub fn with_octree(&self) -> Mesh {
         Mesh {
-            tris: self.tris.clone(),
-            attrs: self.attrs.clone(),
-            normals: self.normals.clone(),
-            uvs: self.uvs.clone(),
-            bvh: self.bvh.clone(),
             octree: Some(Octree::build(&self.tris)),
             accel: AccelKind::Octree,
-            inside_vector: self.inside_vector,
-            bounds: self.bounds,
+            ..self.traversed_by(AccelKind::Bvh)
         }
     }
 

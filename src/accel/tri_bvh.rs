@@ -297,21 +297,15 @@ impl TriBvh {
         let Some(root) = nodes.first() else {
             return;
         };
-        let inv = dir.recip();
-        let Some(t_root) = root.entry(origin, inv, tmax) else {
+        let Some(LocalRay {
+            origin: o,
+            inv,
+            shift,
+        }) = LocalRay::new(root, origin, dir, tmax)
+        else {
             return;
         };
-        // Start just before the root box, in f32 and relative to there.
-        let extent = (root.max() - root.min()).max_element();
-        let shift = (t_root - extent * 1e-3).max(0.0);
-        let o = (origin + dir * shift).as_vec3a();
-        // A zero component would make 0 * inf = NaN in the slab test: use a huge finite one.
-        let inv32 = Vec3A::new(
-            finite_recip(dir.x),
-            finite_recip(dir.y),
-            finite_recip(dir.z),
-        );
-        let pray = simd::PairRay::new(o.to_array(), inv32.to_array());
+        let pray = simd::PairRay::new(o, inv);
         let mut tmax64 = tmax;
         let mut tmax32 = to_local(tmax64, shift);
         let mut stack = [(0u32, 0.0f32); STACK];
@@ -362,72 +356,34 @@ impl TriBvh {
     }
 }
 
-impl TriBvh {
-    /// pbrt's traversal, for comparison: a node's own box is tested when it is visited, and
-    /// the child on the near side of the split axis (by the ray's sign) goes first.
+/// A ray as the f32 box tests see it: its origin moved along it to just before where it enters
+/// the root box (so the origin's rounding is relative to the mesh, however far away the ray
+/// starts), and finite reciprocals of its direction.
+pub(super) struct LocalRay {
+    pub origin: [f32; 3],
+    pub inv: [f32; 3],
+    /// How far along the ray the origin moved.
+    pub shift: f64,
+}
+
+impl LocalRay {
+    /// `None` when the ray misses the root box before `tmax`.
     #[inline]
-    pub fn traverse_by_axis(
-        &self,
-        origin: DVec3,
-        dir: DVec3,
-        tmax: f64,
-        mut leaf: impl FnMut(usize, usize, f64) -> Option<f64>,
-    ) {
-        let nodes = &self.nodes[..];
-        let Some(root) = nodes.first() else {
-            return;
-        };
-        let inv = dir.recip();
-        let Some(t_root) = root.entry(origin, inv, tmax) else {
-            return;
-        };
+    pub fn new(root: &Node, origin: DVec3, dir: DVec3, tmax: f64) -> Option<LocalRay> {
+        let t_root = root.entry(origin, dir.recip(), tmax)?;
         let extent = (root.max() - root.min()).max_element();
         let shift = (t_root - extent * 1e-3).max(0.0);
-        let o = (origin + dir * shift).as_vec3a();
-        let inv32 = Vec3A::new(
-            finite_recip(dir.x),
-            finite_recip(dir.y),
-            finite_recip(dir.z),
-        );
-        let neg = [dir.x < 0.0, dir.y < 0.0, dir.z < 0.0];
-        let mut tmax64 = tmax;
-        let mut tmax32 = to_local(tmax64, shift);
-        let mut stack = [0u32; STACK];
-        let mut sp = 0usize;
-        let mut index = 0usize;
-        loop {
-            let n = &nodes[index];
-            let t0 = (Vec3A::from_vec4(n.lo) - o) * inv32;
-            let t1 = (Vec3A::from_vec4(n.hi) - o) * inv32;
-            let near = t0.min(t1).max_element().max(0.0);
-            let far = t0.max(t1).min_element().min(tmax32) * (1.0 + 8.0 * f32::EPSILON);
-            if near <= far {
-                if n.count() > 0 {
-                    match leaf(n.offset() as usize, n.count() as usize, tmax64) {
-                        Some(t) => {
-                            tmax64 = t;
-                            tmax32 = to_local(t, shift);
-                        }
-                        None => return,
-                    }
-                } else if neg[n.axis() as usize] {
-                    stack[sp] = (index + 1) as u32;
-                    sp += 1;
-                    index = n.offset() as usize;
-                    continue;
-                } else {
-                    stack[sp] = n.offset();
-                    sp += 1;
-                    index += 1;
-                    continue;
-                }
-            }
-            if sp == 0 {
-                return;
-            }
-            sp -= 1;
-            index = stack[sp] as usize;
-        }
+        let o = origin + dir * shift;
+        Some(LocalRay {
+            origin: [o.x as f32, o.y as f32, o.z as f32],
+            // A zero component would make 0 * inf = NaN in the slab test: a huge finite one.
+            inv: [
+                finite_recip(dir.x),
+                finite_recip(dir.y),
+                finite_recip(dir.z),
+            ],
+            shift,
+        })
     }
 }
 

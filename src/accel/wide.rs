@@ -7,7 +7,7 @@
 
 use glam::{BVec4A, DVec3, Vec4};
 
-use super::tri_bvh::{self, Node, TriBvh, finite_recip, to_local};
+use super::tri_bvh::{self, LocalRay, Node, TriBvh, to_local};
 
 /// A child slot: an inner node's index, or a leaf's first triangle and count.
 const LEAF: u32 = 1 << 31;
@@ -135,24 +135,19 @@ impl WideBvh {
         if nodes.is_empty() {
             return;
         }
-        let inv = dir.recip();
-        let Some(t_root) = root_box.entry(origin, inv, tmax) else {
+        let Some(LocalRay {
+            origin: o,
+            inv,
+            shift,
+        }) = LocalRay::new(root_box, origin, dir, tmax)
+        else {
             return;
         };
-        // Start just before the root box, in f32 and relative to there, as the binary
-        // traversal does.
-        let extent = (root_box.max() - root_box.min()).max_element();
-        let shift = (t_root - extent * 1e-3).max(0.0);
-        let o = origin + dir * shift;
-        let (ox, oy, oz) = (
-            Vec4::splat(o.x as f32),
-            Vec4::splat(o.y as f32),
-            Vec4::splat(o.z as f32),
-        );
+        let (ox, oy, oz) = (Vec4::splat(o[0]), Vec4::splat(o[1]), Vec4::splat(o[2]));
         let (ix, iy, iz) = (
-            Vec4::splat(finite_recip(dir.x)),
-            Vec4::splat(finite_recip(dir.y)),
-            Vec4::splat(finite_recip(dir.z)),
+            Vec4::splat(inv[0]),
+            Vec4::splat(inv[1]),
+            Vec4::splat(inv[2]),
         );
         let widen = Vec4::splat(1.0 + 8.0 * f32::EPSILON);
         let mut tmax64 = tmax;

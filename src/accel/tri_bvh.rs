@@ -569,10 +569,11 @@ fn flatten(tree: &Tree, out: &mut Vec<Node>) {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
-    fn grid(n: usize) -> Vec<[DVec3; 3]> {
+    /// An n×n grid of right triangles at a few heights (the wide tree's tests use it too).
+    pub(in crate::accel) fn grid(n: usize) -> Vec<[DVec3; 3]> {
         let mut v = Vec::new();
         for i in 0..n {
             for j in 0..n {

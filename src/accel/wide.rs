@@ -239,18 +239,8 @@ impl WideBvh {
 
 #[cfg(test)]
 mod tests {
+    use super::super::tri_bvh::tests::grid;
     use super::*;
-
-    fn grid(n: usize) -> Vec<[DVec3; 3]> {
-        let mut v = Vec::new();
-        for i in 0..n {
-            for j in 0..n {
-                let o = DVec3::new(i as f64, j as f64, ((i * 7 + j * 3) % 5) as f64 * 0.1);
-                v.push([o, o + DVec3::X, o + DVec3::Y]);
-            }
-        }
-        v
-    }
 
     /// Every leaf of the binary tree appears in exactly one slot of the wide one.
     #[test]

@@ -49,7 +49,7 @@ fn measure(name: &'static str, path: &Path, rays: Option<&Path>) -> Row {
     let mesh = prism::obj::load(path, false).unwrap_or_else(|e| panic!("{name}: {}", e.message));
     let (primary, incoherent) = sets(name, &mesh, rays);
     let t = Instant::now();
-    let _rebuilt = prism::accel::tri_bvh::TriBvh::build(&mesh.tris);
+    let _rebuilt = prism::accel::tri_bvh::TriBvh::build(&mesh.all_corners());
     let bvh_build = t.elapsed().as_secs_f64() * 1e3;
     let run = |m: &Mesh| {
         (

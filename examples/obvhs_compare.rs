@@ -32,8 +32,8 @@ fn main() {
             m.mrays_per_second(),
             m.hit_percent()
         );
-        let tris: Vec<Triangle> = mesh
-            .tris
+        let corners = mesh.all_corners();
+        let tris: Vec<Triangle> = corners
             .iter()
             .map(|t| Triangle {
                 v0: t[0].as_vec3a(),
@@ -59,7 +59,7 @@ fn main() {
                     let ray = ORay::new_inf(r.origin.as_vec3a(), r.dir.as_vec3a());
                     let mut rh = RayHit::none();
                     bvh.ray_traverse(ray, &mut rh, |_ray, id| {
-                        let [a, b, c] = mesh.tris[bvh.primitive_indices[id] as usize];
+                        let [a, b, c] = corners[bvh.primitive_indices[id] as usize];
                         match intersect(r.origin, &shear, a, b, c, 0.0, best) {
                             Some((t, _)) => {
                                 best = t;

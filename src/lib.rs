@@ -2,7 +2,8 @@
 //!
 //! Data flows one way: text → `lang` (syntax tree, then the interpreter) → `scene::Scene` →
 //! `render::prepare` (accelerators, render plan) → `render::render` (a `Film`) → `output`.
-// No unsafe code, but in `accel::simd` (SSE box tests, with its safety argument).
+// No unsafe code, but in `accel::simd` (SSE box tests and an uninitialised stack, with their
+// safety argument).
 #![deny(unsafe_code)]
 
 pub mod accel;

@@ -462,7 +462,7 @@ fn bench_rays(a: &BenchArgs) -> ExitCode {
         let build_start = Instant::now();
         let mesh = match a.accel {
             AccelArg::Bvh => {
-                let corners = mesh.tris.clone();
+                let corners = mesh.all_corners();
                 let rebuilt = prism::accel::tri_bvh::TriBvh::build(&corners);
                 let _ = rebuilt;
                 mesh

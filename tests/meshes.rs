@@ -22,8 +22,8 @@ fn asset(name: &str) -> Mesh {
 fn brute_force(mesh: &Mesh, ray: &Ray) -> Option<f64> {
     let shear = Shear::new(ray.dir);
     let mut best = f64::INFINITY;
-    for [a, b, c] in &mesh.tris {
-        if let Some((t, _)) = intersect(ray.origin, &shear, *a, *b, *c, 0.0, best) {
+    for [a, b, c] in mesh.all_corners() {
+        if let Some((t, _)) = intersect(ray.origin, &shear, a, b, c, 0.0, best) {
             best = t;
         }
     }
@@ -35,21 +35,22 @@ fn brute_force(mesh: &Mesh, ray: &Ray) -> Option<f64> {
 /// hold the nearest hit, so it is skipped. This is brute force made affordable for 100,000 rays
 /// against 235,000 triangles; `exhaustive_search_equals_brute_force` checks it against the plain
 /// loop. It shares nothing with the BVH or the octree but the triangle test.
-struct Exhaustive<'a> {
-    mesh: &'a Mesh,
+struct Exhaustive {
+    tris: Vec<[DVec3; 3]>,
     runs: Vec<(DVec3, DVec3, std::ops::Range<usize>)>,
 }
 
-impl<'a> Exhaustive<'a> {
-    fn new(mesh: &'a Mesh) -> Exhaustive<'a> {
+impl Exhaustive {
+    fn new(mesh: &Mesh) -> Exhaustive {
         let extent = (mesh.bounds.max - mesh.bounds.min).max_element();
         let pad = DVec3::splat(extent * 1e-6);
-        let runs = (0..mesh.tris.len())
+        let tris = mesh.all_corners();
+        let runs = (0..tris.len())
             .step_by(16)
             .map(|start| {
-                let range = start..(start + 16).min(mesh.tris.len());
+                let range = start..(start + 16).min(tris.len());
                 let (mut lo, mut hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
-                for tri in &mesh.tris[range.clone()] {
+                for tri in &tris[range.clone()] {
                     for &v in tri {
                         lo = lo.min(v);
                         hi = hi.max(v);
@@ -58,7 +59,7 @@ impl<'a> Exhaustive<'a> {
                 (lo - pad, hi + pad, range)
             })
             .collect();
-        Exhaustive { mesh, runs }
+        Exhaustive { tris, runs }
     }
 
     fn crosses(ray: &Ray, lo: DVec3, hi: DVec3, tmax: f64) -> bool {
@@ -85,7 +86,7 @@ impl<'a> Exhaustive<'a> {
             if !Self::crosses(ray, *lo, *hi, best) {
                 continue;
             }
-            for [a, b, c] in &self.mesh.tris[range.clone()] {
+            for [a, b, c] in &self.tris[range.clone()] {
                 if let Some((t, _)) = intersect(ray.origin, &shear, *a, *b, *c, 0.0, best) {
                     best = t;
                 }
@@ -179,7 +180,7 @@ fn smooth_normals_of_a_closed_mesh_face_out() {
     let centre = (mesh.bounds.min + mesh.bounds.max) * 0.5;
     let mut outward = 0;
     for i in 0..mesh.len() {
-        let [a, b, c] = mesh.tris[i];
+        let [a, b, c] = mesh.corners(i);
         // OBJ's winding: counter-clockwise faces face out.
         let geo = (b - a).cross(c - a).normalize();
         let attr = mesh.attrs[i];
@@ -295,7 +296,7 @@ fn the_big_mesh2_include_loads() {
     let mut text = String::from("#declare Bunny = mesh2 {\n  vertex_vectors { ");
     // Vertices in file order: the mesh stores triangles, so write one per corner.
     text.push_str(&format!("{},\n", mesh.len() * 3));
-    for t in &mesh.tris {
+    for t in mesh.all_corners() {
         for v in t {
             text.push_str(&format!("    <{:.6},{:.6},{:.6}>,\n", v.x, v.y, v.z));
         }
@@ -344,7 +345,7 @@ fn mesh2_lists_read_the_same_by_every_path() {
         let Geometry::Shape(Shape::Mesh(m)) = &l.scene.objects[0].geometry else {
             panic!("not a mesh");
         };
-        let mut t: Vec<String> = m.tris.iter().map(|c| format!("{c:?}")).collect();
+        let mut t: Vec<String> = m.all_corners().iter().map(|c| format!("{c:?}")).collect();
         t.sort();
         (t, m.normals.clone(), m.uvs.clone())
     };

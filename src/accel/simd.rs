@@ -1,14 +1,63 @@
-//! The one place Prism uses `unsafe`: SSE intrinsics for the BVH's box tests, which test both
-//! children of a node in one pass (their slabs side by side in the lanes). Measured in
-//! `prism bench-rays`: see docs/performance.md.
+//! The one place Prism uses `unsafe`, for two measured speed-ups (`prism bench-rays`, see
+//! docs/performance.md): SSE intrinsics for the binary BVH's box tests, which test both
+//! children of a node in one pass (their slabs side by side in the lanes), and the traversal
+//! stack, which is not zeroed when a ray starts (zeroing its 1.5 KB cost 6% of a ray).
 //!
-//! Safety: every intrinsic used here needs only SSE or SSE2, which every x86_64 processor has
-//! (they are part of the x86_64 baseline the compiler targets), and none reads or writes memory
-//! through a pointer: the operands are values already in registers. So no call here can be
-//! unsound. On other architectures the same test is written in plain Rust.
+//! Safety of the intrinsics: every one used here needs only SSE or SSE2, which every x86_64
+//! processor has (they are part of the x86_64 baseline the compiler targets), and none reads or
+//! writes memory through a pointer: the operands are values already in registers. So no call
+//! here can be unsound. On other architectures the same test is written in plain Rust.
+//!
+//! Safety of the stack: see `Stack`.
 #![allow(unsafe_code)]
 
+use std::mem::MaybeUninit;
+
 use glam::Vec4;
+
+/// A stack of at most `N` copyable entries whose storage starts uninitialised.
+///
+/// Invariant: `items[..len]` are initialised. `push` writes `items[len]` before it raises
+/// `len` (and panics, writing nothing, when the stack is full: the traversals size `N` by the
+/// deepest tree the build makes); `pop` lowers `len` and then reads `items[len]`, below the old
+/// `len`, so it reads only what a push wrote.
+pub struct Stack<T: Copy, const N: usize> {
+    items: [MaybeUninit<T>; N],
+    len: usize,
+}
+
+impl<T: Copy, const N: usize> Stack<T, N> {
+    #[inline(always)]
+    pub fn new() -> Self {
+        Stack {
+            items: [const { MaybeUninit::uninit() }; N],
+            len: 0,
+        }
+    }
+
+    #[inline(always)]
+    pub fn push(&mut self, item: T) {
+        self.items[self.len] = MaybeUninit::new(item);
+        self.len += 1;
+    }
+
+    #[inline(always)]
+    pub fn pop(&mut self) -> Option<T> {
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        // SAFETY: `items[..len]` are initialised (the invariant above), and this `len` is
+        // below the old one.
+        Some(unsafe { self.items[self.len].assume_init() })
+    }
+}
+
+impl<T: Copy, const N: usize> Default for Stack<T, N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
 
 /// A ray prepared for pair tests: each component splatted over four lanes.
 #[derive(Clone, Copy, Debug)]
@@ -114,6 +163,30 @@ pub fn entry_pair(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_stack_pops_what_was_pushed_last_first() {
+        let mut s: Stack<(u32, f32), 3> = Stack::new();
+        assert_eq!(s.pop(), None);
+        s.push((1, 1.0));
+        s.push((2, 2.0));
+        assert_eq!(s.pop(), Some((2, 2.0)));
+        s.push((3, 3.0));
+        s.push((4, 4.0));
+        assert_eq!(s.pop(), Some((4, 4.0)));
+        assert_eq!(s.pop(), Some((3, 3.0)));
+        assert_eq!(s.pop(), Some((1, 1.0)));
+        assert_eq!(s.pop(), None);
+    }
+
+    #[test]
+    #[should_panic]
+    fn a_full_stack_refuses_a_push() {
+        let mut s: Stack<u8, 2> = Stack::new();
+        for i in 0..3 {
+            s.push(i);
+        }
+    }
 
     #[test]
     fn pair_test_agrees_with_the_slab_test() {

@@ -264,9 +264,9 @@ impl TriBvh {
     }
 
     /// Visits the leaves whose boxes the ray enters before `tmax`, nearest first.
-    /// `leaf(first, count, tmax)` tests the leaf's triangles and returns the new `tmax` (the
-    /// same value if nothing closer was hit), or `None` to stop (any-hit queries). Through the
-    /// 4-wide tree.
+    /// `leaf(id, count, tmax)` tests the leaf's triangles (`wide.leaves[id]`, `count` of them)
+    /// and returns the new `tmax` (the same value if nothing closer was hit), or `None` to stop
+    /// (any-hit queries). Through the 4-wide tree.
     #[inline]
     pub fn traverse(
         &self,

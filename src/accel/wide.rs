@@ -3,13 +3,16 @@
 //! many levels as the binary tree means half as many dependent loads and unpredictable branches
 //! per ray, which is where incoherent rays spend their time (Wald et al., "Getting rid of
 //! packets", 2008; Embree's BVH4). Boxes are the binary tree's f32 boxes, rounded outward, and
-//! the slab test widens its exit by its rounding, as the binary traversal does.
+//! the slab test widens its exit by its rounding, as the binary traversal does. Each ray picks,
+//! once, which of a box's two planes on each axis it meets first (by the sign of its direction),
+//! so a node's test needs no min/max to order the slabs.
 
 use glam::{BVec4A, DVec3, Vec4};
 
+use super::simd::Stack;
 use super::tri_bvh::{self, LocalRay, Node, TriBvh, to_local};
 
-/// A child slot: an inner node's index, or a leaf's first triangle and count.
+/// A child slot: an inner node's index, or a leaf's index (into `WideBvh::leaves`) and count.
 const LEAF: u32 = 1 << 31;
 const COUNT_SHIFT: u32 = 28;
 const FIRST_MASK: u32 = (1 << COUNT_SHIFT) - 1;
@@ -17,12 +20,12 @@ const FIRST_MASK: u32 = (1 << COUNT_SHIFT) - 1;
 /// one.
 const STACK: usize = 3 * tri_bvh::STACK;
 
-/// Four children's boxes in lanes, then their slots (`EMPTY` where there is no child).
+/// Four children's boxes in lanes (`planes[k]` the low planes on axis k, `planes[3 + k]` the
+/// high ones), then their slots (`EMPTY` where there is no child).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C, align(64))]
 pub struct Node4 {
-    lo: [Vec4; 3],
-    hi: [Vec4; 3],
+    planes: [Vec4; 6],
     slot: [u32; 4],
     /// Lanes holding a child, as a bit mask.
     valid: u32,
@@ -33,8 +36,7 @@ const EMPTY: u32 = u32::MAX;
 impl Node4 {
     fn empty() -> Node4 {
         Node4 {
-            lo: [Vec4::ZERO; 3],
-            hi: [Vec4::ZERO; 3],
+            planes: [Vec4::ZERO; 6],
             slot: [EMPTY; 4],
             valid: 0,
         }
@@ -44,27 +46,27 @@ impl Node4 {
         let (lo, hi) = (n.min(), n.max());
         for k in 0..3 {
             // Exactly the binary node's f32 bounds (they came from f32).
-            self.lo[k][lane] = lo[k] as f32;
-            self.hi[k][lane] = hi[k] as f32;
+            self.planes[k][lane] = lo[k] as f32;
+            self.planes[3 + k][lane] = hi[k] as f32;
         }
         self.slot[lane] = slot;
         self.valid |= 1 << lane;
     }
 }
 
+/// A leaf: its triangles are `first..first + count` in the mesh's (leaf) order.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Leaf {
+    pub first: u32,
+    pub count: u32,
+}
+
 #[derive(Clone, Debug, Default)]
 pub struct WideBvh {
     pub nodes: Vec<Node4>,
-}
-
-fn leaf_slot(n: &Node) -> u32 {
-    // The builder's own invariant: leaves of at most MAX_LEAF (4) triangles, and meshes far
-    // below 2^28 triangles (Prism's limit is 50 million).
-    assert!(
-        n.offset() <= FIRST_MASK && n.count() < 8,
-        "a leaf the slot cannot hold"
-    );
-    LEAF | (n.count() as u32) << COUNT_SHIFT | n.offset()
+    /// The leaves, numbered in the order the traversal's slots name them (depth first, so
+    /// data kept per leaf is laid out as the tree is).
+    pub leaves: Vec<Leaf>,
 }
 
 fn half_area(n: &Node) -> f64 {
@@ -82,12 +84,28 @@ impl WideBvh {
         };
         if root.count() > 0 {
             let mut n = Node4::empty();
-            n.set(0, root, leaf_slot(root));
+            let slot = out.leaf_slot(root);
+            n.set(0, root, slot);
             out.nodes.push(n);
         } else {
             out.build(&bin.nodes, 0);
         }
         out
+    }
+
+    fn leaf_slot(&mut self, n: &Node) -> u32 {
+        let id = self.leaves.len() as u32;
+        // The builder's own invariant: leaves of at most MAX_LEAF (4) triangles, and meshes
+        // far below 2^28 triangles (Prism's limit is 50 million).
+        assert!(
+            id <= FIRST_MASK && n.count() as usize <= tri_bvh::MAX_LEAF,
+            "a leaf the slot cannot hold"
+        );
+        self.leaves.push(Leaf {
+            first: n.offset(),
+            count: n.count() as u32,
+        });
+        LEAF | (n.count() as u32) << COUNT_SHIFT | id
     }
 
     /// Appends the wide node for binary inner node `i` (and its subtree); returns its index.
@@ -109,7 +127,7 @@ impl WideBvh {
         self.nodes.push(Node4::empty());
         for (lane, &k) in kids.iter().enumerate() {
             let slot = if bin[k].count() > 0 {
-                leaf_slot(&bin[k])
+                self.leaf_slot(&bin[k])
             } else {
                 self.build(bin, k)
             };
@@ -120,7 +138,7 @@ impl WideBvh {
     }
 
     /// As `TriBvh::traverse`: visits the leaves whose boxes the ray enters before `tmax`,
-    /// nearest first; `leaf(first, count, tmax)` returns the new `tmax`, or `None` to stop.
+    /// nearest first; `leaf(id, count, tmax)` returns the new `tmax`, or `None` to stop.
     /// `root_box` is the binary tree's root, whose entry places the f32 origin.
     #[inline]
     pub fn traverse(
@@ -149,17 +167,21 @@ impl WideBvh {
             Vec4::splat(inv[1]),
             Vec4::splat(inv[2]),
         );
+        // The plane the ray meets first on each axis: the low one when it runs towards +axis.
+        // (The reciprocals are finite and carry the direction's sign, zero components too.)
+        let first = |k: usize| if inv[k].is_sign_negative() { 3 + k } else { k };
+        let (nx, ny, nz) = (first(0), first(1), first(2));
+        let (fx, fy, fz) = ((nx + 3) % 6, (ny + 3) % 6, (nz + 3) % 6);
         let widen = Vec4::splat(1.0 + 8.0 * f32::EPSILON);
         let mut tmax64 = tmax;
         let mut tmax32 = to_local(tmax64, shift);
-        let mut stack = [(0u32, 0.0f32); STACK];
-        let mut sp = 0usize;
+        let mut stack: Stack<(u32, f32), STACK> = Stack::new();
         let mut current = 0u32;
         loop {
             if current & LEAF != 0 {
-                let first = (current & FIRST_MASK) as usize;
+                let id = (current & FIRST_MASK) as usize;
                 let count = ((current & !LEAF) >> COUNT_SHIFT) as usize;
-                match leaf(first, count, tmax64) {
+                match leaf(id, count, tmax64) {
                     Some(t) => {
                         tmax64 = t;
                         tmax32 = to_local(t, shift);
@@ -168,14 +190,14 @@ impl WideBvh {
                 }
             } else {
                 let n = &nodes[current as usize];
-                let (x0, x1) = ((n.lo[0] - ox) * ix, (n.hi[0] - ox) * ix);
-                let (y0, y1) = ((n.lo[1] - oy) * iy, (n.hi[1] - oy) * iy);
-                let (z0, z1) = ((n.lo[2] - oz) * iz, (n.hi[2] - oz) * iz);
-                let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(Vec4::ZERO);
-                let far = x0
-                    .max(x1)
-                    .min(y0.max(y1))
-                    .min(z0.max(z1))
+                let p = &n.planes;
+                let near = ((p[nx] - ox) * ix)
+                    .max((p[ny] - oy) * iy)
+                    .max((p[nz] - oz) * iz)
+                    .max(Vec4::ZERO);
+                let far = ((p[fx] - ox) * ix)
+                    .min((p[fy] - oy) * iy)
+                    .min((p[fz] - oz) * iz)
                     .min(Vec4::splat(tmax32))
                     * widen;
                 let hit: BVec4A = near.cmple(far);
@@ -195,8 +217,7 @@ impl WideBvh {
                         std::mem::swap(&mut a, &mut b);
                     }
                     if mask == 0 {
-                        stack[sp] = b;
-                        sp += 1;
+                        stack.push(b);
                         current = a.0;
                         continue;
                     }
@@ -215,19 +236,18 @@ impl WideBvh {
                         order[j] = entry;
                         k += 1;
                     }
-                    stack[sp..sp + k - 1].copy_from_slice(&order[..k - 1]);
-                    sp += k - 1;
+                    for &e in &order[..k - 1] {
+                        stack.push(e);
+                    }
                     current = order[k - 1].0;
                     continue;
                 }
             }
             // Pop the next subtree that can still hold something closer.
             loop {
-                if sp == 0 {
+                let Some((c, t)) = stack.pop() else {
                     return;
-                }
-                sp -= 1;
-                let (c, t) = stack[sp];
+                };
                 if t <= tmax32 {
                     current = c;
                     break;
@@ -255,8 +275,10 @@ mod tests {
                     let s = node.slot[lane];
                     assert_eq!(s != EMPTY, node.valid & (1 << lane) != 0);
                     if s != EMPTY && s & LEAF != 0 {
-                        let first = (s & FIRST_MASK) as usize;
+                        let leaf = wide.leaves[(s & FIRST_MASK) as usize];
                         let count = ((s & !LEAF) >> COUNT_SHIFT) as usize;
+                        assert_eq!(count, leaf.count as usize);
+                        let first = leaf.first as usize;
                         for t in &mut seen[first..first + count] {
                             *t += 1;
                         }

@@ -1,10 +1,13 @@
 //! Triangle meshes: POV-Ray's `mesh` and `mesh2`, and OBJ files. The triangles are stored in the
 //! order of their BVH's leaves, their corners inline (so a leaf's triangles are read together),
-//! with indices into shared normal and uv arrays for interpolation. One `Mesh` behind an `Arc` is
+//! with indices into shared normal and uv arrays for interpolation. Corners are stored in
+//! single precision, as POV-Ray stores mesh vertices: half the memory a ray reads, and the
+//! intersection still runs in f64 on the (exactly widened) f32 values, so it stays watertight. One `Mesh` behind an `Arc` is
 //! shared by every object that uses it: instancing costs a transform, not a copy.
 
-use glam::{DVec2, DVec3};
+use glam::{DVec2, DVec3, Vec3};
 
+use super::tri4::Tri4;
 use super::triangle::{Shear, intersect, smooth_normal};
 use super::{Crossings, LocalHit};
 use crate::accel::octree::Octree;
@@ -44,8 +47,10 @@ pub enum AccelKind {
 
 #[derive(Debug)]
 pub struct Mesh {
-    /// Corners, in leaf order.
-    pub tris: Vec<[DVec3; 3]>,
+    /// Corners, in leaf order, in f32 (see `corners`).
+    tris: Vec<[Vec3; 3]>,
+    /// The same corners a leaf at a time (`bvh.wide.leaves` order): what rays test.
+    blocks: Vec<Tri4>,
     pub attrs: Vec<TriAttr>,
     pub normals: Vec<DVec3>,
     pub uvs: Vec<DVec2>,
@@ -80,6 +85,9 @@ impl Mesh {
         uvs: Vec<DVec2>,
         inside_vector: Option<DVec3>,
     ) -> Mesh {
+        for t in &mut triangles {
+            t.corners = t.corners.map(|p| p.as_vec3().as_dvec3());
+        }
         triangles.retain(|t| {
             let [a, b, c] = t.corners;
             let n = (c - a).cross(b - a);
@@ -87,11 +95,21 @@ impl Mesh {
         });
         let corners: Vec<[DVec3; 3]> = triangles.iter().map(|t| t.corners).collect();
         let (bvh, order) = TriBvh::build(&corners);
-        let tris = order.iter().map(|&i| corners[i as usize]).collect();
+        let tris: Vec<[Vec3; 3]> = order
+            .iter()
+            .map(|&i| corners[i as usize].map(|p| p.as_vec3()))
+            .collect();
+        let blocks = bvh
+            .wide
+            .leaves
+            .iter()
+            .map(|l| Tri4::pack(&tris[l.first as usize..(l.first + l.count) as usize]))
+            .collect();
         let attrs = order.iter().map(|&i| triangles[i as usize].attr).collect();
         let bounds = bvh.bounds();
         Mesh {
             tris,
+            blocks,
             attrs,
             normals,
             uvs,
@@ -111,6 +129,7 @@ impl Mesh {
         }
         Mesh {
             tris: self.tris.clone(),
+            blocks: self.blocks.clone(),
             attrs: self.attrs.clone(),
             normals: self.normals.clone(),
             uvs: self.uvs.clone(),
@@ -125,10 +144,21 @@ impl Mesh {
     /// The same triangles traced with the report's octree (for the benchmark baseline).
     pub fn with_octree(&self) -> Mesh {
         Mesh {
-            octree: Some(Octree::build(&self.tris)),
+            octree: Some(Octree::build(&self.all_corners())),
             accel: AccelKind::Octree,
             ..self.traversed_by(AccelKind::Bvh)
         }
+    }
+
+    /// Triangle `i`'s corners (in leaf order), exactly as stored.
+    #[inline(always)]
+    pub fn corners(&self, i: usize) -> [DVec3; 3] {
+        self.tris[i].map(|p| p.as_dvec3())
+    }
+
+    /// Every triangle's corners, in leaf order.
+    pub fn all_corners(&self) -> Vec<[DVec3; 3]> {
+        (0..self.tris.len()).map(|i| self.corners(i)).collect()
     }
 
     pub fn len(&self) -> usize {
@@ -148,7 +178,7 @@ impl Mesh {
             let mut tmax = tmax;
             for i in first..first + count {
                 tests += 1;
-                let [a, b, c] = self.tris[i];
+                let [a, b, c] = self.corners(i);
                 if let Some((t, bary)) = intersect(ray.origin, &shear, a, b, c, tmin, tmax) {
                     tmax = t;
                     *best = Some(TriHit {
@@ -173,10 +203,24 @@ impl Mesh {
                     });
             }
             _ => {
+                let o = ray.origin.to_array();
+                let mut found = None;
                 self.bvh
-                    .traverse(ray.origin, ray.dir, tmax, |first, count, tmax| {
-                        Some(test(first, count, tmax, &mut best))
+                    .traverse(ray.origin, ray.dir, tmax, |id, count, tmax| {
+                        tests += count as u64;
+                        match self.blocks[id].nearest(count, o, &shear, tmin, tmax) {
+                            Some((lane, t, bary)) => {
+                                found = Some((id, lane, t, bary));
+                                Some(t)
+                            }
+                            None => Some(tmax),
+                        }
                     });
+                best = found.map(|(id, lane, t, bary)| TriHit {
+                    t,
+                    tri: self.bvh.wide.leaves[id].first + lane as u32,
+                    bary,
+                });
             }
         }
         (best, tests)
@@ -185,15 +229,16 @@ impl Mesh {
     /// Whether any triangle lies on the ray with `tmin < t < tmax` (stops at the first).
     pub fn any_hit(&self, ray: &Ray, tmin: f64, tmax: f64) -> bool {
         let shear = Shear::new(ray.dir);
+        let o = ray.origin.to_array();
         let mut hit = false;
         self.bvh
-            .traverse(ray.origin, ray.dir, tmax, |first, count, tmax| {
-                for i in first..first + count {
-                    let [a, b, c] = self.tris[i];
-                    if intersect(ray.origin, &shear, a, b, c, tmin, tmax).is_some() {
-                        hit = true;
-                        return None;
-                    }
+            .traverse(ray.origin, ray.dir, tmax, |id, count, tmax| {
+                if self.blocks[id]
+                    .nearest(count, o, &shear, tmin, tmax)
+                    .is_some()
+                {
+                    hit = true;
+                    return None;
                 }
                 Some(tmax)
             });
@@ -210,20 +255,24 @@ impl Mesh {
             self.bounds_distance(ray)
         };
         let origin = ray.origin - ray.dir * back;
+        let o = origin.to_array();
         self.bvh
-            .traverse(origin, ray.dir, f64::INFINITY, |first, count, tmax| {
-                for i in first..first + count {
-                    let [a, b, c] = self.tris[i];
-                    if let Some((t, bary)) =
-                        intersect(origin, &shear, a, b, c, tmin.max(0.0), f64::INFINITY)
-                    {
+            .traverse(origin, ray.dir, f64::INFINITY, |id, count, tmax| {
+                let first = self.bvh.wide.leaves[id].first;
+                self.blocks[id].each(
+                    count,
+                    o,
+                    &shear,
+                    tmin.max(0.0),
+                    f64::INFINITY,
+                    |lane, t, bary| {
                         f(TriHit {
                             t: t - back,
-                            tri: i as u32,
+                            tri: first + lane as u32,
                             bary,
-                        });
-                    }
-                }
+                        })
+                    },
+                );
                 Some(tmax)
             });
     }
@@ -238,7 +287,7 @@ impl Mesh {
 
     /// The surface data of a triangle hit, in the mesh's space.
     pub fn local_hit(&self, ray: &Ray, h: TriHit) -> LocalHit {
-        let [a, b, c] = self.tris[h.tri as usize];
+        let [a, b, c] = self.corners(h.tri as usize);
         let attr = &self.attrs[h.tri as usize];
         let point = a * h.bary.x + b * h.bary.y + c * h.bary.z;
         let geo = (c - a).cross(b - a).normalize();

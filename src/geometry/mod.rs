@@ -12,6 +12,7 @@ pub mod poly;
 pub mod sphere;
 pub mod torus;
 pub mod transform;
+pub mod tri4;
 pub mod triangle;
 
 use glam::{DVec2, DVec3};

@@ -12,12 +12,12 @@ use crate::math::{Aabb, Ray};
 /// The ray's shear, computed once per ray and reused for every triangle it meets.
 #[derive(Clone, Copy, Debug)]
 pub struct Shear {
-    kx: usize,
-    ky: usize,
-    kz: usize,
-    sx: f64,
-    sy: f64,
-    sz: f64,
+    pub(super) kx: usize,
+    pub(super) ky: usize,
+    pub(super) kz: usize,
+    pub(super) sx: f64,
+    pub(super) sy: f64,
+    pub(super) sz: f64,
 }
 
 impl Shear {

@@ -27,6 +27,20 @@ for accel in bvh bvh2 octree; do
       --rays "$rays/${m}_primary.bin" --rays "$rays/${m}_incoherent.bin"
   done
 done
+echo "== against Embree 3.13, side by side (scripts/embree-rays.c; needs apt-get install libembree-dev)"
+if [ -f /usr/include/embree3/rtcore.h ]; then
+  cc -O2 -o /tmp/embree-rays scripts/embree-rays.c -lembree3
+  for m in $meshes; do
+    for round in 1 2 3; do
+      echo "-- $m, round $round"
+      "$prism" bench-rays "$assets/$m.obj" --threads 1 --reps 3 \
+        --rays "$rays/${m}_primary.bin" --rays "$rays/${m}_incoherent.bin" 2>/dev/null
+      /tmp/embree-rays "$assets/$m.obj" 3 "$rays/${m}_primary.bin" "$rays/${m}_incoherent.bin"
+    done
+  done
+else
+  echo "(libembree-dev is not installed: skipped)"
+fi
 echo "== two threads, BVH"
 for m in bunny bunny_x64; do
   "$prism" bench-rays "$assets/$m.obj" --threads 2 \

@@ -16,6 +16,8 @@ const BINS: usize = 16;
 pub const MAX_LEAF: usize = 4;
 /// The traversal stack; the build keeps the depth below it.
 pub const STACK: usize = 64;
+/// The wide tree rays traverse: `WIDE` groups of four children a node.
+pub const WIDE: usize = 2;
 /// Below this depth nodes split at the object median instead of by the SAH: a skewed SAH (a
 /// mesh of nested triangles peels one off per level) could otherwise reach the depth cap with a
 /// leaf of any size. Halving from here reaches leaves of `MAX_LEAF` within 26 levels for any
@@ -95,7 +97,7 @@ impl Node {
 pub struct TriBvh {
     pub nodes: Vec<Node>,
     /// The same tree collapsed to four children a node: what rays traverse.
-    pub wide: WideBvh,
+    pub wide: WideBvh<WIDE>,
 }
 
 /// f32 bounds that contain the f64 ones.
@@ -368,9 +370,10 @@ pub(super) struct LocalRay {
 
 impl LocalRay {
     /// `None` when the ray misses the root box before `tmax`.
-    #[inline]
+    #[inline(always)]
     pub fn new(root: &Node, origin: DVec3, dir: DVec3, tmax: f64) -> Option<LocalRay> {
-        let t_root = root.entry(origin, dir.recip(), tmax)?;
+        let recip = dir.recip();
+        let t_root = root.entry(origin, recip, tmax)?;
         let extent = (root.max() - root.min()).max_element();
         let shift = (t_root - extent * 1e-3).max(0.0);
         let o = origin + dir * shift;
@@ -378,19 +381,20 @@ impl LocalRay {
             origin: [o.x as f32, o.y as f32, o.z as f32],
             // A zero component would make 0 * inf = NaN in the slab test: a huge finite one.
             inv: [
-                finite_recip(dir.x),
-                finite_recip(dir.y),
-                finite_recip(dir.z),
+                finite_f32(recip.x, dir.x),
+                finite_f32(recip.y, dir.y),
+                finite_f32(recip.z, dir.z),
             ],
             shift,
         })
     }
 }
 
-/// `1 / x`, finite: a zero becomes a huge value of the same sign.
-#[inline]
-pub(super) fn finite_recip(x: f64) -> f32 {
-    let r = (1.0 / x) as f32;
+/// `recip` (`1 / x`) in f32, finite: an infinity (x zero or tiny) becomes a huge value of
+/// `x`'s sign.
+#[inline(always)]
+fn finite_f32(recip: f64, x: f64) -> f32 {
+    let r = recip as f32;
     if r.is_finite() {
         r
     } else {

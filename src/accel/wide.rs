@@ -16,41 +16,48 @@ use super::tri_bvh::{self, LocalRay, Node, TriBvh, to_local};
 const LEAF: u32 = 1 << 31;
 const COUNT_SHIFT: u32 = 28;
 const FIRST_MASK: u32 = (1 << COUNT_SHIFT) - 1;
-/// Most entries on the traversal stack: three per level of a tree no deeper than the binary
-/// one.
-const STACK: usize = 3 * tri_bvh::STACK;
+/// Most entries on the traversal stack: seven per level (an eight-wide node pushes all but
+/// one child) of a tree no deeper than the binary one.
+const STACK: usize = 7 * tri_bvh::STACK;
 
-/// Four children's boxes in lanes (`planes[k]` the low planes on axis k, `planes[3 + k]` the
-/// high ones), then their slots (`EMPTY` where there is no child).
+/// `4 * G` children's boxes in lanes, four to a vector (`planes[k][g]` the low planes on axis
+/// k of children `4g..4g + 4`, `planes[3 + k][g]` the high ones), then their slots (`EMPTY`
+/// where there is no child).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C, align(64))]
-pub struct Node4 {
-    planes: [Vec4; 6],
-    slot: [u32; 4],
+pub struct WideNode<const G: usize> {
+    planes: [[Vec4; G]; 6],
+    slot: [[u32; 4]; G],
     /// Lanes holding a child, as a bit mask.
     valid: u32,
 }
 
 const EMPTY: u32 = u32::MAX;
 
-impl Node4 {
-    fn empty() -> Node4 {
-        Node4 {
-            planes: [Vec4::ZERO; 6],
-            slot: [EMPTY; 4],
+impl<const G: usize> WideNode<G> {
+    fn empty() -> Self {
+        WideNode {
+            planes: [[Vec4::ZERO; G]; 6],
+            slot: [[EMPTY; 4]; G],
             valid: 0,
         }
     }
 
     fn set(&mut self, lane: usize, n: &Node, slot: u32) {
         let (lo, hi) = (n.min(), n.max());
+        let (g, l) = (lane / 4, lane % 4);
         for k in 0..3 {
             // Exactly the binary node's f32 bounds (they came from f32).
-            self.planes[k][lane] = lo[k] as f32;
-            self.planes[3 + k][lane] = hi[k] as f32;
+            self.planes[k][g][l] = lo[k] as f32;
+            self.planes[3 + k][g][l] = hi[k] as f32;
         }
-        self.slot[lane] = slot;
+        self.slot[g][l] = slot;
         self.valid |= 1 << lane;
+    }
+
+    #[inline(always)]
+    fn slot(&self, lane: usize) -> u32 {
+        self.slot[lane / 4][lane % 4]
     }
 }
 
@@ -62,8 +69,8 @@ pub struct Leaf {
 }
 
 #[derive(Clone, Debug, Default)]
-pub struct WideBvh {
-    pub nodes: Vec<Node4>,
+pub struct WideBvh<const G: usize> {
+    pub nodes: Vec<WideNode<G>>,
     /// The leaves, numbered in the order the traversal's slots name them (depth first, so
     /// data kept per leaf is laid out as the tree is).
     pub leaves: Vec<Leaf>,
@@ -74,16 +81,25 @@ fn half_area(n: &Node) -> f64 {
     d.x * d.y + d.y * d.z + d.z * d.x
 }
 
-impl WideBvh {
+impl<const G: usize> WideBvh<G> {
+    /// Children a node holds.
+    pub const WIDTH: usize = {
+        assert!(G == 1 || G == 2, "four- or eight-wide");
+        4 * G
+    };
+
     /// Collapses a binary tree: each wide node takes a binary node's children and opens the
-    /// largest inner ones among them until it has four.
-    pub fn collapse(bin: &TriBvh) -> WideBvh {
-        let mut out = WideBvh::default();
+    /// largest inner ones among them until it has `WIDTH`.
+    pub fn collapse(bin: &TriBvh) -> Self {
+        let mut out = WideBvh {
+            nodes: Vec::new(),
+            leaves: Vec::new(),
+        };
         let Some(root) = bin.nodes.first() else {
             return out;
         };
         if root.count() > 0 {
-            let mut n = Node4::empty();
+            let mut n = WideNode::empty();
             let slot = out.leaf_slot(root);
             n.set(0, root, slot);
             out.nodes.push(n);
@@ -111,7 +127,7 @@ impl WideBvh {
     /// Appends the wide node for binary inner node `i` (and its subtree); returns its index.
     fn build(&mut self, bin: &[Node], i: usize) -> u32 {
         let mut kids = vec![i + 1, bin[i].offset() as usize];
-        while kids.len() < 4 {
+        while kids.len() < Self::WIDTH {
             let open = kids
                 .iter()
                 .enumerate()
@@ -124,7 +140,7 @@ impl WideBvh {
             kids.push(bin[k].offset() as usize);
         }
         let index = self.nodes.len();
-        self.nodes.push(Node4::empty());
+        self.nodes.push(WideNode::empty());
         for (lane, &k) in kids.iter().enumerate() {
             let slot = if bin[k].count() > 0 {
                 self.leaf_slot(&bin[k])
@@ -191,28 +207,35 @@ impl WideBvh {
             } else {
                 let n = &nodes[current as usize];
                 let p = &n.planes;
-                let near = ((p[nx] - ox) * ix)
-                    .max((p[ny] - oy) * iy)
-                    .max((p[nz] - oz) * iz)
-                    .max(Vec4::ZERO);
-                let far = ((p[fx] - ox) * ix)
-                    .min((p[fy] - oy) * iy)
-                    .min((p[fz] - oz) * iz)
-                    .min(Vec4::splat(tmax32))
-                    * widen;
-                let hit: BVec4A = near.cmple(far);
-                let mut mask = hit.bitmask() & n.valid;
+                let far_limit = Vec4::splat(tmax32);
+                let mut nears = [[0.0f32; 4]; G];
+                let mut mask = 0u32;
+                for g in 0..G {
+                    let near = ((p[nx][g] - ox) * ix)
+                        .max((p[ny][g] - oy) * iy)
+                        .max((p[nz][g] - oz) * iz)
+                        .max(Vec4::ZERO);
+                    let far = ((p[fx][g] - ox) * ix)
+                        .min((p[fy][g] - oy) * iy)
+                        .min((p[fz][g] - oz) * iz)
+                        .min(far_limit)
+                        * widen;
+                    let hit: BVec4A = near.cmple(far);
+                    mask |= hit.bitmask() << (4 * g);
+                    nears[g] = near.to_array();
+                }
+                mask &= n.valid;
                 if mask != 0 {
-                    let nears = near.to_array();
+                    let near_of = |lane: usize| nears[lane / 4][lane % 4];
                     let l0 = mask.trailing_zeros() as usize;
                     mask &= mask - 1;
                     if mask == 0 {
-                        current = n.slot[l0];
+                        current = n.slot(l0);
                         continue;
                     }
                     let l1 = mask.trailing_zeros() as usize;
                     mask &= mask - 1;
-                    let (mut a, mut b) = ((n.slot[l0], nears[l0]), (n.slot[l1], nears[l1]));
+                    let (mut a, mut b) = ((n.slot(l0), near_of(l0)), (n.slot(l1), near_of(l1)));
                     if b.1 < a.1 {
                         std::mem::swap(&mut a, &mut b);
                     }
@@ -221,13 +244,15 @@ impl WideBvh {
                         current = a.0;
                         continue;
                     }
-                    // Three or four: sorted nearest last, the others pushed far to near.
-                    let mut order = [b, a, (0, 0.0), (0, 0.0)];
+                    // More: sorted nearest last, the others pushed far to near.
+                    let mut order = [(0u32, 0.0f32); 8];
+                    order[0] = b;
+                    order[1] = a;
                     let mut k = 2;
                     while mask != 0 {
                         let lane = mask.trailing_zeros() as usize;
                         mask &= mask - 1;
-                        let entry = (n.slot[lane], nears[lane]);
+                        let entry = (n.slot(lane), near_of(lane));
                         let mut j = k;
                         while j > 0 && order[j - 1].1 < entry.1 {
                             order[j] = order[j - 1];
@@ -263,16 +288,15 @@ mod tests {
     use super::*;
 
     /// Every leaf of the binary tree appears in exactly one slot of the wide one.
-    #[test]
-    fn the_wide_tree_holds_every_leaf_once() {
+    fn holds_every_leaf_once<const G: usize>() {
         for n in [1, 2, 3, 40] {
             let tris = grid(n);
             let (bin, _) = TriBvh::build(&tris);
-            let wide = WideBvh::collapse(&bin);
+            let wide = WideBvh::<G>::collapse(&bin);
             let mut seen = vec![0; tris.len()];
             for node in &wide.nodes {
-                for lane in 0..4 {
-                    let s = node.slot[lane];
+                for lane in 0..WideBvh::<G>::WIDTH {
+                    let s = node.slot(lane);
                     assert_eq!(s != EMPTY, node.valid & (1 << lane) != 0);
                     if s != EMPTY && s & LEAF != 0 {
                         let leaf = wide.leaves[(s & FIRST_MASK) as usize];
@@ -287,5 +311,11 @@ mod tests {
             }
             assert!(seen.iter().all(|&c| c == 1), "{n}");
         }
+    }
+
+    #[test]
+    fn the_wide_trees_hold_every_leaf_once() {
+        holds_every_leaf_once::<1>();
+        holds_every_leaf_once::<2>();
     }
 }

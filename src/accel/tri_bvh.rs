@@ -266,9 +266,9 @@ impl TriBvh {
     }
 
     /// Visits the leaves whose boxes the ray enters before `tmax`, nearest first.
-    /// `leaf(id, count, tmax)` tests the leaf's triangles (`wide.leaves[id]`, `count` of them)
-    /// and returns the new `tmax` (the same value if nothing closer was hit), or `None` to stop
-    /// (any-hit queries). Through the 4-wide tree.
+    /// `leaf(block, count, tmax)` tests the leaf's `count` triangles, from block `block` on
+    /// (`wide.leaves` has them in order), and returns the new `tmax` (the same value if
+    /// nothing closer was hit), or `None` to stop (any-hit queries). Through the wide tree.
     #[inline]
     pub fn traverse(
         &self,

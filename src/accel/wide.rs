@@ -1,21 +1,28 @@
-//! A 4-wide BVH collapsed from the binary one (`TriBvh`): each 128-byte node holds the boxes of
-//! up to four children side by side, so one pass of 4-lane arithmetic tests them all. Half as
-//! many levels as the binary tree means half as many dependent loads and unpredictable branches
-//! per ray, which is where incoherent rays spend their time (Wald et al., "Getting rid of
-//! packets", 2008; Embree's BVH4). Boxes are the binary tree's f32 boxes, rounded outward, and
-//! the slab test widens its exit by its rounding, as the binary traversal does. Each ray picks,
-//! once, which of a box's two planes on each axis it meets first (by the sign of its direction),
-//! so a node's test needs no min/max to order the slabs.
+//! A wide BVH collapsed from the binary one (`TriBvh`): each node holds the boxes of up to
+//! eight children (`4 * G`; four-wide is one constant away, `tri_bvh::WIDE`) side by side, so
+//! passes of 4-lane arithmetic test them all. A third as many levels as the binary tree means
+//! a third as many dependent loads and unpredictable branches per ray, which is where
+//! incoherent rays spend their time (Wald et al., "Getting rid of packets", 2008; Embree's
+//! BVH4/BVH8). A binary subtree of at most `WIDE_LEAF` triangles becomes one leaf, tested
+//! block by block without its inner boxes. Boxes are the binary tree's f32 boxes, rounded
+//! outward, and the slab test widens its exit by its rounding, as the binary traversal does.
+//! Each ray picks, once, which of a box's two planes on each axis it meets first (by the sign
+//! of its direction), so a node's test needs no min/max to order the slabs.
 
 use glam::{BVec4A, DVec3, Vec4};
 
 use super::simd::Stack;
 use super::tri_bvh::{self, LocalRay, Node, TriBvh, to_local};
 
-/// A child slot: an inner node's index, or a leaf's index (into `WideBvh::leaves`) and count.
+/// A child slot: an inner node's index, or a leaf's first block (of four triangles; see
+/// `WideBvh::leaves`) and its triangle count less one.
 const LEAF: u32 = 1 << 31;
-const COUNT_SHIFT: u32 = 28;
+const COUNT_SHIFT: u32 = 27;
 const FIRST_MASK: u32 = (1 << COUNT_SHIFT) - 1;
+/// The most triangles a leaf of the wide tree holds (three blocks of four): binary subtrees
+/// that small are tested whole, without their box tests. Measured in `bench-rays` against 4
+/// (the binary leaves), 8 and 16: docs/performance.md.
+pub const WIDE_LEAF: usize = 12;
 /// Most entries on the traversal stack: seven per level (an eight-wide node pushes all but
 /// one child) of a tree no deeper than the binary one.
 const STACK: usize = 7 * tri_bvh::STACK;
@@ -71,9 +78,27 @@ pub struct Leaf {
 #[derive(Clone, Debug, Default)]
 pub struct WideBvh<const G: usize> {
     pub nodes: Vec<WideNode<G>>,
-    /// The leaves, numbered in the order the traversal's slots name them (depth first, so
-    /// data kept per leaf is laid out as the tree is).
+    /// The leaves, in the order the traversal meets them depth first; leaf `i` has the next
+    /// `count.div_ceil(4)` blocks after those of leaves `..i` (the slots name blocks).
     pub leaves: Vec<Leaf>,
+    /// Blocks the leaves take in all.
+    pub blocks: u32,
+}
+
+/// Each binary node's triangles: (first, count). A subtree's triangles are contiguous (the
+/// build partitions in place), and children follow their parent in the flattened order.
+fn spans(bin: &[Node]) -> Vec<(u32, u32)> {
+    let mut out = vec![(0, 0); bin.len()];
+    for i in (0..bin.len()).rev() {
+        let n = &bin[i];
+        out[i] = if n.count() > 0 {
+            (n.offset(), n.count() as u32)
+        } else {
+            let (a, b) = (out[i + 1], out[n.offset() as usize]);
+            (a.0, a.1 + b.1)
+        };
+    }
+    out
 }
 
 fn half_area(n: &Node) -> f64 {
@@ -94,44 +119,56 @@ impl<const G: usize> WideBvh<G> {
         let mut out = WideBvh {
             nodes: Vec::new(),
             leaves: Vec::new(),
+            blocks: 0,
         };
         let Some(root) = bin.nodes.first() else {
             return out;
         };
-        if root.count() > 0 {
+        let spans = spans(&bin.nodes);
+        if spans[0].1 as usize <= WIDE_LEAF {
             let mut n = WideNode::empty();
-            let slot = out.leaf_slot(root);
+            let slot = out.leaf_slot(spans[0]);
             n.set(0, root, slot);
             out.nodes.push(n);
         } else {
-            out.build(&bin.nodes, 0);
+            out.build(&bin.nodes, &spans, 0);
         }
         out
     }
 
-    fn leaf_slot(&mut self, n: &Node) -> u32 {
-        let id = self.leaves.len() as u32;
-        // The builder's own invariant: leaves of at most MAX_LEAF (4) triangles, and meshes
-        // far below 2^28 triangles (Prism's limit is 50 million).
+    fn leaf_slot(&mut self, (first, count): (u32, u32)) -> u32 {
+        let block = self.blocks;
+        // The builder's own invariant: leaves of one to WIDE_LEAF (12) triangles, and meshes
+        // far below 2^27 triangles (Prism's limit is 50 million).
         assert!(
-            id <= FIRST_MASK && n.count() as usize <= tri_bvh::MAX_LEAF,
+            block <= FIRST_MASK && (1..=16).contains(&count),
             "a leaf the slot cannot hold"
         );
-        self.leaves.push(Leaf {
-            first: n.offset(),
-            count: n.count() as u32,
-        });
-        LEAF | (n.count() as u32) << COUNT_SHIFT | id
+        self.leaves.push(Leaf { first, count });
+        self.blocks += count.div_ceil(4);
+        LEAF | (count - 1) << COUNT_SHIFT | block
+    }
+
+    /// Each block's first triangle.
+    #[cfg(test)]
+    fn block_firsts(&self) -> Vec<u32> {
+        let mut out = Vec::with_capacity(self.blocks as usize);
+        for l in &self.leaves {
+            out.extend((0..l.count.div_ceil(4)).map(|j| l.first + 4 * j));
+        }
+        out
     }
 
     /// Appends the wide node for binary inner node `i` (and its subtree); returns its index.
-    fn build(&mut self, bin: &[Node], i: usize) -> u32 {
+    /// A binary subtree of at most `WIDE_LEAF` triangles becomes one leaf.
+    fn build(&mut self, bin: &[Node], spans: &[(u32, u32)], i: usize) -> u32 {
+        let is_leaf = |k: usize| spans[k].1 as usize <= WIDE_LEAF;
         let mut kids = vec![i + 1, bin[i].offset() as usize];
         while kids.len() < Self::WIDTH {
             let open = kids
                 .iter()
                 .enumerate()
-                .filter(|&(_, &k)| bin[k].count() == 0)
+                .filter(|&(_, &k)| !is_leaf(k))
                 .max_by(|a, b| half_area(&bin[*a.1]).total_cmp(&half_area(&bin[*b.1])))
                 .map(|(j, _)| j);
             let Some(j) = open else { break };
@@ -142,10 +179,10 @@ impl<const G: usize> WideBvh<G> {
         let index = self.nodes.len();
         self.nodes.push(WideNode::empty());
         for (lane, &k) in kids.iter().enumerate() {
-            let slot = if bin[k].count() > 0 {
-                self.leaf_slot(&bin[k])
+            let slot = if is_leaf(k) {
+                self.leaf_slot(spans[k])
             } else {
-                self.build(bin, k)
+                self.build(bin, spans, k)
             };
             let n = bin[k];
             self.nodes[index].set(lane, &n, slot);
@@ -154,7 +191,8 @@ impl<const G: usize> WideBvh<G> {
     }
 
     /// As `TriBvh::traverse`: visits the leaves whose boxes the ray enters before `tmax`,
-    /// nearest first; `leaf(id, count, tmax)` returns the new `tmax`, or `None` to stop.
+    /// nearest first; `leaf(block, count, tmax)` (the leaf's first block and its triangle
+    /// count) returns the new `tmax`, or `None` to stop.
     /// `root_box` is the binary tree's root, whose entry places the f32 origin.
     #[inline]
     pub fn traverse(
@@ -195,9 +233,9 @@ impl<const G: usize> WideBvh<G> {
         let mut current = 0u32;
         loop {
             if current & LEAF != 0 {
-                let id = (current & FIRST_MASK) as usize;
-                let count = ((current & !LEAF) >> COUNT_SHIFT) as usize;
-                match leaf(id, count, tmax64) {
+                let block = (current & FIRST_MASK) as usize;
+                let count = ((current & !LEAF) >> COUNT_SHIFT) as usize + 1;
+                match leaf(block, count, tmax64) {
                     Some(t) => {
                         tmax64 = t;
                         tmax32 = to_local(t, shift);
@@ -293,16 +331,17 @@ mod tests {
             let tris = grid(n);
             let (bin, _) = TriBvh::build(&tris);
             let wide = WideBvh::<G>::collapse(&bin);
+            let block_first = wide.block_firsts();
+            assert_eq!(block_first.len(), wide.blocks as usize);
             let mut seen = vec![0; tris.len()];
             for node in &wide.nodes {
                 for lane in 0..WideBvh::<G>::WIDTH {
                     let s = node.slot(lane);
                     assert_eq!(s != EMPTY, node.valid & (1 << lane) != 0);
                     if s != EMPTY && s & LEAF != 0 {
-                        let leaf = wide.leaves[(s & FIRST_MASK) as usize];
-                        let count = ((s & !LEAF) >> COUNT_SHIFT) as usize;
-                        assert_eq!(count, leaf.count as usize);
-                        let first = leaf.first as usize;
+                        let count = ((s & !LEAF) >> COUNT_SHIFT) as usize + 1;
+                        let block = (s & FIRST_MASK) as usize;
+                        let first = block_first[block] as usize;
                         for t in &mut seen[first..first + count] {
                             *t += 1;
                         }

@@ -49,8 +49,11 @@ pub enum AccelKind {
 pub struct Mesh {
     /// Corners, in leaf order, in f32 (see `corners`).
     tris: Vec<[Vec3; 3]>,
-    /// The same corners a leaf at a time (`bvh.wide.leaves` order): what rays test.
+    /// The same corners four at a time, a leaf taking one or two blocks (`bvh.wide.leaves`
+    /// order): what rays test.
     blocks: Vec<Tri4>,
+    /// Each block's first triangle.
+    block_first: Vec<u32>,
     pub attrs: Vec<TriAttr>,
     pub normals: Vec<DVec3>,
     pub uvs: Vec<DVec2>,
@@ -77,6 +80,12 @@ pub struct TriHit {
     pub bary: DVec3,
 }
 
+/// A leaf's blocks and how many triangles each holds: four in all but the last.
+#[inline(always)]
+fn leaf_blocks(block: usize, count: usize) -> impl Iterator<Item = (usize, usize)> {
+    (0..count.div_ceil(4)).map(move |j| (block + j, (count - 4 * j).min(4)))
+}
+
 impl Mesh {
     /// Builds the mesh's BVH; zero-area triangles are dropped (they could never be hit).
     pub fn new(
@@ -99,17 +108,21 @@ impl Mesh {
             .iter()
             .map(|&i| corners[i as usize].map(|p| p.as_vec3()))
             .collect();
-        let blocks = bvh
-            .wide
-            .leaves
-            .iter()
-            .map(|l| Tri4::pack(&tris[l.first as usize..(l.first + l.count) as usize]))
-            .collect();
+        let mut blocks = Vec::with_capacity(bvh.wide.blocks as usize);
+        let mut block_first = Vec::with_capacity(bvh.wide.blocks as usize);
+        for l in &bvh.wide.leaves {
+            let (first, end) = (l.first as usize, (l.first + l.count) as usize);
+            for start in (first..end).step_by(4) {
+                block_first.push(start as u32);
+                blocks.push(Tri4::pack(&tris[start..(start + 4).min(end)]));
+            }
+        }
         let attrs = order.iter().map(|&i| triangles[i as usize].attr).collect();
         let bounds = bvh.bounds();
         Mesh {
             tris,
             blocks,
+            block_first,
             attrs,
             normals,
             uvs,
@@ -130,6 +143,7 @@ impl Mesh {
         Mesh {
             tris: self.tris.clone(),
             blocks: self.blocks.clone(),
+            block_first: self.block_first.clone(),
             attrs: self.attrs.clone(),
             normals: self.normals.clone(),
             uvs: self.uvs.clone(),
@@ -206,19 +220,21 @@ impl Mesh {
                 let o = ray.origin.to_array();
                 let mut found = None;
                 self.bvh
-                    .traverse(ray.origin, ray.dir, tmax, |id, count, tmax| {
+                    .traverse(ray.origin, ray.dir, tmax, |block, count, mut tmax| {
                         tests += count as u64;
-                        match self.blocks[id].nearest(count, o, &shear, tmin, tmax) {
-                            Some((lane, t, bary)) => {
-                                found = Some((id, lane, t, bary));
-                                Some(t)
+                        for (b, n) in leaf_blocks(block, count) {
+                            if let Some((lane, t, bary)) =
+                                self.blocks[b].nearest(n, o, &shear, tmin, tmax)
+                            {
+                                found = Some((b, lane, t, bary));
+                                tmax = t;
                             }
-                            None => Some(tmax),
                         }
+                        Some(tmax)
                     });
-                best = found.map(|(id, lane, t, bary)| TriHit {
+                best = found.map(|(b, lane, t, bary)| TriHit {
                     t,
-                    tri: self.bvh.wide.leaves[id].first + lane as u32,
+                    tri: self.block_first[b] + lane as u32,
                     bary,
                 });
             }
@@ -232,13 +248,12 @@ impl Mesh {
         let o = ray.origin.to_array();
         let mut hit = false;
         self.bvh
-            .traverse(ray.origin, ray.dir, tmax, |id, count, tmax| {
-                if self.blocks[id]
-                    .nearest(count, o, &shear, tmin, tmax)
-                    .is_some()
-                {
-                    hit = true;
-                    return None;
+            .traverse(ray.origin, ray.dir, tmax, |block, count, tmax| {
+                for (b, n) in leaf_blocks(block, count) {
+                    if self.blocks[b].nearest(n, o, &shear, tmin, tmax).is_some() {
+                        hit = true;
+                        return None;
+                    }
                 }
                 Some(tmax)
             });
@@ -257,22 +272,24 @@ impl Mesh {
         let origin = ray.origin - ray.dir * back;
         let o = origin.to_array();
         self.bvh
-            .traverse(origin, ray.dir, f64::INFINITY, |id, count, tmax| {
-                let first = self.bvh.wide.leaves[id].first;
-                self.blocks[id].each(
-                    count,
-                    o,
-                    &shear,
-                    tmin.max(0.0),
-                    f64::INFINITY,
-                    |lane, t, bary| {
-                        f(TriHit {
-                            t: t - back,
-                            tri: first + lane as u32,
-                            bary,
-                        })
-                    },
-                );
+            .traverse(origin, ray.dir, f64::INFINITY, |block, count, tmax| {
+                for (b, n) in leaf_blocks(block, count) {
+                    let first = self.block_first[b];
+                    self.blocks[b].each(
+                        n,
+                        o,
+                        &shear,
+                        tmin.max(0.0),
+                        f64::INFINITY,
+                        |lane, t, bary| {
+                            f(TriHit {
+                                t: t - back,
+                                tri: first + lane as u32,
+                                bary,
+                            })
+                        },
+                    );
+                }
                 Some(tmax)
             });
     }

@@ -305,7 +305,9 @@ impl<'a> Tracer<'a> {
                     // geometric normals disagree (a smooth mesh seen through a hole, a
                     // terminator) the shadow ray still skips only its own surface, as POV-Ray's
                     // depth tolerance makes it.
-                    if let Some(area) = &light.area {
+                    // The direct-only kernel (FX false) has no shadow-casting area light
+                    // (`Plan::direct_only`), so its copy of this loop leaves the area code out.
+                    if let Some(area) = light.area.as_ref().filter(|_| FX) {
                         lc *= self.area_shadow(hit.point, ng, ray.origin, light, area);
                     } else {
                         let origin = offset_point(hit.point, ng, l, ray.origin);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every figure of docs/performance.md, in one run on one machine, so ratios are side by side.
 #   scripts/perf-figures.sh [RAYS_DIR]
-# Needs a release build (cargo build --release --examples), povray (apt-get install povray) and
+# Needs a release build (cargo build --release --bins --examples), povray (apt-get install povray) and
 # numpy for the ray sets (they are made in RAYS_DIR, default /tmp/rays, if missing).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -55,7 +55,7 @@ echo "-- the bunny as OBJ (tests/bench/bunny_obj.scn) against POV-Ray's bunny_fl
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 wall() { local s e; s=$(date +%s.%N); "$@" >/dev/null 2>&1; e=$(date +%s.%N); echo "$e - $s" | bc; }
 o=$(for _ in 1 2 3 4 5; do wall "$prism" render tests/bench/bunny_obj.scn --include-path assets -o /tmp/bunny_obj.png --width 640 --height 480 -q; done | median)
-echo "bunny_obj.scn 640x480: prism $o s"
+printf "bunny_obj.scn 640x480: prism %.3f s\n" "$o"
 
 echo "== loading bunny_x64 (235,136 triangles)"
 "$prism" render tests/bench/bunny_x64.pov --include-path /tmp/povinc -o /tmp/x64.png --width 64 --height 48 --stats 2>&1 | grep -E 'parse|prepare'

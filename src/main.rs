@@ -461,15 +461,16 @@ fn bench_rays(a: &BenchArgs) -> ExitCode {
         // Time the build alone: the load above built a BVH already; build again, timed.
         let build_start = Instant::now();
         let mesh = match a.accel {
-            AccelArg::Bvh => {
+            // One build makes both trees (the wide one is collapsed from the binary one), so
+            // bvh and bvh2 report the same figure: the binary build plus the collapse.
+            AccelArg::Bvh | AccelArg::Bvh2 => {
                 let corners = mesh.all_corners();
                 let rebuilt = prism::accel::tri_bvh::TriBvh::build(&corners);
-                let _ = rebuilt;
-                mesh
-            }
-            AccelArg::Bvh2 => {
+                drop(rebuilt);
                 let mut m = mesh;
-                m.accel = prism::geometry::mesh::AccelKind::Bvh2;
+                if matches!(a.accel, AccelArg::Bvh2) {
+                    m.accel = prism::geometry::mesh::AccelKind::Bvh2;
+                }
                 m
             }
             AccelArg::Octree => mesh.with_octree(),

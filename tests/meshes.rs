@@ -96,7 +96,7 @@ impl Exhaustive {
     }
 }
 
-/// The BVH (4-wide and binary traversals) and the octree find exactly the exhaustive search's
+/// The BVH (8-wide and binary traversals) and the octree find exactly the exhaustive search's
 /// nearest hit on 100,000 random rays.
 fn agree(name: &str) {
     let mesh = asset(name);

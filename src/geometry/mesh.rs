@@ -2,8 +2,9 @@
 //! order of their BVH's leaves, their corners inline (so a leaf's triangles are read together),
 //! with indices into shared normal and uv arrays for interpolation. Corners are stored in
 //! single precision, as POV-Ray stores mesh vertices: half the memory a ray reads, and the
-//! intersection still runs in f64 on the (exactly widened) f32 values, so it stays watertight. One `Mesh` behind an `Arc` is
-//! shared by every object that uses it: instancing costs a transform, not a copy.
+//! intersection still runs in f64 on the (exactly widened) f32 values, so it stays watertight.
+//! One `Mesh` behind an `Arc` is shared by every object that uses it: instancing costs a
+//! transform, not a copy.
 
 use glam::{DVec2, DVec3, Vec3};
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Every figure of docs/performance.md, in one run on one machine, so ratios are side by side.
 #   scripts/perf-figures.sh [RAYS_DIR]
-# Needs a release build (cargo build --release --bins --examples), povray (apt-get install povray) and
-# numpy for the ray sets (they are made in RAYS_DIR, default /tmp/rays, if missing).
+# Needs a release build (cargo build --release --bins --examples), povray (apt-get install
+# povray), numpy for the ray sets (made in RAYS_DIR, default /tmp/rays, if missing) and, for
+# the Embree figures, libembree-dev.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rays=${1:-/tmp/rays}

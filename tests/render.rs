@@ -193,7 +193,17 @@ fn the_direct_only_kernel_draws_what_the_general_one_does() {
         sphere { 0, 1 pigment { color rgb <1, 0.5, 0.2> } finish { brilliance 2 } }
         box { <1, -1, -1>, <2, 0.5, 0> pigment { rgb 0.7 } finish { ambient 0.3 } }";
     let with_phong = diffuse.replace("brilliance 2", "brilliance 2 phong 1");
-    for (text, direct_only) in [(diffuse, true), (with_phong.as_str(), false)] {
+    // The direct-only kernel compiles the area-shadow code out, so an area light must not
+    // leave the scene direct-only.
+    let with_area = diffuse.replace(
+        "<-5, 8, -4> color rgb 1",
+        "<-5, 8, -4> color rgb 1 area_light <2, 0, 0>, <0, 0, 2>, 3, 3",
+    );
+    for (text, direct_only) in [
+        (diffuse, true),
+        (with_phong.as_str(), false),
+        (with_area.as_str(), false),
+    ] {
         let loaded = load_text(text, &root()).unwrap();
         let p = prism::prepare(&loaded.scene, &prism::Antialias::off()).unwrap();
         assert_eq!(p.plan.direct_only(), direct_only, "{text}");

@@ -159,6 +159,7 @@ fn main() -> ExitCode {
 fn load_options(a: &SceneArgs, size: (u32, u32)) -> LoadOptions {
     LoadOptions {
         include_paths: a.include_paths.clone(),
+        library_paths: prism::lang::library::installed::discover(),
         allow_paths: a.allow_paths.clone(),
         clock: a.clock,
         image_size: size,
@@ -170,6 +171,19 @@ fn load_options(a: &SceneArgs, size: (u32, u32)) -> LoadOptions {
         echo_debug: true,
         ..LoadOptions::default()
     }
+}
+
+/// Where `#include` looks, in order, for `--explain`.
+fn include_search(a: &SceneArgs) -> String {
+    let mut s = String::from("includes are searched for in:\n  the including file's folder\n");
+    for p in &a.include_paths {
+        s += &format!("  {} (--include-path)\n", p.display());
+    }
+    for l in prism::lang::library::installed::discover() {
+        s += &format!("  {} ({})\n", l.dir.display(), l.origin);
+    }
+    s += "  Prism's bundled library (colors.inc)\n";
+    s
 }
 
 fn print_diagnostics(diags: &[Diagnostic], sources: &SourceMap) {
@@ -186,11 +200,23 @@ fn summary(diags: &[Diagnostic]) -> String {
         .count();
     let warnings = diags.len() - errors;
     let plural = |n: usize, w: &str| format!("{n} {w}{}", if n == 1 { "" } else { "s" });
-    format!(
+    let mut s = format!(
         "{}, {}",
         plural(errors, "error"),
         plural(warnings, "warning")
-    )
+    );
+    let features = prism::lang::diagnostic::unsupported_features(diags);
+    if !features.is_empty() {
+        let names: Vec<String> = features
+            .iter()
+            .map(|&(f, n)| match n {
+                1 => f.to_string(),
+                n => format!("{f} ({n} places)"),
+            })
+            .collect();
+        s += &format!("\nunsupported features used: {}", names.join(", "));
+    }
+    s
 }
 
 fn check(a: &SceneArgs) -> ExitCode {
@@ -289,6 +315,7 @@ fn render(a: &RenderArgs) -> ExitCode {
     let built = Instant::now();
     if a.explain {
         eprint!("{}", prepared.plan.explain());
+        eprint!("{}", include_search(&a.scene));
     }
     let cancel = Arc::new(AtomicBool::new(false));
     {

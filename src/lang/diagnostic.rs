@@ -58,6 +58,12 @@ pub struct DiagnosticData {
     pub help: Option<String>,
     /// Innermost first.
     pub trace: Vec<TraceStep>,
+    /// The POV-Ray feature this error is about, when it is one Prism does not support (`agate`,
+    /// `#fopen`, `sky_sphere`): how `check` names each such feature once, and what the corpus
+    /// counts as a blocker.
+    pub feature: Option<String>,
+    /// Further places the same unsupported feature was met, not reported again.
+    pub more_places: usize,
 }
 
 impl Diagnostic {
@@ -70,6 +76,8 @@ impl Diagnostic {
             label: String::new(),
             help: None,
             trace: Vec::new(),
+            feature: None,
+            more_places: 0,
         }))
     }
 
@@ -88,6 +96,21 @@ impl Diagnostic {
     pub fn help(mut self, help: impl Into<String>) -> Diagnostic {
         self.help = Some(help.into());
         self
+    }
+
+    /// Marks the diagnostic as being about the unsupported feature `name`.
+    pub fn feature(mut self, name: impl Into<String>) -> Diagnostic {
+        self.feature = Some(name.into());
+        self
+    }
+
+    /// The label, with the count of further places an unsupported feature was met.
+    pub fn full_label(&self) -> String {
+        match self.more_places {
+            0 => self.label.clone(),
+            1 => format!("{} (and in 1 more place)", self.label),
+            n => format!("{} (and in {n} more places)", self.label),
+        }
     }
 
     pub fn is_error(&self) -> bool {
@@ -109,13 +132,13 @@ impl Diagnostic {
                 out.push_str(&format!(
                     "  --> {}: {}\n",
                     sources.location(span),
-                    self.label
+                    self.full_label()
                 ));
             } else {
                 out.push_str(&format!(
                     "  --> {}: {} `{text}`\n",
                     sources.location(span),
-                    self.label
+                    self.full_label()
                 ));
             }
         }
@@ -186,6 +209,15 @@ impl TraceStep {
     }
 }
 
+/// The unsupported features among `diags`, each once, in the order first met, with how many
+/// places use it.
+pub fn unsupported_features(diags: &[Diagnostic]) -> Vec<(&str, usize)> {
+    diags
+        .iter()
+        .filter_map(|d| d.feature.as_deref().map(|f| (f, d.more_places + 1)))
+        .collect()
+}
+
 /// A diagnostic made ready for miette: its own copy of the file text it points into.
 #[derive(Debug)]
 pub struct Report {
@@ -207,7 +239,7 @@ impl Report {
                 let label = if diag.label.is_empty() {
                     "here".to_string()
                 } else {
-                    diag.label.clone()
+                    diag.full_label()
                 };
                 (
                     Some(NamedSource::new(file.name.clone(), file.text.clone())),

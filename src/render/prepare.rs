@@ -90,8 +90,18 @@ impl Builder {
 
     /// Adds an object as top-level primitives: a union's parts each become one (so the BVH
     /// sees them), other solid geometry one primitive over its parts.
-    fn add(&mut self, obj: &Object, inherited_interior: Option<u32>, flags: ObjectFlags) {
+    ///
+    /// A part without a texture of its own takes the nearest enclosing object's (`inherited`),
+    /// as POV-Ray fills in the textures a CSG's or a declared object's parts lack.
+    fn add(
+        &mut self,
+        obj: &Object,
+        inherited_texture: Option<&Arc<Texture>>,
+        inherited_interior: Option<u32>,
+        flags: ObjectFlags,
+    ) {
         let flags = merge_flags(flags, obj.flags);
+        let texture = obj.texture.as_ref().or(inherited_texture);
         let interior = match (obj.interior, inherited_interior) {
             (Some(i), _) => Some(self.interior(i)),
             (None, inherited) => inherited,
@@ -100,11 +110,11 @@ impl Builder {
             && !flags.inverse
         {
             for c in children {
-                self.add(c, interior, flags);
+                self.add(c, texture, interior, flags);
             }
             return;
         }
-        let part = self.part(obj, interior, false);
+        let part = self.part(obj, texture, interior, false);
         let bounds = obj.bounds();
         let mut opaque = true;
         part.for_each_leaf(&mut |l| opaque &= self.materials[l.material as usize].opaque);
@@ -121,7 +131,14 @@ impl Builder {
     }
 
     /// An object as a part of solid geometry (or a primitive on its own).
-    fn part(&mut self, obj: &Object, inherited_interior: Option<u32>, flip: bool) -> Part {
+    fn part(
+        &mut self,
+        obj: &Object,
+        inherited_texture: Option<&Arc<Texture>>,
+        inherited_interior: Option<u32>,
+        flip: bool,
+    ) -> Part {
+        let texture = obj.texture.as_ref().or(inherited_texture);
         let interior = match (obj.interior, inherited_interior) {
             (Some(i), _) => Some(self.interior(i)),
             (None, inherited) => inherited,
@@ -129,10 +146,7 @@ impl Builder {
         let inverse = obj.flags.inverse != flip;
         match &obj.geometry {
             Geometry::Shape(shape) => {
-                let texture = obj
-                    .texture
-                    .clone()
-                    .unwrap_or_else(|| self.default_texture.clone());
+                let texture = texture.unwrap_or(&self.default_texture).clone();
                 let material = self.material(&texture);
                 let interior = match interior {
                     Some(i) => i,
@@ -163,14 +177,14 @@ impl Builder {
                         children
                             .iter()
                             .enumerate()
-                            .map(|(i, c)| self.part(c, interior, (i > 0) != inverse))
+                            .map(|(i, c)| self.part(c, texture, interior, (i > 0) != inverse))
                             .collect(),
                     ),
                     _ => (
                         *op,
                         children
                             .iter()
-                            .map(|c| self.part(c, interior, inverse))
+                            .map(|c| self.part(c, texture, interior, inverse))
                             .collect(),
                     ),
                 };
@@ -206,7 +220,7 @@ pub fn prepare(scene: &Scene, aa: &Antialias) -> Result<Prepared, PrepareError> 
         default_texture: Arc::new(Texture::default()),
     };
     for obj in &scene.objects {
-        b.add(obj, None, ObjectFlags::default());
+        b.add(obj, None, None, ObjectFlags::default());
     }
     let mut finite = Vec::new();
     let mut infinite = Vec::new();

@@ -364,6 +364,9 @@ impl Evaluator<'_> {
                         match self.object_or_light(b)? {
                             ObjectOrLight::Object(mut o) => {
                                 o.take_lights(&mut self.scene.lights);
+                                if o.texture.is_none() {
+                                    o.texture = self.defaults.texture.clone();
+                                }
                                 self.scene.objects.push(*o);
                             }
                             ObjectOrLight::Light(l) => self.scene.lights.push(l),
@@ -805,8 +808,11 @@ impl Evaluator<'_> {
                         "direction" => c.direction = ev.expect_vector("the direction")?,
                         "angle" => c.angle = Some(ev.expect_float("the field of view in degrees")?),
                         "fisheye" | "ultra_wide_angle" | "omnimax" | "panoramic" | "cylinder"
-                        | "spherical" | "aperture" | "focal_point" | "blur_samples" => {
-                            return Err(unsupported(k));
+                        | "spherical" => {
+                            return Err(unsupported(k).feature(format!("{} camera", k.name)));
+                        }
+                        "aperture" | "focal_point" | "blur_samples" => {
+                            return Err(unsupported(k).feature("focal blur"));
                         }
                         _ => match ev.transform_modifier(k)? {
                             Some(t) => {
@@ -901,7 +907,7 @@ impl Evaluator<'_> {
                     Element::Block(bb)
                         if matches!(bb.keyword.name, "looks_like" | "photons" | "projected_through") =>
                     {
-                        return Err(unsupported(&bb.keyword));
+                        ev.report(unsupported(&bb.keyword));
                     }
                     Element::Keyword(k) => match k.name {
                         "shadowless" => light.shadowless = true,
@@ -1007,8 +1013,11 @@ impl Evaluator<'_> {
                                 );
                             }
                         }
-                        "cylinder" | "looks_like" | "projected_through"
-                        | "media_interaction" | "media_attenuation" | "photons" => {
+                        "cylinder" => {
+                            return Err(unsupported(k).feature("cylinder light"));
+                        }
+                        "looks_like" | "projected_through" | "media_interaction"
+                        | "media_attenuation" | "photons" => {
                             return Err(unsupported(k));
                         }
                         _ => match ev.transform_modifier(k)? {
@@ -1106,7 +1115,7 @@ impl Evaluator<'_> {
                         _ => return Err(ev.unexpected(&el, "global_settings", GLOBAL_KEYWORDS)),
                     },
                     Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
-                        return Err(unsupported(&bb.keyword));
+                        ev.report(unsupported(&bb.keyword));
                     }
                     _ => return Err(ev.unexpected(&el, "global_settings", GLOBAL_KEYWORDS)),
                 }
@@ -1332,13 +1341,6 @@ impl Evaluator<'_> {
                 {
                     // A difference of one object is that object, as in POV-Ray.
                 }
-                // Children without a texture take the CSG's (POV-Ray fills missing textures
-                // from the parent, not parts of textures).
-                if let Some(t) = &obj.texture {
-                    for c in children.iter_mut() {
-                        inherit_texture(c, t);
-                    }
-                }
             }
             Ok(obj)
         })?;
@@ -1462,7 +1464,7 @@ impl Evaluator<'_> {
                             .at(b.span, "here")
                             .help("put the light and the shape in a union to move them together"));
                         }
-                        _ if UNSUPPORTED.contains(&k) => return Err(unsupported(&b.keyword)),
+                        _ if UNSUPPORTED.contains(&k) => self.report(unsupported(&b.keyword)),
                         _ => {
                             return Err(self.unexpected(
                                 &Element::Keyword(b.keyword),
@@ -1605,6 +1607,7 @@ impl Evaluator<'_> {
                         }
                         "pigment" => t.pigment = ev.pigment_block(bb)?,
                         "finish" => t.finish = ev.finish_block(bb, t.finish)?,
+                        k if UNSUPPORTED.contains(&k) => ev.report(unsupported(&bb.keyword)),
                         _ => {
                             return Err(ev.unexpected(
                                 &Element::Keyword(bb.keyword),
@@ -1719,7 +1722,7 @@ impl Evaluator<'_> {
                         f.reflection = ev.reflection_block(bb, f.reflection)?;
                     }
                     Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
-                        return Err(unsupported(&bb.keyword));
+                        ev.report(unsupported(&bb.keyword));
                     }
                     _ => return Err(ev.unexpected(&el, "finish", FINISH_KEYWORDS)),
                 }
@@ -1831,7 +1834,7 @@ impl Evaluator<'_> {
                         }
                     },
                     Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
-                        return Err(unsupported(&bb.keyword));
+                        ev.report(unsupported(&bb.keyword));
                     }
                     _ => {
                         return Err(ev.unexpected(&el, "interior", INTERIOR_KEYWORDS));
@@ -1848,28 +1851,13 @@ enum ObjectOrLight {
     Light(Light),
 }
 
-/// Gives `t` to every child (recursively into CSG) that has no texture of its own.
-fn inherit_texture(obj: &mut Object, t: &Arc<Texture>) {
-    match &mut obj.geometry {
-        Geometry::Csg(_, children) if obj.texture.is_none() => {
-            for c in children {
-                inherit_texture(c, t);
-            }
-        }
-        _ => {
-            if obj.texture.is_none() {
-                obj.texture = Some(t.clone());
-            }
-        }
-    }
-}
-
 fn unsupported(k: &Keyword) -> Diagnostic {
     Diagnostic::error(
         "prism::unsupported::feature",
         format!("`{}` is a POV-Ray feature Prism does not support", k.name),
     )
     .at(k.span, "not supported")
+    .feature(k.name)
     .help("see docs/porting.md for what Prism supports and how to work around the rest")
 }
 

@@ -400,6 +400,7 @@ impl Evaluator<'_> {
                     format!("`{other}` is a POV-Ray function Prism does not support"),
                 )
                 .at(span, "not supported")
+                .feature(format!("{other}()"))
                 .help("see docs/language.md for the functions Prism has"));
             }
         };

@@ -4,6 +4,7 @@
 //! re-parses text.
 
 use std::rc::Rc;
+use std::sync::Arc;
 
 use super::value::{Array, Value, truthy};
 use super::{EResult, Evaluator, FrameKind};
@@ -161,6 +162,7 @@ impl Evaluator<'_> {
                 format!("`#{}` is a POV-Ray directive Prism does not support", name.text),
             )
             .at(d.head, "file input and output are not supported")
+            .feature(format!("#{}", name.text))
             .help("a scene cannot read or write files in Prism; declare the data in the scene or an #include file")),
         }
     }
@@ -552,6 +554,10 @@ impl Evaluator<'_> {
                     }
                 }
             }
+            ev.defaults.texture = Some(Arc::new(crate::scene::Texture {
+                pigment: ev.defaults.pigment.clone().unwrap_or_default(),
+                finish: ev.defaults.finish,
+            }));
             Ok(())
         })
     }
@@ -784,6 +790,7 @@ fn unknown_directive(name: &Name, span: Span) -> Diagnostic {
             ),
         )
         .at(span, "not supported")
+        .feature(format!("#{}", name.text))
         .help("see docs/porting.md for what Prism supports");
     }
     let mut d = Diagnostic::error(

@@ -265,12 +265,13 @@ impl Evaluator<'_> {
         args: &[Arg],
         span: crate::lang::source::Span,
     ) -> EResult<Value> {
-        let unsupported = |why: &str| {
+        let unsupported = |why: &str, feature: &str| {
             Diagnostic::error(
                 "prism::unsupported::function",
                 format!("function `{name}` {why}, which Prism does not support"),
             )
             .at(span, "called here")
+            .feature(feature)
             .help("Prism evaluates functions that are one float expression of their parameters")
         };
         let body = match &f.body[..] {
@@ -279,11 +280,15 @@ impl Evaluator<'_> {
                 .iter()
                 .any(|e| matches!(e, Element::Keyword(k) if k.name == "internal")) =>
             {
-                return Err(unsupported("uses POV-Ray's internal functions"));
+                return Err(unsupported(
+                    "uses POV-Ray's internal functions",
+                    "internal functions",
+                ));
             }
             _ => {
                 return Err(unsupported(
                     "is not a single float expression (patterns, pigments or vectors)",
+                    "function of a pattern, pigment or vector",
                 ));
             }
         };

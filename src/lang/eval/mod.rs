@@ -58,6 +58,9 @@ impl Default for Limits {
 pub struct LoadOptions {
     /// Searched after the including file's folder, in order, for `#include` and data files.
     pub include_paths: Vec<PathBuf>,
+    /// Searched after `include_paths`: the include folders of an installed POV-Ray
+    /// (`lang::library::installed::discover`), each with what named it. Readable like them.
+    pub library_paths: Vec<crate::lang::library::installed::LibraryPath>,
     /// Folders a scene may read below, besides its own, the include paths and the library.
     pub allow_paths: Vec<PathBuf>,
     /// `clock`, for animation.
@@ -75,6 +78,7 @@ impl Default for LoadOptions {
     fn default() -> Self {
         LoadOptions {
             include_paths: Vec::new(),
+            library_paths: Vec::new(),
             allow_paths: Vec::new(),
             clock: 0.0,
             image_size: (800, 600),
@@ -256,6 +260,10 @@ struct Frame {
 pub(crate) struct Defaults {
     pub finish: crate::scene::Finish,
     pub pigment: Option<crate::scene::Pigment>,
+    /// The two as one texture, made once for each `#default`: what a scene-level object
+    /// without a texture wears (POV-Ray gives it the default in force when the object is
+    /// finished, untransformed), shared so that its objects share one material.
+    pub texture: Option<Arc<crate::scene::Texture>>,
 }
 
 pub(crate) struct Evaluator<'s> {
@@ -287,6 +295,7 @@ impl<'s> Evaluator<'s> {
     fn new(sources: &'s mut SourceMap, options: LoadOptions, scene_dir: PathBuf) -> Self {
         let mut allowed = vec![scene_dir];
         allowed.extend(options.include_paths.iter().cloned());
+        allowed.extend(options.library_paths.iter().map(|l| l.dir.clone()));
         allowed.extend(options.allow_paths.iter().cloned());
         let allowed = allowed
             .into_iter()
@@ -355,12 +364,25 @@ impl<'s> Evaluator<'s> {
     }
 
     /// Records a diagnostic, with the macro and include trace of where the cursor is now.
+    ///
+    /// An unsupported feature is reported once, where it is first met; later uses only count.
+    /// Those reports do not count towards `max_errors` (there are only so many features), so a
+    /// scene's every unsupported feature is named.
     fn report(&mut self, mut d: Diagnostic) {
+        if let Some(f) = &d.feature {
+            if let Some(first) = self
+                .diagnostics
+                .iter_mut()
+                .find(|e| e.feature.as_ref() == Some(f))
+            {
+                first.more_places += 1;
+                return;
+            }
+        } else if d.is_error() {
+            self.error_count += 1;
+        }
         if d.trace.is_empty() {
             d.trace = self.trace();
-        }
-        if d.is_error() {
-            self.error_count += 1;
         }
         self.diagnostics.push(d);
     }
@@ -566,7 +588,9 @@ impl<'s> Evaluator<'s> {
             .parent()
             .map(Path::to_path_buf)
             .unwrap_or_else(|| PathBuf::from("."));
-        let candidates = std::iter::once(here).chain(self.options.include_paths.iter().cloned());
+        let candidates = std::iter::once(here)
+            .chain(self.options.include_paths.iter().cloned())
+            .chain(self.options.library_paths.iter().map(|l| l.dir.clone()));
         for dir in candidates {
             let p = dir.join(name);
             if p.is_file() {
@@ -581,6 +605,12 @@ impl<'s> Evaluator<'s> {
                 .iter()
                 .map(|p| p.display().to_string()),
         );
+        tried.extend(
+            self.options
+                .library_paths
+                .iter()
+                .map(|l| format!("{} ({})", l.dir.display(), l.origin)),
+        );
         if let Some(text) = crate::lang::library::file(name) {
             return Ok(Resolved::Library(text));
         }
@@ -588,8 +618,9 @@ impl<'s> Evaluator<'s> {
             Diagnostic::error("prism::io::not_found", format!("cannot find `{name}`"))
                 .at(span, "this file")
                 .help(format!(
-                    "searched {} and Prism's bundled library; add a folder with --include-path",
-                    tried.join(", ")
+                    "searched {} and Prism's bundled library; add a folder with --include-path or {}",
+                    tried.join(", "),
+                    crate::lang::library::installed::ENV_VAR
                 )),
         )
     }

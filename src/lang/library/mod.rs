@@ -1,4 +1,7 @@
-//! Prism's bundled include files, searched after the scene's folder and the include paths.
+//! Prism's bundled include files, searched after the scene's folder and the include paths, and
+//! where an installed POV-Ray keeps its own (`installed`).
+
+pub mod installed;
 
 /// The text of a bundled include file, by the name a scene includes it with.
 pub fn file(name: &str) -> Option<&'static str> {

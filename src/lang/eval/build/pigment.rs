@@ -239,6 +239,7 @@ impl Evaluator<'_> {
                                 ),
                             )
                             .at(k.span, "not supported yet")
+                            .feature(name)
                             .help("supported: checker, hexagon, brick, gradient, radial, marble, wood, bozo, spotted, granite and image_map"));
                         }
                         _ => match ev.transform_modifier(k)? {
@@ -257,7 +258,7 @@ impl Evaluator<'_> {
                         "image_map" => p.kind = PigmentKind::Image(ev.image_map_block(bb)?),
                         "warp" => p.warp(ev.warp_block(bb)?),
                         "pigment_map" | "pigment_pattern" | "image_pattern" => {
-                            return Err(Diagnostic::error(
+                            ev.report(Diagnostic::error(
                                 "prism::unsupported::pattern",
                                 format!(
                                     "`{}` is not supported by this build of Prism",
@@ -265,9 +266,10 @@ impl Evaluator<'_> {
                                 ),
                             )
                             .at(bb.keyword.span, "not supported yet")
+                            .feature(bb.keyword.name)
                             .help("a pattern takes a color_map or a list of colours"));
                         }
-                        "function" => return Err(super::unsupported(&bb.keyword)),
+                        "function" => ev.report(super::unsupported(&bb.keyword)),
                         _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
                     },
                     _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
@@ -422,6 +424,7 @@ impl Evaluator<'_> {
                             format!("`warp {{ {} }}` is not supported by this build of Prism", k.name),
                         )
                         .at(k.span, "not supported yet")
+                        .feature(format!("warp {{ {} }}", k.name))
                         .help("`warp { repeat ... }` is; for turbulence write `turbulence` in the pigment"));
                     }
                     _ => return Err(ev.unexpected(&el, "warp", &["repeat", "offset", "flip"])),
@@ -479,6 +482,7 @@ impl Evaluator<'_> {
                                 format!("`{}` images are not supported by this build of Prism", k.name),
                             )
                             .at(k.span, "not supported")
+                            .feature(format!("{} images", k.name))
                             .help("Prism reads png, jpeg, tga, ppm and exr"));
                         }
                         "map_type" => {
@@ -490,6 +494,7 @@ impl Evaluator<'_> {
                                     format!("map_type {n} is not supported"),
                                 )
                                 .at(e.span(), "this map type")
+                                .feature(format!("map_type {n}"))
                                 .help("0 planar, 1 spherical, 2 cylindrical, 5 toroidal")
                             })?;
                         }
@@ -506,6 +511,7 @@ impl Evaluator<'_> {
                                         format!("interpolate {n} is not supported"),
                                     )
                                     .at(e.span(), "this interpolation")
+                                    .feature(format!("interpolate {n}"))
                                     .help("0 none, 2 bilinear, 4 normalized distance"));
                                 }
                             };
@@ -526,6 +532,7 @@ impl Evaluator<'_> {
                                     format!("`{} N, amount` needs a palette image, which Prism does not read", k.name),
                                 )
                                 .at(k.span, "for one palette index")
+                                .feature(format!("{} N (a palette index)", k.name))
                                 .help(format!("write `{} all amount` for the whole image", k.name)));
                             }
                         }

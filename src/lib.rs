@@ -13,6 +13,7 @@ pub mod lang;
 pub mod math;
 pub mod obj;
 pub mod output;
+pub mod parity;
 pub mod render;
 pub mod scene;
 

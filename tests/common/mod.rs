@@ -3,6 +3,8 @@
 
 #![allow(dead_code)]
 
+pub mod corpus;
+
 use std::path::{Path, PathBuf};
 
 use image::RgbImage;
@@ -77,29 +79,12 @@ pub fn render_text(text: &str, w: u32, h: u32) -> RgbImage {
 }
 
 /// Root-mean-square difference over all channels (0..1), and the fraction of pixels with any
-/// channel more than 8/255 off.
+/// channel more than 8/255 off (`prism::parity`).
 pub fn compare(a: &RgbImage, b: &RgbImage) -> (f64, f64) {
-    assert_eq!(a.dimensions(), b.dimensions(), "image sizes differ");
-    let mut sq = 0.0;
-    let mut bad = 0usize;
-    for (pa, pb) in a.pixels().zip(b.pixels()) {
-        let mut worst = 0i32;
-        for c in 0..3 {
-            let d = pa.0[c] as i32 - pb.0[c] as i32;
-            sq += (d as f64 / 255.0).powi(2);
-            worst = worst.max(d.abs());
-        }
-        if worst > 8 {
-            bad += 1;
-        }
-    }
-    let n = (a.width() * a.height()) as f64;
-    ((sq / (3.0 * n)).sqrt(), bad as f64 / n)
+    let d = prism::parity::compare(a, b).expect("image sizes differ");
+    (d.rmse, d.bad)
 }
 
-pub const RMSE_TOLERANCE: f64 = 0.02;
-pub const BAD_PIXEL_TOLERANCE: f64 = 0.01;
-
 pub fn within_tolerance((rmse, bad): (f64, f64)) -> bool {
-    rmse <= RMSE_TOLERANCE && bad <= BAD_PIXEL_TOLERANCE
+    prism::parity::Difference { rmse, bad }.within_tolerance()
 }

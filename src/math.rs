@@ -55,6 +55,12 @@ impl Aabb {
         max: DVec3::splat(f64::NEG_INFINITY),
     };
 
+    /// All of space: the bounds of a plane, or of any inverted object.
+    pub const EVERYTHING: Aabb = Aabb {
+        min: DVec3::splat(f64::NEG_INFINITY),
+        max: DVec3::splat(f64::INFINITY),
+    };
+
     pub fn new(min: DVec3, max: DVec3) -> Aabb {
         Aabb { min, max }
     }

@@ -116,6 +116,8 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
         240,
         Aa::Off,
     ),
+    ("36_inverse_parts", "36_inverse_parts", 320, 240, Aa::Off),
+    ("37_shadow_fade", "37_shadow_fade", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

@@ -67,7 +67,7 @@ impl Plane {
     }
 
     pub fn bounds(&self) -> Aabb {
-        Aabb::new(DVec3::NEG_INFINITY, DVec3::INFINITY)
+        Aabb::EVERYTHING
     }
 }
 

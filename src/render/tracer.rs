@@ -454,6 +454,9 @@ impl<'a> Tracer<'a> {
         }
         let mut filter = DVec3::ONE;
         let mut remaining = tmax;
+        // Where the ray entered the fading interior it is in (POV-Ray fades shadow rays too,
+        // over the distance they travel inside, when the fade has a power above 0).
+        let mut entered: Option<(u32, f64)> = None;
         for _ in 0..64 {
             let Some(h) = self.closest(&ray, remaining, RayKind::Shadow) else {
                 return filter;
@@ -464,6 +467,19 @@ impl<'a> Tracer<'a> {
             }
             let c: Rgbft = mat.texture.pigment.colour_at(h.point, h.uv);
             filter *= c.transmitted();
+            let interior = &self.p.interiors[h.interior as usize];
+            if interior.fade_power > 0.0 && interior.fade_distance != 0.0 {
+                let at = tmax - remaining + h.t;
+                if h.normal.dot(dir) > 0.0 {
+                    let from = match entered.take() {
+                        Some((i, t)) if i == h.interior => t,
+                        _ => 0.0,
+                    };
+                    filter *= interior.fade(at - from);
+                } else {
+                    entered = Some((h.interior, at));
+                }
+            }
             if filter.max_element() < 1e-10 {
                 return DVec3::ZERO;
             }

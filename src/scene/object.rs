@@ -99,8 +99,12 @@ impl Object {
         }
     }
 
-    /// The world-space bounds (infinite for unbounded shapes).
+    /// The world-space bounds (infinite for unbounded shapes, and for inverted objects: they
+    /// are everything outside the shape).
     pub fn bounds(&self) -> Aabb {
+        if self.flags.inverse {
+            return Aabb::EVERYTHING;
+        }
         match &self.geometry {
             Geometry::Shape(s) => self.transform.bounds(&s.bounds()),
             Geometry::Csg(op, children) => {

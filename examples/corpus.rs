@@ -491,17 +491,11 @@ fn blockers(rows: &[&Row]) -> String {
                 keys.push(key);
             }
         }
-        // Errors that follow from another (a name whose declaration failed) are not blockers
-        // of their own when an unsupported feature is there.
-        let features: Vec<&String> = keys
-            .iter()
-            .filter(|k| k.ends_with("(unsupported)"))
-            .collect();
-        let counted: Vec<String> = if features.is_empty() {
-            keys.iter().take(1).cloned().collect()
-        } else {
-            features.into_iter().cloned().collect()
-        };
+        // Every unsupported feature, and the first other error: later ones mostly follow from
+        // it (a name whose declaration failed).
+        let is_feature = |k: &String| k.ends_with("(unsupported)");
+        let mut counted: Vec<String> = keys.iter().filter(|k| is_feature(k)).cloned().collect();
+        counted.extend(keys.iter().find(|k| !is_feature(k)).cloned());
         for k in &counted {
             let e = table.entry(k.clone()).or_default();
             e.0 += 1;
@@ -514,9 +508,11 @@ fn blockers(rows: &[&Row]) -> String {
     sorted.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
     let mut s = String::from("## Blockers\n\n");
     s += "What stops the scenes that POV-Ray renders and Prism does not load. A scene counts under \
-          every unsupported feature it uses (`prism check` names each once); a scene with no \
-          unsupported feature counts under its first error. *Only blocker*: the scenes in which \
-          this is the only one, which building it would unblock as far as `check` goes.\n\n";
+          every unsupported feature it uses (`prism check` names each once) and under its first \
+          other error, if it has one (an error in one of POV-Ray's include files is named with \
+          the file; the errors after the first mostly follow from it). *Only blocker*: the \
+          scenes in which this is the only one, which building it would unblock as far as \
+          `check` goes.\n\n";
     s += "| blocker | scenes | only blocker |\n|---|---:|---:|\n";
     for (k, (n, only)) in sorted {
         let _ = writeln!(s, "| {k} | {n} | {only} |");

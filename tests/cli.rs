@@ -322,3 +322,42 @@ fn explain_prints_the_plan() {
     assert!(e.contains("reflection:       off"), "{e}");
     assert!(e.contains("shadow rays:      on"), "{e}");
 }
+
+#[test]
+fn check_names_each_unsupported_feature_once() {
+    let d = tempfile::tempdir().unwrap();
+    // agate three times (twice in one declaration-free object, once in a texture), a normal in
+    // the same object as an agate, a sky_sphere, and one feature inside an include.
+    scene(
+        d.path(),
+        "inc.inc",
+        "#declare T = texture { pigment { agate } }\n",
+    );
+    scene(
+        d.path(),
+        "many.pov",
+        "#include \"inc.inc\"\n\
+         camera { location <0, 1, -3> look_at 0 }\n\
+         sky_sphere { pigment { color rgb 1 } }\n\
+         sphere { 0, 1 texture { pigment { agate } normal { bumps 0.5 } } }\n\
+         sphere { 1, 1 pigment { agate } interior { media { } } }\n\
+         box { 0, 1 photons { target } }\n",
+    );
+    let o = prism(&["check", "many.pov"], d.path());
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert_no_panic(&o);
+    let last = e.lines().last().unwrap_or_default();
+    assert_eq!(
+        last, "unsupported features used: agate (3 places), sky_sphere, normal, media, photons",
+        "{e}"
+    );
+    // Each is reported as an error once, at its first use.
+    assert_eq!(
+        e.matches("`agate` pattern is not supported").count(),
+        1,
+        "{e}"
+    );
+    assert!(e.contains("inc.inc:1:"), "{e}");
+    assert!(e.contains("(and in 2 more places)"), "{e}");
+}

@@ -807,12 +807,26 @@ impl Evaluator<'_> {
                         "sky" => c.sky = ev.expect_vector("the sky vector")?,
                         "direction" => c.direction = ev.expect_vector("the direction")?,
                         "angle" => c.angle = Some(ev.expect_float("the field of view in degrees")?),
-                        "fisheye" | "ultra_wide_angle" | "omnimax" | "panoramic" | "cylinder"
-                        | "spherical" => {
-                            return Err(unsupported(k).feature(format!("{} camera", k.name)));
+                        // Reported, and the camera read on, so that check names every feature.
+                        "fisheye" | "ultra_wide_angle" | "omnimax" | "panoramic" | "spherical" => {
+                            ev.report(unsupported(k).feature(format!("{} camera", k.name)));
                         }
-                        "aperture" | "focal_point" | "blur_samples" => {
-                            return Err(unsupported(k).feature("focal blur"));
+                        "cylinder" => {
+                            ev.report(unsupported(k).feature("cylinder camera"));
+                            ev.expect_float("the cylinder camera's type")?;
+                        }
+                        "aperture" | "blur_samples" => {
+                            ev.report(unsupported(k).feature("focal blur"));
+                            ev.expect_float("a value")?;
+                            if k.name == "blur_samples"
+                                && let Some(Element::Expr(_)) = ev.peek()?
+                            {
+                                ev.expect_float("a value")?;
+                            }
+                        }
+                        "focal_point" => {
+                            ev.report(unsupported(k).feature("focal blur"));
+                            ev.expect_vector("the focal point")?;
                         }
                         _ => match ev.transform_modifier(k)? {
                             Some(t) => {
@@ -1013,11 +1027,15 @@ impl Evaluator<'_> {
                                 );
                             }
                         }
-                        "cylinder" => {
-                            return Err(unsupported(k).feature("cylinder light"));
+                        // Reported, and the light read on, so that check names every feature.
+                        "cylinder" => ev.report(unsupported(k).feature("cylinder light")),
+                        "media_interaction" | "media_attenuation" => {
+                            ev.report(unsupported(k));
+                            if let Some(Element::Expr(_)) = ev.peek()? {
+                                ev.expect_float("on or off")?;
+                            }
                         }
-                        "looks_like" | "projected_through" | "media_interaction"
-                        | "media_attenuation" | "photons" => {
+                        "looks_like" | "projected_through" | "photons" => {
                             return Err(unsupported(k));
                         }
                         _ => match ev.transform_modifier(k)? {

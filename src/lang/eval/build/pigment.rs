@@ -232,7 +232,7 @@ impl Evaluator<'_> {
                             ev.expect_colour("the quick colour")?;
                         }
                         name if UNSUPPORTED_PATTERNS.contains(&name) => {
-                            return Err(Diagnostic::error(
+                            ev.report(Diagnostic::error(
                                 "prism::unsupported::pattern",
                                 format!(
                                     "the `{name}` pattern is not supported by this build of Prism"
@@ -241,6 +241,11 @@ impl Evaluator<'_> {
                             .at(k.span, "not supported yet")
                             .feature(name)
                             .help("supported: checker, hexagon, brick, gradient, radial, marble, wood, bozo, spotted, granite and image_map"));
+                            // The pattern's own modifiers would only add errors of their own:
+                            // the rest of the block is skipped, and the statement reads on so
+                            // that check names every feature.
+                            while ev.next()?.is_some() {}
+                            return Ok(p);
                         }
                         _ => match ev.transform_modifier(k)? {
                             Some(t) => p.transform(&t),

@@ -1,12 +1,16 @@
-//! The syntax tree of a scene file: what `grammar/scene.pest` recognised, with the span of every
-//! node. It holds no scene types and no values: the evaluator gives it meaning. Bodies are shared
-//! (`Rc<[Element]>`) so the evaluator can walk a loop body or a macro many times without copying.
+//! What the interpreter reads from the token stream: *elements* (a keyword, an expression, the
+//! opening of a block, a comma, ...) and the expression trees inside them, each with its span.
+//! A block is read where it stands (`Evaluator::in_block` reads its items up to the matching
+//! `}`, wherever that token comes from), so an element never holds a block's contents. It holds
+//! no scene types and no values: the evaluator gives it meaning.
 
 use std::rc::Rc;
 
+use super::eval::value::Value;
+use super::lexer::Token;
 use super::source::Span;
 
-/// A sequence of elements: a file, a block's contents, a directive's body.
+/// Elements read ahead of time: a function's body, a mesh list's numbers.
 pub type Body = Rc<[Element]>;
 
 /// One item of a file or block, in the order written.
@@ -19,11 +23,10 @@ pub enum Element {
     Expr(Rc<Expr>),
     Comma(Span),
     Semicolon(Span),
-    /// `[ ... ]`, the entries of colour maps and similar lists.
+    /// `[`: the entries of colour maps and similar lists, read with `in_block` up to `]`.
     Bracket(Rc<Bracket>),
     /// `<1, 2, 3>, <4, 5, 6>, ...`: a run of plain number vectors in a mesh2 list.
     Numbers(Rc<NumberRun>),
-    Directive(Rc<Directive>),
 }
 
 /// Vectors of plain numbers, with the span of each.
@@ -43,7 +46,6 @@ impl Element {
             Element::Expr(e) => e.span(),
             Element::Comma(s) | Element::Semicolon(s) => *s,
             Element::Bracket(b) => b.span,
-            Element::Directive(d) => d.span,
         }
     }
 }
@@ -55,102 +57,35 @@ pub struct Keyword {
     pub span: Span,
 }
 
+/// `keyword {`: a block whose items follow in the token stream.
 #[derive(Debug)]
 pub struct Block {
     pub keyword: Keyword,
-    pub body: Body,
+    /// The keyword and the `{`.
     pub span: Span,
 }
 
+/// `[`: a bracketed list whose items follow in the token stream.
 #[derive(Debug)]
 pub struct Bracket {
-    pub body: Body,
     pub span: Span,
 }
 
-#[derive(Debug)]
-pub struct Directive {
-    pub kind: DirectiveKind,
-    pub span: Span,
-    /// The span of `#name` alone, for errors about the directive itself.
-    pub head: Span,
-}
-
-#[derive(Debug)]
-pub enum DirectiveKind {
-    Declare {
-        local: bool,
-        target: LValue,
-        value: DeclValue,
-    },
-    Undef(Name),
-    If {
-        branches: Vec<(Expr, Body)>,
-        otherwise: Option<Body>,
-    },
-    IfDef {
-        negate: bool,
-        name: LValue,
-        then: Body,
-        otherwise: Option<Body>,
-    },
-    While {
-        cond: Expr,
-        body: Body,
-    },
-    For {
-        var: Name,
-        from: Expr,
-        to: Expr,
-        step: Option<Expr>,
-        body: Body,
-    },
-    Switch {
-        value: Expr,
-        clauses: Vec<SwitchClause>,
-        otherwise: Option<Body>,
-    },
-    Macro(Rc<MacroDef>),
-    Include(Expr),
-    Version(Expr),
-    Message {
-        level: MessageLevel,
-        text: Expr,
-    },
-    Default(Body),
-    Break,
-    /// `#word` that is no directive Prism knows.
-    Unknown(Name),
-    /// POV-Ray's `#fopen`, `#fclose`, `#read`, `#write`: parsed, refused when run.
-    FileIo(Name),
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum MessageLevel {
-    Debug,
-    Warning,
-    Error,
-}
-
-#[derive(Debug)]
-pub struct SwitchClause {
-    pub test: SwitchTest,
-    pub body: Body,
-    pub span: Span,
-}
-
-#[derive(Debug)]
-pub enum SwitchTest {
-    Case(Expr),
-    Range(Expr, Expr),
-}
-
+/// A macro: its body is a stretch of tokens, read again wherever it is called.
 #[derive(Debug)]
 pub struct MacroDef {
     pub name: Name,
     pub params: Vec<MacroParam>,
-    pub body: Body,
+    pub body: TokenRange,
     pub span: Span,
+}
+
+/// Tokens `start..end` of a file's tokens.
+#[derive(Clone, Debug)]
+pub struct TokenRange {
+    pub tokens: Rc<[Token]>,
+    pub start: usize,
+    pub end: usize,
 }
 
 #[derive(Debug)]
@@ -174,34 +109,22 @@ pub struct LValue {
     pub indices: Vec<Expr>,
 }
 
-#[derive(Debug)]
-pub enum DeclValue {
-    Block(Rc<Block>),
-    Expr(Expr),
-    Array(ArrayDecl),
-    Function(Rc<FunctionDef>),
-}
-
 /// `function(a, b) { body }`; without parameters the body reads `x`, `y`, `z`.
 #[derive(Debug)]
 pub struct FunctionDef {
     pub params: Vec<Name>,
-    pub body: Body,
+    pub body: FunctionBody,
     pub span: Span,
 }
 
 #[derive(Debug)]
-pub struct ArrayDecl {
-    pub dims: Vec<Expr>,
-    pub items: Option<Vec<ArrayItem>>,
-    pub span: Span,
-}
-
-#[derive(Debug)]
-pub enum ArrayItem {
-    Nested(Vec<ArrayItem>, Span),
-    Block(Rc<Block>),
+pub enum FunctionBody {
+    /// One float expression of the parameters.
     Expr(Expr),
+    /// `internal(N)`: one of POV-Ray's built-in functions.
+    Internal,
+    /// Anything else: a pattern, a pigment, a vector function.
+    Other,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -311,19 +234,21 @@ pub enum Expr {
     Literal(LiteralVector, Span),
     Colour(Vec<ColourPart>, Span),
     Const(Constant, Span),
-    /// A declared name, possibly indexed.
+    /// A name not declared where it was read (or a function's parameter), possibly indexed.
     Ident(Name, Vec<Expr>, Span),
+    /// A declared name, with the value it had where it was read: POV-Ray evaluates a name as
+    /// it reads it, so a macro's local, read as the macro's last token, keeps its value after
+    /// the macro's scope ends.
+    Value(Name, Rc<Value>, Vec<Expr>, Span),
     /// A built-in function: `sin(x)`.
     Builtin(&'static str, Vec<Arg>, Span),
-    /// A macro call: `Ball(P, 0.5)`.
+    /// A call of a declared function: `F(1, 2)`. (Macro calls are expanded where they stand.)
     Call(Name, Vec<Arg>, Span),
     Unary(UnaryOp, Box<Expr>, Span),
     Binary(BinaryOp, Box<Expr>, Box<Expr>, Span),
     Ternary(Box<Expr>, Box<Expr>, Box<Expr>, Span),
     /// `.x`, `.red`, ...
     Member(Box<Expr>, Name, Span),
-    /// A directive where only a value may stand.
-    Misplaced(Rc<Directive>),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -332,18 +257,16 @@ pub struct LiteralVector {
     pub values: [f64; 5],
 }
 
-/// An argument of a call: an expression, or a block such as `texture { .. }` (macros only).
+/// An argument of a built-in or a declared function.
 #[derive(Debug)]
 pub enum Arg {
     Expr(Expr),
-    Block(Rc<Block>),
 }
 
 impl Arg {
     pub fn span(&self) -> Span {
         match self {
             Arg::Expr(e) => e.span(),
-            Arg::Block(b) => b.span,
         }
     }
 }
@@ -358,13 +281,13 @@ impl Expr {
             | Expr::Colour(_, s)
             | Expr::Const(_, s)
             | Expr::Ident(_, _, s)
+            | Expr::Value(_, _, _, s)
             | Expr::Builtin(_, _, s)
             | Expr::Call(_, _, s)
             | Expr::Unary(_, _, s)
             | Expr::Binary(_, _, _, s)
             | Expr::Ternary(_, _, _, s)
             | Expr::Member(_, _, s) => *s,
-            Expr::Misplaced(d) => d.span,
         }
     }
 }

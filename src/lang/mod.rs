@@ -4,6 +4,8 @@
 pub mod ast;
 pub mod diagnostic;
 pub mod eval;
+pub mod keywords;
+pub mod lexer;
 pub mod library;
-pub mod parser;
+pub mod lists;
 pub mod source;

@@ -22,8 +22,12 @@ impl Span {
         }
     }
 
-    /// The smallest span covering both (they must be in the same file).
+    /// The smallest span covering both; `self` alone when they are in different files (a value
+    /// whose tokens came from a macro in another file).
     pub fn to(self, other: Span) -> Span {
+        if self.file != other.file {
+            return self;
+        }
         Span {
             file: self.file,
             start: self.start.min(other.start),

@@ -352,7 +352,7 @@ impl Evaluator<'_> {
                         Ok(())
                     }
                     "background" => {
-                        self.scene.background = self.in_block(&b.body, |ev| {
+                        self.scene.background = self.in_block(b, |ev| {
                             let c = ev.expect_colour("the background colour")?;
                             ev.expect_end("background")?;
                             Ok(c)
@@ -406,7 +406,6 @@ impl Evaluator<'_> {
                 "a list of vectors cannot stand on its own here",
             )
             .at(n.span, "vectors where a statement is expected")),
-            Element::Directive(_) => unreachable!("the cursor runs directives"),
         }
     }
 
@@ -489,18 +488,6 @@ impl Evaluator<'_> {
             },
             _ => return Err(self.unknown_statement(&b.keyword)),
         })
-    }
-
-    /// An element where a value is expected.
-    pub(super) fn element_value(&mut self, el: &Element) -> EResult<Value> {
-        match el {
-            Element::Expr(e) => self.eval(e),
-            Element::Block(b) => self.block_value(b),
-            other => Err(
-                Diagnostic::error("prism::eval::expected_value", "expected a value")
-                    .at(other.span(), "not a value"),
-            ),
-        }
     }
 
     // -----------------------------------------------------------------------------------------
@@ -724,7 +711,7 @@ impl Evaluator<'_> {
     }
 
     pub(super) fn transform_block(&mut self, b: &Block) -> EResult<Transform> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut t = Transform::IDENTITY;
             // POV-Ray 3.7: `inverse` anywhere in the block inverts the whole block.
             let mut inverse = false;
@@ -780,7 +767,7 @@ impl Evaluator<'_> {
     // -----------------------------------------------------------------------------------------
 
     fn camera_block(&mut self, b: &Block, base: Option<CameraSpec>) -> EResult<CameraSpec> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut c = base.unwrap_or_default();
             let mut first = true;
             while let Some(el) = ev.next()? {
@@ -843,7 +830,7 @@ impl Evaluator<'_> {
     }
 
     fn light_block(&mut self, b: &Block, base: Option<Light>) -> EResult<Light> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut light = match base {
                 Some(l) => l,
                 None => {
@@ -1079,7 +1066,7 @@ impl Evaluator<'_> {
     }
 
     fn global_settings(&mut self, b: &Block) -> EResult<()> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             while let Some(el) = ev.next()? {
                 match &el {
                     Element::Keyword(k) => match k.name {
@@ -1150,7 +1137,7 @@ impl Evaluator<'_> {
         let k = b.keyword.name;
         let src = SourceRef(b.span);
         if k == "object" {
-            return self.in_block(&b.body, |ev| {
+            return self.in_block(b, |ev| {
                 // `object { sphere { ... } modifiers }`: an object written out in place.
                 if matches!(ev.peek()?, Some(Element::Block(inner)) if is_object_keyword(inner.keyword.name))
                 {
@@ -1191,7 +1178,7 @@ impl Evaluator<'_> {
         if k == "mesh2" {
             return Ok(ObjectOrLight::Object(Box::new(self.mesh2_block(b)?)));
         }
-        let obj = self.in_block(&b.body, |ev| {
+        let obj = self.in_block(b, |ev| {
             let mut obj = match k {
                 "sphere" => {
                     let c = ev.expect_vector("the sphere's centre")?;
@@ -1442,7 +1429,7 @@ impl Evaluator<'_> {
                         "bounded_by" => {
                             // A bounding hint for POV-Ray's own intersection tests; Prism
                             // builds its own bounds. The contents are read and dropped.
-                            self.in_block(&b.body, |ev| {
+                            self.in_block(b, |ev| {
                                 while let Some(el) = ev.next()? {
                                     if let Element::Block(inner) = &el
                                         && is_object_keyword(inner.keyword.name)
@@ -1557,7 +1544,7 @@ impl Evaluator<'_> {
     /// A `material` block: `[MATERIAL_IDENTIFIER] [texture { ... }] [interior { ... }]`. An
     /// interior block modifies `interior` (the object's, or the declared material's).
     fn material_value(&mut self, b: &Block, interior: Option<Interior>) -> EResult<Material> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut m = Material {
                 texture: None,
                 interior,
@@ -1592,15 +1579,7 @@ impl Evaluator<'_> {
     // -----------------------------------------------------------------------------------------
 
     pub(super) fn texture_block(&mut self, b: &Block, base: Option<Texture>) -> EResult<Texture> {
-        // A patterned texture (`texture { gradient x texture_map { ... } }`) starts with its
-        // pattern, which would otherwise be reported as not valid in a texture.
-        if let Some(map) = b.body.iter().find_map(|el| match el {
-            Element::Block(m) if m.keyword.name == "texture_map" => Some(m),
-            _ => None,
-        }) {
-            return Err(unsupported(&map.keyword));
-        }
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut t = base.unwrap_or_else(|| Texture {
                 pigment: ev.defaults.pigment.clone().unwrap_or_default(),
                 finish: ev.defaults.finish,
@@ -1634,6 +1613,24 @@ impl Evaluator<'_> {
                             ));
                         }
                     },
+                    // A patterned texture (`texture { gradient x texture_map { ... } }`)
+                    // starts with its pattern: reported as the texture_map it leads to, with
+                    // the rest of the block skipped.
+                    Element::Keyword(k) if was_first && pigment::is_pattern_keyword(k.name) => {
+                        let mut map = None;
+                        while let Some(el) = ev.next()? {
+                            if let Element::Block(bb) = &el
+                                && bb.keyword.name == "texture_map"
+                            {
+                                map.get_or_insert(bb.keyword);
+                            }
+                        }
+                        ev.report(match map {
+                            Some(m) => unsupported(&m),
+                            None => unsupported(k).feature("texture_map"),
+                        });
+                        return Ok(t);
+                    }
                     Element::Keyword(k) => match ev.transform_modifier(k)? {
                         Some(m) => t.transform(&m),
                         None => {
@@ -1677,7 +1674,7 @@ impl Evaluator<'_> {
     }
 
     pub(super) fn finish_block(&mut self, b: &Block, base: Finish) -> EResult<Finish> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut f = base;
             let mut first = true;
             while let Some(el) = ev.next()? {
@@ -1751,7 +1748,7 @@ impl Evaluator<'_> {
 
     /// `reflection { [min,] max [fresnel [on]] [falloff F] [exponent E] [metallic [M]] }`.
     fn reflection_block(&mut self, b: &Block, base: Reflection) -> EResult<Reflection> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut r = base;
             let mut colours = Vec::new();
             while let Some(el) = ev.next()? {
@@ -1804,7 +1801,7 @@ impl Evaluator<'_> {
     }
 
     pub(super) fn interior_block(&mut self, b: &Block, base: Interior) -> EResult<Interior> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut i = base;
             let mut first = true;
             while let Some(el) = ev.next()? {
@@ -1888,7 +1885,6 @@ pub(super) fn describe(el: &Element) -> String {
         Element::Semicolon(_) => "`;`".into(),
         Element::Bracket(_) => "a `[ ... ]` entry".into(),
         Element::Numbers(_) => "a list of vectors".into(),
-        Element::Directive(_) => "a directive".into(),
     }
 }
 

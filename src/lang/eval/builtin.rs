@@ -61,6 +61,9 @@ impl Evaluator<'_> {
         // Functions whose argument is a name, not a value.
         match name {
             "defined" => {
+                if let Arg::Expr(Expr::Value(..)) = &args[0] {
+                    return Ok(Value::Float(1.0));
+                }
                 let Arg::Expr(Expr::Ident(n, indices, _)) = &args[0] else {
                     return Err(Diagnostic::error(
                         "prism::eval::function_arguments",
@@ -89,13 +92,7 @@ impl Evaluator<'_> {
                     .at(args[0].span(), "indexed"));
                 }
                 let (from, to) = (self.farg(args, 1)?, self.farg(args, 2)?);
-                let Arg::Expr(body) = &args[3] else {
-                    return Err(Diagnostic::error(
-                        "prism::eval::expected_float",
-                        "expected an expression",
-                    )
-                    .at(args[3].span(), "not an expression"));
-                };
+                let Arg::Expr(body) = &args[3];
                 let scope_depth = self.scopes.depth();
                 self.scopes.push();
                 let mut acc = if name == "sum" { 0.0 } else { 1.0 };
@@ -410,29 +407,18 @@ impl Evaluator<'_> {
     fn arg_value(&mut self, a: &Arg) -> EResult<Value> {
         match a {
             Arg::Expr(e) => self.eval(e),
-            Arg::Block(b) => self.block_value(b),
         }
     }
 
     fn farg(&mut self, args: &[Arg], i: usize) -> EResult<f64> {
         match &args[i] {
             Arg::Expr(e) => self.float(e, "this argument"),
-            Arg::Block(b) => Err(Diagnostic::error(
-                "prism::eval::expected_float",
-                format!("expected a float, found a `{}` block", b.keyword.name),
-            )
-            .at(b.span, "not a number")),
         }
     }
 
     fn varg(&mut self, args: &[Arg], i: usize) -> EResult<DVec3> {
         match &args[i] {
             Arg::Expr(e) => self.vector(e, "this argument"),
-            Arg::Block(b) => Err(Diagnostic::error(
-                "prism::eval::expected_vector",
-                format!("expected a vector, found a `{}` block", b.keyword.name),
-            )
-            .at(b.span, "not a vector")),
         }
     }
 
@@ -445,11 +431,6 @@ impl Evaluator<'_> {
     fn sarg(&mut self, args: &[Arg], i: usize) -> EResult<String> {
         match &args[i] {
             Arg::Expr(e) => self.string(e, "this argument"),
-            Arg::Block(b) => Err(Diagnostic::error(
-                "prism::eval::expected_string",
-                format!("expected a string, found a `{}` block", b.keyword.name),
-            )
-            .at(b.span, "not a string")),
         }
     }
 }

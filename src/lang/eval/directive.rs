@@ -1,15 +1,20 @@
-//! Directives: `#declare`, `#local`, `#undef`, `#if`, `#ifdef`, `#while`, `#for`, `#switch`,
-//! `#macro` and macro calls, `#include`, `#version`, `#debug`/`#warning`/`#error`, `#default`,
-//! `#break`. Each pushes frames for the cursor to walk, or changes the scopes; none of them
-//! re-parses text.
+//! Directives, run where they stand in the token stream: `#declare`, `#local`, `#undef`,
+//! `#if`/`#elseif`/`#else`/`#end`, `#ifdef`, `#ifndef`, `#while`, `#for`, `#switch`/`#case`/
+//! `#range`/`#break` (falling through from case to case, as POV-Ray does), `#macro`,
+//! `#include`, `#version`, `#debug`/`#warning`/`#error`, `#default`. A conditional reads on into
+//! the branch taken and skips the others' tokens unread; a loop goes back to its own tokens at
+//! `#end`; a macro is a stretch of tokens, read again where it is called.
 
 use std::rc::Rc;
 use std::sync::Arc;
 
+use super::cursor::{Cond, OpenCond, SourceKind, describe_token, unclosed};
+use super::read::MacroArg;
 use super::value::{Array, Value, truthy};
-use super::{EResult, Evaluator, FrameKind};
+use super::{EResult, Evaluator};
 use crate::lang::ast::*;
 use crate::lang::diagnostic::Diagnostic;
+use crate::lang::lexer::{Tok, Token};
 use crate::lang::source::Span;
 
 /// The most elements an array may hold (each takes 48 bytes).
@@ -25,155 +30,843 @@ const DIRECTIVES: &[&str] = &[
 ];
 
 impl Evaluator<'_> {
-    pub(super) fn directive(&mut self, d: &Rc<Directive>) -> EResult<()> {
-        match &d.kind {
-            DirectiveKind::Declare {
-                local,
-                target,
-                value,
-            } => {
-                let v = self.decl_value(value)?;
-                self.assign(*local, target, v)
-            }
-            DirectiveKind::Undef(name) => {
+    /// Runs the directive whose `#word` token was just read.
+    pub(super) fn directive(&mut self, t: Token) -> EResult<()> {
+        let Tok::Directive(word) = &t.tok else {
+            unreachable!("a directive token");
+        };
+        let head = t.span;
+        let r = self.run_directive(word, head);
+        if r.is_err()
+            && matches!(
+                &**word,
+                "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro"
+            )
+        {
+            // A directive whose head is wrong: its body is not read either.
+            let _ = self.skip_to(&["end"]);
+        }
+        r
+    }
+
+    fn run_directive(&mut self, word: &Rc<str>, head: Span) -> EResult<()> {
+        match &**word {
+            "declare" => self.declare(false, head),
+            "local" => self.declare(true, head),
+            "undef" => {
+                let name = self.directive_name("#undef")?;
                 self.scopes.undef(&name.text);
                 Ok(())
             }
-            DirectiveKind::If {
-                branches,
-                otherwise,
-            } => {
-                for (cond, body) in branches {
-                    if self.condition(cond)? {
-                        self.push_frame(body.clone(), FrameKind::Branch);
-                        return Ok(());
-                    }
-                }
-                if let Some(body) = otherwise {
-                    self.push_frame(body.clone(), FrameKind::Branch);
-                }
-                Ok(())
+            "if" => {
+                let c = self.paren_condition("#if")?;
+                self.branch(c, head)
             }
-            DirectiveKind::IfDef {
-                negate,
-                name,
-                then,
-                otherwise,
-            } => {
-                let defined = self.is_defined(name)?;
-                if defined != *negate {
-                    self.push_frame(then.clone(), FrameKind::Branch);
-                } else if let Some(body) = otherwise {
-                    self.push_frame(body.clone(), FrameKind::Branch);
-                }
-                Ok(())
+            "ifdef" | "ifndef" => {
+                let target = self.paren_lvalue(word)?;
+                let defined = self.is_defined(&target)?;
+                self.branch(defined == (&**word == "ifdef"), head)
             }
-            DirectiveKind::While { cond, body } => {
-                if self.condition(cond)? {
-                    self.count_iteration(d.head)?;
-                    self.push_frame(body.clone(), FrameKind::While(d.clone()));
-                }
-                Ok(())
-            }
-            DirectiveKind::For {
-                var,
-                from,
-                to,
-                step,
-                body,
-            } => {
-                let start = self.float(from, "the loop's start")?;
-                let end = self.float(to, "the loop's end")?;
-                let step = match step {
-                    Some(s) => self.float(s, "the loop's step")?,
-                    None => 1.0,
-                };
-                if step == 0.0 {
-                    return Err(Diagnostic::error(
-                        "prism::directive::zero_step",
-                        "a `#for` loop's step cannot be 0",
-                    )
-                    .at(step_span(step_expr(d)), "this step")
-                    .help("use a positive step to count up, a negative one to count down"));
-                }
-                self.set_loop_var(&var.text, start);
-                if for_continues(start, end, step) {
-                    self.count_iteration(d.head)?;
-                    self.push_frame(
-                        body.clone(),
-                        FrameKind::For {
-                            var: var.text.clone(),
-                            end,
-                            step,
-                            span: d.head,
-                        },
-                    );
-                }
-                Ok(())
-            }
-            DirectiveKind::Switch {
-                value,
-                clauses,
-                otherwise,
-            } => self.switch(value, clauses, otherwise.as_ref()),
-            DirectiveKind::Macro(def) => {
-                self.scopes
-                    .declare(&def.name.text, Value::Macro(def.clone()));
-                Ok(())
-            }
-            DirectiveKind::Include(e) => self.include(e, d.span),
-            DirectiveKind::Version(e) => {
-                let v = self.float(e, "the version")?;
+            "elseif" | "else" => self.else_branch(word, head),
+            "end" => self.end(head),
+            "while" => self.while_loop(head),
+            "for" => self.for_loop(head),
+            "switch" => self.switch(head),
+            "case" | "range" => self.case_fall_through(word, head),
+            "break" => self.break_out(head),
+            "macro" => self.define_macro(head),
+            "include" => self.include(head),
+            "version" => {
+                let e = self.parse_expr()?;
+                let v = self.float(&e, "the version")?;
+                self.optional_semicolon();
                 self.scene.settings.language_version = Some(v);
                 Ok(())
             }
-            DirectiveKind::Message { level, text } => {
-                let s = self.string(text, "the message")?;
-                match level {
-                    MessageLevel::Debug => {
+            "debug" | "warning" | "error" => {
+                let e = self.parse_expr()?;
+                let s = self.string(&e, "the message")?;
+                match &**word {
+                    "debug" => {
                         if self.options.echo_debug {
                             eprint!("{s}");
                         }
                         self.debug_output.push_str(&s);
                         Ok(())
                     }
-                    MessageLevel::Warning => {
+                    "warning" => {
                         self.warn(
                             Diagnostic::warning(
                                 "prism::directive::warning",
                                 s.trim_end().to_string(),
                             )
-                            .at(d.head, "#warning"),
+                            .at(head, "#warning"),
                         );
                         Ok(())
                     }
-                    MessageLevel::Error => Err(Diagnostic::error(
+                    _ => Err(Diagnostic::error(
                         "prism::directive::error_directive",
                         s.trim_end().to_string(),
                     )
-                    .at(d.head, "the scene stopped here with #error")),
+                    .at(head, "the scene stopped here with #error")),
                 }
             }
-            DirectiveKind::Default(body) => self.default_directive(body),
-            DirectiveKind::Break => self.break_out(d.head),
-            DirectiveKind::Unknown(name) => Err(unknown_directive(name, d.head)),
-            DirectiveKind::FileIo(name) => Err(Diagnostic::error(
+            "default" => self.default_directive(head),
+            "fopen" | "fclose" | "read" | "write" => Err(Diagnostic::error(
                 "prism::unsupported::directive",
-                format!("`#{}` is a POV-Ray directive Prism does not support", name.text),
+                format!("`#{word}` is a POV-Ray directive Prism does not support"),
             )
-            .at(d.head, "file input and output are not supported")
-            .feature(format!("#{}", name.text))
+            .at(head, "file input and output are not supported")
+            .feature(format!("#{word}"))
             .help("a scene cannot read or write files in Prism; declare the data in the scene or an #include file")),
+            _ => {
+                // POV-Ray's message streams take a string (`#render "text"`): read with it.
+                if matches!(self.raw_peek().map(|t| &t.tok), Some(Tok::Str(_))) {
+                    self.raw_advance();
+                }
+                Err(unknown_directive(word, head))
+            }
         }
     }
 
-    fn decl_value(&mut self, value: &DeclValue) -> EResult<Value> {
-        match value {
-            DeclValue::Expr(e) => self.eval(e),
-            DeclValue::Block(b) => self.block_value(b),
-            DeclValue::Array(a) => self.array_value(a),
-            DeclValue::Function(f) => Ok(Value::Function(f.clone())),
+    fn optional_semicolon(&mut self) {
+        if self.next_is_op(";") {
+            self.raw_advance();
         }
+    }
+
+    /// A name after a directive: `#undef Name`, `#declare Name`.
+    fn directive_name(&mut self, what: &str) -> EResult<Name> {
+        match self.raw_next() {
+            Some(Token {
+                tok: Tok::Ident(w),
+                span,
+            }) => Ok(Name {
+                text: w,
+                span,
+                reserved: false,
+            }),
+            Some(Token {
+                tok: Tok::Reserved(w),
+                span,
+            }) => Ok(Name {
+                text: w.into(),
+                span,
+                reserved: true,
+            }),
+            Some(t) => Err(Diagnostic::error(
+                "prism::parse::syntax",
+                format!(
+                    "expected a name after `{what}`, found {}",
+                    describe_token(&t)
+                ),
+            )
+            .at(t.span, "a name is expected here")
+            .help(format!("write `{what} Name`"))),
+            None => Err(Diagnostic::error(
+                "prism::parse::syntax",
+                format!("expected a name after `{what}`, found the end of the file"),
+            )
+            .at(self.end_of_input(), "the file ends here")),
+        }
+    }
+
+    /// `Name` or `Name[i][j]`.
+    fn lvalue(&mut self, what: &str) -> EResult<LValue> {
+        let name = self.directive_name(what)?;
+        let mut indices = Vec::new();
+        while self.next_is_op("[") {
+            self.raw_advance();
+            indices.push(self.parse_full_expr(1)?);
+            self.expect_op("]", "to close the index")?;
+        }
+        Ok(LValue { name, indices })
+    }
+
+    /// `(condition)` after `#if`, `#elseif` or `#while`.
+    fn paren_condition(&mut self, _what: &str) -> EResult<bool> {
+        self.expect_op("(", "before the directive's condition")?;
+        let e = self.parse_full_expr(1)?;
+        self.expect_op(")", "to close the directive's condition")?;
+        self.condition(&e)
+    }
+
+    fn paren_lvalue(&mut self, word: &str) -> EResult<LValue> {
+        self.expect_op("(", &format!("after `#{word}`"))?;
+        let target = self.lvalue(&format!("#{word} ("))?;
+        self.expect_op(")", &format!("to close `#{word}`"))?;
+        Ok(target)
+    }
+
+    fn open_cond(&mut self, cond: Cond, head: Span) {
+        let source = self.streams.len() - 1;
+        self.conds.push(OpenCond { cond, source, head });
+    }
+
+    /// The innermost open conditional, if it was opened in the current source.
+    fn top_cond(&self) -> Option<&OpenCond> {
+        self.conds
+            .last()
+            .filter(|c| c.source + 1 == self.streams.len())
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Conditionals
+    // -----------------------------------------------------------------------------------------
+
+    /// After an `#if`'s condition: reads on into the branch taken, skipping the others.
+    fn branch(&mut self, taken: bool, head: Span) -> EResult<()> {
+        if taken {
+            self.open_cond(Cond::If, head);
+            return Ok(());
+        }
+        loop {
+            let Some(t) = self.skip_to(&["elseif", "else", "end"]) else {
+                return Err(unclosed(head));
+            };
+            match &t.tok {
+                Tok::Directive(w) if &**w == "elseif" => {
+                    if self.paren_condition("#elseif")? {
+                        self.open_cond(Cond::If, head);
+                        return Ok(());
+                    }
+                }
+                Tok::Directive(w) if &**w == "else" => {
+                    self.open_cond(Cond::If, head);
+                    return Ok(());
+                }
+                _ => return Ok(()),
+            }
+        }
+    }
+
+    /// `#else` or `#elseif` met while reading a branch: the branch ends, and the rest of the
+    /// `#if` is skipped. In a `#switch` case, `#else` falls through.
+    fn else_branch(&mut self, word: &str, head: Span) -> EResult<()> {
+        match self.top_cond().map(|c| (c.cond.clone(), c.head)) {
+            Some((Cond::If, open)) => {
+                self.conds.pop();
+                self.skip_to_end(open)
+            }
+            Some((Cond::Switch, _)) if word == "else" => Ok(()),
+            _ => Err(stray(word, head)),
+        }
+    }
+
+    fn end(&mut self, head: Span) -> EResult<()> {
+        let Some(c) = self.top_cond().cloned() else {
+            return Err(stray("end", head));
+        };
+        self.conds.pop();
+        match c.cond {
+            Cond::If | Cond::Switch => Ok(()),
+            Cond::While { start } => {
+                // Back to the `#while`'s condition, read again.
+                self.set_source_pos(start);
+                self.while_test(c.head)
+            }
+            Cond::For {
+                var,
+                end,
+                step,
+                body,
+            } => {
+                let current = match self.scopes.get(&var) {
+                    Some(Value::Float(f)) => f,
+                    Some(other) => {
+                        return Err(Diagnostic::error(
+                            "prism::eval::type",
+                            format!("the `#for` variable `{var}` became {}", other.kind()),
+                        )
+                        .at(c.head, "this loop")
+                        .help("do not redeclare a loop's variable as another kind of value"));
+                    }
+                    None => {
+                        return Err(Diagnostic::error(
+                            "prism::eval::undeclared",
+                            format!("the `#for` variable `{var}` was undefined inside its loop"),
+                        )
+                        .at(c.head, "this loop"));
+                    }
+                };
+                let next = current + step;
+                self.set_loop_var(&var, next);
+                if for_continues(next, end, step) {
+                    self.count_iteration(c.head)?;
+                    self.set_source_pos(body);
+                    self.open_cond(
+                        Cond::For {
+                            var,
+                            end,
+                            step,
+                            body,
+                        },
+                        c.head,
+                    );
+                }
+                Ok(())
+            }
+        }
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Loops
+    // -----------------------------------------------------------------------------------------
+
+    fn while_loop(&mut self, head: Span) -> EResult<()> {
+        self.while_test(head)
+    }
+
+    /// A `#while`'s condition, at the position `#end` comes back to: reads on into the body or
+    /// skips it.
+    fn while_test(&mut self, head: Span) -> EResult<()> {
+        let start = self.source_pos();
+        if self.paren_condition("#while")? {
+            self.count_iteration(head)?;
+            self.open_cond(Cond::While { start }, head);
+            Ok(())
+        } else {
+            self.skip_to_end(head)
+        }
+    }
+
+    fn for_loop(&mut self, head: Span) -> EResult<()> {
+        self.expect_op("(", "after `#for`")?;
+        let var = self.directive_name("#for (")?;
+        self.expect_op(",", "after the loop's variable")?;
+        let from = self.parse_full_expr(1)?;
+        let start = self.float(&from, "the loop's start")?;
+        self.expect_op(",", "after the loop's start")?;
+        let to = self.parse_full_expr(1)?;
+        let end = self.float(&to, "the loop's end")?;
+        let step = if self.next_token_is_comma()? {
+            self.raw_advance();
+            let s = self.parse_full_expr(1)?;
+            let v = self.float(&s, "the loop's step")?;
+            if v == 0.0 {
+                return Err(Diagnostic::error(
+                    "prism::directive::zero_step",
+                    "a `#for` loop's step cannot be 0",
+                )
+                .at(s.span(), "this step")
+                .help("use a positive step to count up, a negative one to count down"));
+            }
+            v
+        } else {
+            1.0
+        };
+        self.expect_op(")", "to close `#for`")?;
+        let var = var.text;
+        self.set_loop_var(&var, start);
+        if for_continues(start, end, step) {
+            self.count_iteration(head)?;
+            let body = self.source_pos();
+            self.open_cond(
+                Cond::For {
+                    var,
+                    end,
+                    step,
+                    body,
+                },
+                head,
+            );
+            Ok(())
+        } else {
+            self.skip_to_end(head)
+        }
+    }
+
+    fn next_token_is_comma(&mut self) -> EResult<bool> {
+        Ok(self.token_peek()?.is_some_and(|t| t.is_op(",")))
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // #switch
+    // -----------------------------------------------------------------------------------------
+
+    /// Reads on from the first `#case` or `#range` that matches (or `#else`), and from there
+    /// through the next cases to a `#break` or the `#end`, as POV-Ray does.
+    fn switch(&mut self, head: Span) -> EResult<()> {
+        self.expect_op("(", "after `#switch`")?;
+        let e = self.parse_full_expr(1)?;
+        let v = self.float(&e, "the #switch value")?;
+        self.expect_op(")", "to close `#switch`'s value")?;
+        loop {
+            let Some(t) = self.skip_to(&["case", "range", "else", "end"]) else {
+                return Err(unclosed(head));
+            };
+            let Tok::Directive(w) = &t.tok else {
+                unreachable!("skip_to stops at directives");
+            };
+            let matched = match &**w {
+                "case" => {
+                    self.expect_op("(", "after `#case`")?;
+                    let c = self.parse_full_expr(1)?;
+                    let c = self.float(&c, "a #case value")?;
+                    self.expect_op(")", "to close `#case`")?;
+                    (c - v).abs() < 1e-10
+                }
+                "range" => {
+                    self.expect_op("(", "after `#range`")?;
+                    let lo = self.parse_full_expr(1)?;
+                    let lo = self.float(&lo, "a #range bound")?;
+                    self.expect_op(",", "between `#range`'s bounds")?;
+                    let hi = self.parse_full_expr(1)?;
+                    let hi = self.float(&hi, "a #range bound")?;
+                    self.expect_op(")", "to close `#range`")?;
+                    lo <= v && v <= hi
+                }
+                "else" => true,
+                _ => return Ok(()),
+            };
+            if matched {
+                self.open_cond(Cond::Switch, head);
+                return Ok(());
+            }
+        }
+    }
+
+    /// A `#case` or `#range` met while reading a matched case: falls through (its test is read
+    /// and not used).
+    fn case_fall_through(&mut self, word: &str, head: Span) -> EResult<()> {
+        if !matches!(self.top_cond().map(|c| &c.cond), Some(Cond::Switch)) {
+            return Err(stray(word, head));
+        }
+        self.expect_op("(", &format!("after `#{word}`"))?;
+        self.parse_full_expr(1)?;
+        if word == "range" {
+            self.expect_op(",", "between `#range`'s bounds")?;
+            self.parse_full_expr(1)?;
+        }
+        self.expect_op(")", &format!("to close `#{word}`"))?;
+        Ok(())
+    }
+
+    /// `#break`: leaves the innermost `#switch` case or loop of this source, skipping to its
+    /// `#end`; outside any, in a macro, it returns from the macro.
+    fn break_out(&mut self, head: Span) -> EResult<()> {
+        let n = self.streams.len();
+        let target = self.conds.iter().rposition(|c| {
+            c.source + 1 == n
+                && matches!(c.cond, Cond::Switch | Cond::While { .. } | Cond::For { .. })
+        });
+        if let Some(i) = target {
+            // Skip to the `#end` of each conditional inside the target, then the target's.
+            while self.conds.len() > i {
+                let c = self.conds.pop().expect("counted");
+                self.skip_to_end(c.head)?;
+            }
+            return Ok(());
+        }
+        if matches!(
+            self.streams.last().map(|s| &s.kind),
+            Some(SourceKind::Macro { .. })
+        ) {
+            // Drop the conditionals of the macro and the rest of its tokens.
+            while self.top_cond().is_some() {
+                self.conds.pop();
+            }
+            if let Some(s) = self.streams.last_mut() {
+                s.pos = s.end;
+            }
+            return Ok(());
+        }
+        Err(Diagnostic::error(
+            "prism::directive::break_outside",
+            "`#break` outside a `#switch`, `#while` or `#for`",
+        )
+        .at(head, "nothing to break out of")
+        .help("`#break` ends a #case, a #range or a loop"))
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // #declare, arrays, functions
+    // -----------------------------------------------------------------------------------------
+
+    fn declare(&mut self, local: bool, head: Span) -> EResult<()> {
+        // POV-Ray 3.7: `#declare deprecated [once] "message" Name = ...`
+        if self.raw_peek().is_some_and(|t| t.is_reserved("deprecated")) {
+            self.raw_advance();
+            if self.raw_peek().is_some_and(|t| t.is_reserved("once")) {
+                self.raw_advance();
+            }
+            let msg = self.parse_expr()?;
+            self.string(&msg, "the deprecation message")?;
+        }
+        let what = if local { "#local" } else { "#declare" };
+        let target = self.lvalue(what)?;
+        if !self.next_is_op("=") {
+            let end = self.end_of_input();
+            let span = self.raw_peek().map_or(end, |t| t.span);
+            return Err(Diagnostic::error(
+                "prism::parse::syntax",
+                format!("expected `=` after `{what} {}`", target.name.text),
+            )
+            .at(span, "`=` expected here")
+            .help(format!("write `{what} {} = value;`", target.name.text)));
+        }
+        self.raw_advance();
+        let v = self.decl_value(head)?;
+        self.optional_semicolon();
+        self.assign(local, &target, v)
+    }
+
+    fn decl_value(&mut self, head: Span) -> EResult<Value> {
+        let Some(t) = self.token_peek()? else {
+            return Err(Diagnostic::error(
+                "prism::parse::syntax",
+                "expected a value after `=`, found the end of the file",
+            )
+            .at(head, "this declaration"));
+        };
+        if t.is_reserved("array") {
+            self.raw_advance();
+            return self.array_value(t.span);
+        }
+        if t.is_reserved("function") {
+            self.raw_advance();
+            return self.function_value(t.span);
+        }
+        match self.next()? {
+            Some(Element::Block(b)) => self.block_value(&b),
+            Some(Element::Expr(e)) => self.eval(&e),
+            Some(el) => Err(Diagnostic::error(
+                "prism::parse::syntax",
+                format!(
+                    "expected a value after `=`, found {}",
+                    super::build::describe(&el)
+                ),
+            )
+            .at(el.span(), "a value is expected here")
+            .help("a declaration takes a value, an object, a texture, ... : `#declare R = 1.5;`")),
+            None => {
+                let span = self.end_span();
+                Err(Diagnostic::error(
+                    "prism::parse::syntax",
+                    "expected a value after `=`",
+                )
+                .at(span, "a value is expected here")
+                .help("a declaration takes a value, an object, a texture, ... : `#declare R = 1.5;`"))
+            }
+        }
+    }
+
+    /// `array[n][m] [{ items }]` after `array`.
+    fn array_value(&mut self, span: Span) -> EResult<Value> {
+        let mut dims = Vec::new();
+        // POV-Ray 3.8's `mixed`: arrays here hold any values anyway.
+        if self
+            .raw_peek()
+            .is_some_and(|t| matches!(&t.tok, Tok::Ident(w) if &**w == "mixed"))
+        {
+            self.raw_advance();
+        }
+        while self.next_is_op("[") {
+            self.raw_advance();
+            let d = self.parse_full_expr(1)?;
+            let n = self.float(&d, "the array's size")?;
+            self.expect_op("]", "to close the array's size")?;
+            if !(1.0..=MAX_ARRAY as f64).contains(&n) {
+                return Err(Diagnostic::error(
+                    "prism::eval::array_size",
+                    format!("an array size must be at least 1, found {n}"),
+                )
+                .at(d.span(), "this size"));
+            }
+            dims.push(n as usize);
+        }
+        if dims.is_empty() {
+            let at = self.end_span();
+            return Err(Diagnostic::error(
+                "prism::parse::syntax",
+                "expected the array's size in brackets",
+            )
+            .at(at, "`[size]` expected here")
+            .help("write `array[4]` or `array[2][3]`"));
+        }
+        let total = dims
+            .iter()
+            .try_fold(1usize, |acc, &d| acc.checked_mul(d))
+            .filter(|&t| t <= MAX_ARRAY);
+        let Some(total) = total else {
+            return Err(
+                Diagnostic::error("prism::eval::array_size", "this array is too large")
+                    .at(span, "this array")
+                    .help(format!("arrays hold at most {MAX_ARRAY} elements")),
+            );
+        };
+        let mut items = vec![None; total];
+        if self.next_is_op("{") {
+            let mut flat = Vec::new();
+            self.array_items(&dims, 0, &mut flat)?;
+            for (slot, v) in items.iter_mut().zip(flat) {
+                *slot = Some(v);
+            }
+        }
+        Ok(Value::Array(Rc::new(Array { dims, items })))
+    }
+
+    /// `{ item, item, ... }` of one level of an array, each evaluated as it is read.
+    fn array_items(&mut self, dims: &[usize], level: usize, out: &mut Vec<Value>) -> EResult<()> {
+        let open = self.expect_op("{", "to start the array's elements")?;
+        let mut count = 0usize;
+        loop {
+            if self.next_token_is("}")? {
+                let t = self.raw_next().expect("peeked");
+                if count != dims[level] {
+                    return Err(Diagnostic::error(
+                        "prism::eval::array_init",
+                        format!(
+                            "this array level has {count} elements, but its size is {}",
+                            dims[level]
+                        ),
+                    )
+                    .at(open.to(t.span), "initialiser")
+                    .help("give exactly as many elements as the array's size"));
+                }
+                return Ok(());
+            }
+            if self.next_token_is(",")? {
+                self.raw_advance();
+                if self.next_token_is("}")? {
+                    continue;
+                }
+            }
+            if level + 1 < dims.len() {
+                if !self.next_token_is("{")? {
+                    let span = self.end_span();
+                    return Err(Diagnostic::error(
+                        "prism::eval::array_init",
+                        "this array needs a nested `{ ... }` here",
+                    )
+                    .at(span, "a value where a row is expected"));
+                }
+                self.array_items(dims, level + 1, out)?;
+            } else {
+                if self.next_token_is("{")? {
+                    let t = self.token_peek()?.expect("peeked");
+                    return Err(Diagnostic::error(
+                        "prism::eval::array_init",
+                        "too many levels of braces for this array",
+                    )
+                    .at(t.span, "here"));
+                }
+                let v = match self.next()? {
+                    Some(Element::Block(b)) => self.block_value(&b)?,
+                    Some(Element::Expr(e)) => self.eval(&e)?,
+                    Some(el) => {
+                        return Err(Diagnostic::error(
+                            "prism::parse::syntax",
+                            format!(
+                                "expected an array element, found {}",
+                                super::build::describe(&el)
+                            ),
+                        )
+                        .at(el.span(), "a value is expected here"));
+                    }
+                    None => {
+                        let span = self.end_span();
+                        return Err(Diagnostic::error(
+                            "prism::parse::syntax",
+                            "expected an array element",
+                        )
+                        .at(span, "a value is expected here"));
+                    }
+                };
+                if out.len() >= MAX_ARRAY {
+                    return Err(Diagnostic::error(
+                        "prism::eval::array_size",
+                        "this array is too large",
+                    )
+                    .at(open, "this array"));
+                }
+                out.push(v);
+            }
+            count += 1;
+            if count > dims[level] {
+                return Err(Diagnostic::error(
+                    "prism::eval::array_init",
+                    format!(
+                        "this array level has more than its {} elements",
+                        dims[level]
+                    ),
+                )
+                .at(open, "initialiser")
+                .help("give exactly as many elements as the array's size"));
+            }
+        }
+    }
+
+    /// `function { expr }` or `function(a, b) { expr }` after `function`.
+    fn function_value(&mut self, span: Span) -> EResult<Value> {
+        let mut params = Vec::new();
+        if self.next_is_op("(") {
+            self.raw_advance();
+            if !self.next_token_is(")")? {
+                loop {
+                    params.push(self.directive_name("function (")?);
+                    if self.next_token_is(",")? {
+                        self.raw_advance();
+                    } else {
+                        break;
+                    }
+                }
+            }
+            self.expect_op(")", "to close the function's parameters")?;
+        }
+        let open = self.expect_op("{", "to start the function's body")?;
+        // One float expression is what Prism evaluates; anything else is kept as unsupported.
+        let body = if self.raw_peek().is_some_and(|t| t.is_reserved("internal")) {
+            FunctionBody::Internal
+        } else if self.raw_peek().is_some_and(|t| {
+            matches!(&t.tok, Tok::Reserved(w) if !super::read::reserved_starts_value(w))
+                || t.is_op("}")
+        }) {
+            FunctionBody::Other
+        } else {
+            // A function's names are its parameters (or x, y, z) and what they mean when it
+            // is called: read, not resolved.
+            let resolve = std::mem::replace(&mut self.resolve_names, false);
+            let e = self.parse_full_expr(1);
+            self.resolve_names = resolve;
+            match e {
+                Ok(e) if self.next_is_op("}") => FunctionBody::Expr(e),
+                Ok(_) => FunctionBody::Other,
+                Err(d) => return Err(d),
+            }
+        };
+        // The rest of the body, up to its `}`.
+        let mut depth = 1usize;
+        while depth > 0 {
+            match self.raw_next() {
+                Some(t) if t.is_op("{") => depth += 1,
+                Some(t) if t.is_op("}") => depth -= 1,
+                Some(_) => {}
+                None => {
+                    return Err(Diagnostic::error(
+                        "prism::parse::syntax",
+                        "unexpected end of file",
+                    )
+                    .at(open, "this `{` is never closed")
+                    .help("add the missing `}`"));
+                }
+            }
+        }
+        Ok(Value::Function(Rc::new(FunctionDef { params, body, span })))
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // #macro, #include, #default
+    // -----------------------------------------------------------------------------------------
+
+    /// `#macro Name(params)` and its body up to the matching `#end`, kept as tokens.
+    fn define_macro(&mut self, head: Span) -> EResult<()> {
+        let name = self.directive_name("#macro")?;
+        self.expect_op("(", "after the macro's name")?;
+        let mut params = Vec::new();
+        if !self.next_token_is(")")? {
+            loop {
+                let optional = self.raw_peek().is_some_and(|t| t.is_reserved("optional"));
+                if optional {
+                    self.raw_advance();
+                }
+                params.push(MacroParam {
+                    name: self.directive_name("#macro Name (")?,
+                    optional,
+                });
+                if self.next_token_is(",")? {
+                    self.raw_advance();
+                } else {
+                    break;
+                }
+            }
+        }
+        self.expect_op(")", "to close the macro's parameters")?;
+        let start = self.source_pos();
+        if self.skip_to(&["end"]).is_none() {
+            return Err(unclosed(head));
+        }
+        let end = self.source_pos() - 1;
+        let tokens = self.streams.last().expect("a source").tokens.clone();
+        let def = MacroDef {
+            name: name.clone(),
+            params,
+            body: TokenRange { tokens, start, end },
+            span: head.to(name.span),
+        };
+        self.scopes.declare(&name.text, Value::Macro(Rc::new(def)));
+        Ok(())
+    }
+
+    fn include(&mut self, head: Span) -> EResult<()> {
+        let e = self.parse_expr()?;
+        let name = self.string(&e, "the include file's name")?;
+        if self.include_depth >= self.options.limits.max_depth {
+            return Err(Diagnostic::error(
+                "prism::limit::depth",
+                format!(
+                    "include files nest more than {} deep",
+                    self.options.limits.max_depth
+                ),
+            )
+            .at(head, "this include is one too many")
+            .help(
+                "an include file probably includes itself; raise the limit with --max-depth if not",
+            ));
+        }
+        let resolved = self.resolve_file(&name, e.span())?;
+        let tokens = self.load_file(resolved, &name, e.span())?;
+        let scope_depth = self.scopes.depth();
+        self.scopes.push();
+        self.include_depth += 1;
+        let n = tokens.len();
+        self.push_source(
+            tokens,
+            0,
+            n,
+            SourceKind::Include {
+                scope_depth,
+                directive: head.to(e.span()),
+            },
+        );
+        Ok(())
+    }
+
+    fn default_directive(&mut self, head: Span) -> EResult<()> {
+        let open = self.expect_op("{", "after `#default`")?;
+        let key = head.to(open);
+        self.open_level("}", key, open);
+        self.in_level(key, |ev| {
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Block(b) if b.keyword.name == "finish" => {
+                        let base = ev.defaults.finish;
+                        ev.defaults.finish = ev.finish_block(b, base)?;
+                    }
+                    Element::Block(b) if b.keyword.name == "pigment" => {
+                        let p = ev.pigment_block(b)?;
+                        ev.defaults.pigment = Some(p);
+                    }
+                    Element::Block(b) if b.keyword.name == "texture" => {
+                        let t = ev.texture_block(b, None)?;
+                        ev.defaults.finish = t.finish;
+                        ev.defaults.pigment = Some(t.pigment.clone());
+                    }
+                    other => {
+                        return Err(Diagnostic::error(
+                            "prism::eval::unexpected",
+                            "`#default` takes `texture`, `pigment` or `finish` blocks",
+                        )
+                        .at(other.span(), "not one of those"));
+                    }
+                }
+            }
+            ev.defaults.texture = Some(Arc::new(crate::scene::Texture {
+                pigment: ev.defaults.pigment.clone().unwrap_or_default(),
+                finish: ev.defaults.finish,
+            }));
+            Ok(())
+        })
     }
 
     fn assign(&mut self, local: bool, target: &LValue, v: Value) -> EResult<()> {
@@ -212,94 +905,6 @@ impl Evaluator<'_> {
         };
         let flat = flat_index(&arr.dims, &indices, target, name.span)?;
         Rc::make_mut(arr).items[flat] = Some(v);
-        Ok(())
-    }
-
-    fn array_value(&mut self, a: &ArrayDecl) -> EResult<Value> {
-        let mut dims = Vec::new();
-        for d in &a.dims {
-            let n = self.float(d, "the array's size")?;
-            if !(1.0..=MAX_ARRAY as f64).contains(&n) {
-                return Err(Diagnostic::error(
-                    "prism::eval::array_size",
-                    format!("an array size must be at least 1, found {n}"),
-                )
-                .at(d.span(), "this size"));
-            }
-            dims.push(n as usize);
-        }
-        let total = dims
-            .iter()
-            .try_fold(1usize, |acc, &d| acc.checked_mul(d))
-            .filter(|&t| t <= MAX_ARRAY);
-        let Some(total) = total else {
-            return Err(
-                Diagnostic::error("prism::eval::array_size", "this array is too large")
-                    .at(a.span, "this array")
-                    .help(format!("arrays hold at most {MAX_ARRAY} elements")),
-            );
-        };
-        let mut items = vec![None; total];
-        if let Some(init) = &a.items {
-            let mut flat = Vec::new();
-            self.flatten_items(init, &dims, 0, a.span, &mut flat)?;
-            for (slot, v) in items.iter_mut().zip(flat) {
-                *slot = Some(v);
-            }
-        }
-        Ok(Value::Array(Rc::new(Array { dims, items })))
-    }
-
-    fn flatten_items(
-        &mut self,
-        items: &[ArrayItem],
-        dims: &[usize],
-        level: usize,
-        span: Span,
-        out: &mut Vec<Value>,
-    ) -> EResult<()> {
-        if items.len() != dims[level] {
-            return Err(Diagnostic::error(
-                "prism::eval::array_init",
-                format!(
-                    "this array level has {} elements, but its size is {}",
-                    items.len(),
-                    dims[level]
-                ),
-            )
-            .at(span, "initialiser")
-            .help("give exactly as many elements as the array's size"));
-        }
-        for item in items {
-            match item {
-                ArrayItem::Nested(inner, s) if level + 1 < dims.len() => {
-                    self.flatten_items(inner, dims, level + 1, *s, out)?;
-                }
-                ArrayItem::Nested(_, s) => {
-                    return Err(Diagnostic::error(
-                        "prism::eval::array_init",
-                        "too many levels of braces for this array",
-                    )
-                    .at(*s, "here"));
-                }
-                ArrayItem::Expr(e) if level + 1 == dims.len() => out.push(self.eval(e)?),
-                ArrayItem::Block(b) if level + 1 == dims.len() => out.push(self.block_value(b)?),
-                ArrayItem::Expr(e) => {
-                    return Err(Diagnostic::error(
-                        "prism::eval::array_init",
-                        "this array needs a nested `{ ... }` here",
-                    )
-                    .at(e.span(), "a value where a row is expected"));
-                }
-                ArrayItem::Block(b) => {
-                    return Err(Diagnostic::error(
-                        "prism::eval::array_init",
-                        "this array needs a nested `{ ... }` here",
-                    )
-                    .at(b.span, "a value where a row is expected"));
-                }
-            }
-        }
         Ok(())
     }
 
@@ -351,60 +956,6 @@ impl Evaluator<'_> {
         Ok(())
     }
 
-    pub(super) fn loop_again_while(&mut self, d: &Rc<Directive>, body: Body) -> EResult<()> {
-        let DirectiveKind::While { cond, .. } = &d.kind else {
-            unreachable!("a while frame holds a #while");
-        };
-        if self.condition(cond)? {
-            self.count_iteration(d.head)?;
-            self.push_frame(body, FrameKind::While(d.clone()));
-        }
-        Ok(())
-    }
-
-    pub(super) fn loop_again_for(
-        &mut self,
-        var: Rc<str>,
-        end: f64,
-        step: f64,
-        span: Span,
-        body: Body,
-    ) -> EResult<()> {
-        let current = match self.scopes.get(&var) {
-            Some(Value::Float(f)) => f,
-            Some(other) => {
-                return Err(Diagnostic::error(
-                    "prism::eval::type",
-                    format!("the `#for` variable `{var}` became {}", other.kind()),
-                )
-                .at(span, "this loop")
-                .help("do not redeclare a loop's variable as another kind of value"));
-            }
-            None => {
-                return Err(Diagnostic::error(
-                    "prism::eval::undeclared",
-                    format!("the `#for` variable `{var}` was undefined inside its loop"),
-                )
-                .at(span, "this loop"));
-            }
-        };
-        let next = current + step;
-        self.set_loop_var(&var, next);
-        if for_continues(next, end, step) {
-            self.count_iteration(span)?;
-            self.push_frame(
-                body,
-                FrameKind::For {
-                    var,
-                    end,
-                    step,
-                    span,
-                },
-            );
-        }
-        Ok(())
-    }
-
     fn set_loop_var(&mut self, var: &Rc<str>, v: f64) {
         if self.scopes.is_defined(var) {
             self.scopes.declare(var, Value::Float(v));
@@ -413,163 +964,19 @@ impl Evaluator<'_> {
         }
     }
 
-    fn switch(
-        &mut self,
-        value: &Expr,
-        clauses: &[SwitchClause],
-        otherwise: Option<&Body>,
-    ) -> EResult<()> {
-        let v = self.float(value, "the #switch value")?;
-        let mut start = None;
-        for (i, c) in clauses.iter().enumerate() {
-            let matched = match &c.test {
-                SwitchTest::Case(e) => (self.float(e, "a #case value")? - v).abs() < 1e-10,
-                SwitchTest::Range(lo, hi) => {
-                    let lo = self.float(lo, "a #range bound")?;
-                    let hi = self.float(hi, "a #range bound")?;
-                    lo <= v && v <= hi
-                }
-            };
-            if matched {
-                start = Some(i);
-                break;
-            }
-        }
-        // Falls through, as in C, from the first match to a #break or the #end.
-        let mut run: Vec<Element> = Vec::new();
-        match start {
-            Some(i) => {
-                for c in &clauses[i..] {
-                    run.extend(c.body.iter().cloned());
-                }
-                if let Some(b) = otherwise {
-                    run.extend(b.iter().cloned());
-                }
-            }
-            None => {
-                if let Some(b) = otherwise {
-                    run.extend(b.iter().cloned());
-                }
-            }
-        }
-        if !run.is_empty() {
-            self.push_frame(run.into(), FrameKind::Case);
-        }
-        Ok(())
-    }
-
-    fn break_out(&mut self, span: Span) -> EResult<()> {
-        // Leave the innermost #switch case or loop; never cross a block, macro or file.
-        let target = self.frames.iter().rposition(|f| {
-            matches!(
-                f.kind,
-                FrameKind::Case | FrameKind::While(_) | FrameKind::For { .. }
-            )
-        });
-        let barrier = self.frames.iter().rposition(|f| {
-            matches!(
-                f.kind,
-                FrameKind::Block
-                    | FrameKind::File
-                    | FrameKind::Macro { .. }
-                    | FrameKind::Include { .. }
-            )
-        });
-        match (target, barrier) {
-            (Some(t), b) if b.is_none_or(|b| b < t) => {
-                while self.frames.len() > t {
-                    self.pop_frame();
-                }
-                Ok(())
-            }
-            (_, Some(b)) if matches!(self.frames[b].kind, FrameKind::Macro { .. }) => {
-                // POV-Ray: a #break outside any loop or case returns from the macro.
-                while self.frames.len() > b {
-                    self.pop_frame();
-                }
-                Ok(())
-            }
-            _ => Err(Diagnostic::error(
-                "prism::directive::break_outside",
-                "`#break` outside a `#switch`, `#while` or `#for`",
-            )
-            .at(span, "nothing to break out of")
-            .help("`#break` ends a #case, a #range or a loop")),
-        }
-    }
-
-    fn include(&mut self, e: &Expr, span: Span) -> EResult<()> {
-        let name = self.string(e, "the include file's name")?;
-        if self.include_depth >= self.options.limits.max_depth {
-            return Err(Diagnostic::error(
-                "prism::limit::depth",
-                format!(
-                    "include files nest more than {} deep",
-                    self.options.limits.max_depth
-                ),
-            )
-            .at(span, "this include is one too many")
-            .help(
-                "an include file probably includes itself; raise the limit with --max-depth if not",
-            ));
-        }
-        let resolved = self.resolve_file(&name, e.span())?;
-        let (_, body) = self.load_file(resolved, &name, e.span())?;
-        let scope_depth = self.scopes.depth();
-        self.scopes.push();
-        self.include_depth += 1;
-        self.push_frame(
-            body,
-            FrameKind::Include {
-                scope_depth,
-                directive: span,
-            },
-        );
-        Ok(())
-    }
-
-    fn default_directive(&mut self, body: &Body) -> EResult<()> {
-        self.in_block(body, |ev| {
-            while let Some(el) = ev.next()? {
-                match &el {
-                    Element::Block(b) if b.keyword.name == "finish" => {
-                        let base = ev.defaults.finish;
-                        ev.defaults.finish = ev.finish_block(b, base)?;
-                    }
-                    Element::Block(b) if b.keyword.name == "pigment" => {
-                        let p = ev.pigment_block(b)?;
-                        ev.defaults.pigment = Some(p);
-                    }
-                    Element::Block(b) if b.keyword.name == "texture" => {
-                        let t = ev.texture_block(b, None)?;
-                        ev.defaults.finish = t.finish;
-                        ev.defaults.pigment = Some(t.pigment.clone());
-                    }
-                    other => {
-                        return Err(Diagnostic::error(
-                            "prism::eval::unexpected",
-                            "`#default` takes `texture`, `pigment` or `finish` blocks",
-                        )
-                        .at(other.span(), "not one of those"));
-                    }
-                }
-            }
-            ev.defaults.texture = Some(Arc::new(crate::scene::Texture {
-                pigment: ev.defaults.pigment.clone().unwrap_or_default(),
-                finish: ev.defaults.finish,
-            }));
-            Ok(())
-        })
-    }
-
     // -----------------------------------------------------------------------------------------
     // Macros
     // -----------------------------------------------------------------------------------------
 
     /// Binds a macro's parameters in a new scope: a bare identifier argument shares the caller's
-    /// slot (by reference); anything else is evaluated (by value). Arguments are evaluated in the
-    /// caller's scope, before the macro's scope exists.
-    fn bind_macro(&mut self, def: &Rc<MacroDef>, args: &[Arg], span: Span) -> EResult<usize> {
+    /// slot (by reference); anything else was evaluated (by value) in the caller's scope, before
+    /// the macro's scope exists.
+    pub(super) fn bind_macro(
+        &mut self,
+        def: &Rc<MacroDef>,
+        args: Vec<MacroArg>,
+        span: Span,
+    ) -> EResult<usize> {
         if self.macro_depth >= self.options.limits.max_depth {
             return Err(Diagnostic::error(
                 "prism::limit::depth",
@@ -613,14 +1020,11 @@ impl Evaluator<'_> {
         let mut bound = Vec::with_capacity(args.len());
         for a in args {
             bound.push(match a {
-                Arg::Expr(Expr::Ident(name, indices, _)) if indices.is_empty() => {
-                    match self.scopes.slot(&name.text) {
-                        Some(slot) => Bound::Slot(slot.clone()),
-                        None => return Err(self.undeclared(name)),
-                    }
-                }
-                Arg::Expr(e) => Bound::Value(self.eval(e)?),
-                Arg::Block(b) => Bound::Value(self.block_value(b)?),
+                MacroArg::Name(name) => match self.scopes.slot(&name.text) {
+                    Some(slot) => Bound::Slot(slot.clone()),
+                    None => return Err(self.undeclared(&name)),
+                },
+                MacroArg::Value(v) => Bound::Value(v),
             });
         }
         let scope_depth = self.scopes.depth();
@@ -633,70 +1037,6 @@ impl Evaluator<'_> {
         }
         self.macro_depth += 1;
         Ok(scope_depth)
-    }
-
-    /// A macro call where an element stands: its body's elements take its place.
-    pub(super) fn invoke_macro_inline(
-        &mut self,
-        def: &Rc<MacroDef>,
-        args: &[Arg],
-        span: Span,
-    ) -> EResult<()> {
-        let scope_depth = self.bind_macro(def, args, span)?;
-        self.push_frame(
-            def.body.clone(),
-            FrameKind::Macro {
-                scope_depth,
-                name: def.name.text.clone(),
-                call: span,
-            },
-        );
-        Ok(())
-    }
-
-    /// A macro call inside an expression: its body must produce exactly one value.
-    pub(super) fn invoke_macro_value(
-        &mut self,
-        def: &Rc<MacroDef>,
-        args: &[Arg],
-        span: Span,
-    ) -> EResult<Value> {
-        let depth = self.frames.len();
-        let outer_scope = self.scopes.depth();
-        // A boundary below the macro's frame, so reading its value cannot run past its end.
-        self.push_frame(Rc::from(Vec::new()), FrameKind::Block);
-        let result = (|| {
-            let scope_depth = self.bind_macro(def, args, span)?;
-            self.push_frame(
-                def.body.clone(),
-                FrameKind::Macro {
-                    scope_depth,
-                    name: def.name.text.clone(),
-                    call: span,
-                },
-            );
-            let Some(first) = self.next()? else {
-                return Err(Diagnostic::error(
-                    "prism::eval::macro_no_value",
-                    format!("macro `{}` produces no value", def.name.text),
-                )
-                .at(span, "used as a value here")
-                .help("a macro used in an expression must end with the value it stands for"));
-            };
-            let v = self.element_value(&first)?;
-            if let Some(extra) = self.peek()? {
-                return Err(Diagnostic::error(
-                    "prism::eval::macro_many_values",
-                    format!("macro `{}` produces more than one value", def.name.text),
-                )
-                .at(extra.span(), "this is left over")
-                .help("a macro used in an expression must produce exactly one value"));
-            }
-            Ok(v)
-        })()
-        .map_err(|d| self.traced(d));
-        self.unwind_to(depth, outer_scope);
-        result
     }
 
     pub(super) fn undeclared(&self, name: &Name) -> Diagnostic {
@@ -720,17 +1060,6 @@ fn for_continues(i: f64, end: f64, step: f64) -> bool {
     } else {
         i >= end - 1e-10
     }
-}
-
-fn step_expr(d: &Directive) -> Option<&Expr> {
-    match &d.kind {
-        DirectiveKind::For { step, .. } => step.as_ref(),
-        _ => None,
-    }
-}
-
-fn step_span(e: Option<&Expr>) -> Span {
-    e.map(Expr::span).unwrap_or_default()
 }
 
 fn param_list(def: &MacroDef) -> String {
@@ -780,26 +1109,33 @@ fn flat_index<T: std::fmt::Debug>(
     Ok(flat)
 }
 
-fn unknown_directive(name: &Name, span: Span) -> Diagnostic {
-    if UNSUPPORTED_DIRECTIVES.contains(&&*name.text) {
+fn unknown_directive(name: &str, span: Span) -> Diagnostic {
+    if UNSUPPORTED_DIRECTIVES.contains(&name) {
         return Diagnostic::error(
             "prism::unsupported::directive",
-            format!(
-                "`#{}` is a POV-Ray directive Prism does not support",
-                name.text
-            ),
+            format!("`#{}` is a POV-Ray directive Prism does not support", name),
         )
         .at(span, "not supported")
-        .feature(format!("#{}", name.text))
+        .feature(format!("#{}", name))
         .help("see docs/porting.md for what Prism supports");
     }
     let mut d = Diagnostic::error(
         "prism::parse::unknown_directive",
-        format!("unknown directive `#{}`", name.text),
+        format!("unknown directive `#{}`", name),
     )
     .at(span, "no such directive");
-    if let Some(s) = super::suggest(&name.text, DIRECTIVES.iter().copied()) {
+    if let Some(s) = super::suggest(name, DIRECTIVES.iter().copied()) {
         d = d.help(format!("did you mean `#{s}`?"));
     }
     d
+}
+
+/// `#else`, `#end`, ... with nothing open that it could close or continue.
+fn stray(word: &str, span: Span) -> Diagnostic {
+    Diagnostic::error(
+        "prism::parse::syntax",
+        format!("`#{word}` without an open directive"),
+    )
+    .at(span, "nothing to end or continue here")
+    .help("`#else`, `#elseif` and `#end` close an `#if`, `#ifdef`, `#while`, `#for`, `#switch` or `#macro`")
 }

@@ -45,55 +45,13 @@ impl Evaluator<'_> {
                 let Some(v) = self.scopes.get(&name.text) else {
                     return Err(self.undeclared(name));
                 };
-                if indices.is_empty() {
-                    return Ok(v);
-                }
-                let Value::Array(arr) = &v else {
-                    return Err(Diagnostic::error(
-                        "prism::eval::not_an_array",
-                        format!("`{}` is {}, not an array", name.text, v.kind()),
-                    )
-                    .at(name.span, "indexed here"));
-                };
-                let idx = indices
-                    .iter()
-                    .map(|i| self.index(i))
-                    .collect::<EResult<Vec<_>>>()?;
-                if idx.len() != arr.dims.len() {
-                    return Err(Diagnostic::error(
-                        "prism::eval::array_index",
-                        format!(
-                            "`{}` has {} dimension(s), indexed with {}",
-                            name.text,
-                            arr.dims.len(),
-                            idx.len()
-                        ),
-                    )
-                    .at(*span, "indexed here"));
-                }
-                let mut flat = 0usize;
-                for (&i, &n) in idx.iter().zip(&arr.dims) {
-                    if i < 0 || i as usize >= n {
-                        return Err(Diagnostic::error(
-                            "prism::eval::array_index",
-                            format!("index {i} is outside `{}` (0 to {})", name.text, n - 1),
-                        )
-                        .at(*span, "indexed here")
-                        .help("array indices start at 0"));
-                    }
-                    flat = flat * n + i as usize;
-                }
-                arr.items[flat].clone().ok_or_else(|| {
-                    Diagnostic::error(
-                        "prism::eval::array_unset",
-                        format!("this element of `{}` was never set", name.text),
-                    )
-                    .at(*span, "unset element")
-                })
+                self.indexed(name, v, indices, *span)
+            }
+            Expr::Value(name, v, indices, span) => {
+                self.indexed(name, (**v).clone(), indices, *span)
             }
             Expr::Builtin(name, args, span) => self.builtin(name, args, *span),
             Expr::Call(name, args, span) => match self.scopes.get(&name.text) {
-                Some(Value::Macro(def)) => self.invoke_macro_value(&def, args, *span),
                 Some(Value::Function(f)) => self.call_function(&name.text, &f, args, *span),
                 Some(other) => Err(Diagnostic::error(
                     "prism::eval::not_a_macro",
@@ -130,12 +88,6 @@ impl Evaluator<'_> {
                 let v = self.eval(base)?;
                 member(&v, name, *span)
             }
-            Expr::Misplaced(d) => Err(Diagnostic::error(
-                "prism::parse::misplaced_directive",
-                "a directive cannot stand inside an expression",
-            )
-            .at(d.head, "directive inside a value")
-            .help("directives may stand where a statement, a modifier, a block item or a list element may; compute the value first with #declare")),
         }
     }
 
@@ -274,18 +226,15 @@ impl Evaluator<'_> {
             .feature(feature)
             .help("Prism evaluates functions that are one float expression of their parameters")
         };
-        let body = match &f.body[..] {
-            [Element::Expr(e)] => e.clone(),
-            els if els
-                .iter()
-                .any(|e| matches!(e, Element::Keyword(k) if k.name == "internal")) =>
-            {
+        let body = match &f.body {
+            FunctionBody::Expr(e) => e,
+            FunctionBody::Internal => {
                 return Err(unsupported(
                     "uses POV-Ray's internal functions",
                     "internal functions",
                 ));
             }
-            _ => {
+            FunctionBody::Other => {
                 return Err(unsupported(
                     "is not a single float expression (patterns, pigments or vectors)",
                     "function of a pattern, pigment or vector",
@@ -322,13 +271,6 @@ impl Evaluator<'_> {
         for (i, n) in names.iter().enumerate() {
             let v = match args.get(i) {
                 Some(Arg::Expr(e)) => self.float(e, "a function argument")?,
-                Some(Arg::Block(b)) => {
-                    return Err(Diagnostic::error(
-                        "prism::eval::expected_float",
-                        "a function takes float arguments",
-                    )
-                    .at(b.span, "not a float"));
-                }
                 None => 0.0,
             };
             frame.push((n.clone(), v));
@@ -339,7 +281,7 @@ impl Evaluator<'_> {
             self.scopes.local(n, Value::Float(*v));
         }
         self.function_args.push(frame);
-        let result = self.eval(&body);
+        let result = self.eval(body);
         self.function_args.pop();
         self.scopes.truncate(scope_depth);
         match result? {
@@ -560,4 +502,61 @@ fn member(v: &Value, name: &Name, span: crate::lang::source::Span) -> EResult<Va
         .at(span, "too few components"));
     }
     Ok(Value::Float(n.c[idx]))
+}
+
+impl Evaluator<'_> {
+    /// A name's value, indexed by `indices` when it is an array.
+    fn indexed(
+        &mut self,
+        name: &Name,
+        v: Value,
+        indices: &[Expr],
+        span: crate::lang::source::Span,
+    ) -> EResult<Value> {
+        if indices.is_empty() {
+            return Ok(v);
+        }
+        let Value::Array(arr) = &v else {
+            return Err(Diagnostic::error(
+                "prism::eval::not_an_array",
+                format!("`{}` is {}, not an array", name.text, v.kind()),
+            )
+            .at(name.span, "indexed here"));
+        };
+        let idx = indices
+            .iter()
+            .map(|i| self.index(i))
+            .collect::<EResult<Vec<_>>>()?;
+        if idx.len() != arr.dims.len() {
+            return Err(Diagnostic::error(
+                "prism::eval::array_index",
+                format!(
+                    "`{}` has {} dimension(s), indexed with {}",
+                    name.text,
+                    arr.dims.len(),
+                    idx.len()
+                ),
+            )
+            .at(span, "indexed here"));
+        }
+        let mut flat = 0usize;
+        for (&i, &n) in idx.iter().zip(&arr.dims) {
+            if i < 0 || i as usize >= n {
+                return Err(Diagnostic::error(
+                    "prism::eval::array_index",
+                    format!("index {i} is outside `{}` (0 to {})", name.text, n - 1),
+                )
+                .at(span, "indexed here")
+                .help("array indices start at 0"));
+            }
+            flat = flat * n + i as usize;
+        }
+        arr.items[flat].clone().ok_or_else(|| {
+            Diagnostic::error(
+                "prism::eval::array_unset",
+                format!("this element of `{}` was never set", name.text),
+            )
+            .at(span, "unset element")
+        })
+    }
 }

@@ -77,15 +77,15 @@ impl Evaluator<'_> {
     /// `mesh { ... }`: triangles and smooth triangles, or an OBJ file, then object modifiers.
     pub(super) fn mesh_block(&mut self, b: &Block) -> EResult<Object> {
         let src = SourceRef(b.span);
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut tris: Vec<MeshTriangle> = Vec::new();
             let mut normals: Vec<DVec3> = Vec::new();
             let mut uvs: Vec<DVec2> = Vec::new();
             let mut slots = Slots::default();
             let mut inside_vector = None;
             let mut from_obj: Option<(Mesh, Span)> = None;
-            let mut rest = Vec::new();
-            // The geometry first; the object modifiers are read after the mesh is built.
+            // The geometry first; the object modifiers after it are read once the mesh is
+            // built.
             while let Some(el) = ev.peek()? {
                 match &el {
                     Element::Block(t) if matches!(t.keyword.name, "triangle" | "smooth_triangle") => {
@@ -144,10 +144,7 @@ impl Evaluator<'_> {
                         })?;
                         from_obj = Some((mesh, span));
                     }
-                    _ => {
-                        ev.advance();
-                        rest.push(el);
-                    }
+                    _ => break,
                 }
             }
             let mesh = match from_obj {
@@ -174,7 +171,7 @@ impl Evaluator<'_> {
                     Mesh::new(tris, normals, uvs, inside_vector)
                 }
             };
-            ev.finish_mesh(mesh, slots, rest, src, "mesh")
+            ev.finish_mesh(mesh, slots, src, "mesh")
         })
     }
 
@@ -183,14 +180,12 @@ impl Evaluator<'_> {
         &mut self,
         mesh: Mesh,
         slots: Slots,
-        rest: Vec<Element>,
         src: SourceRef,
         block: &str,
     ) -> EResult<Object> {
         let mut obj = Object::new(Geometry::Shape(Shape::Mesh(Arc::new(mesh))), src);
         obj.mesh_textures = slots.textures;
-        let body: Rc<[Element]> = rest.into();
-        self.in_block(&body, |ev| ev.object_modifiers(&mut obj, block))?;
+        self.object_modifiers(&mut obj, block)?;
         Ok(obj)
     }
 
@@ -227,7 +222,7 @@ impl Evaluator<'_> {
         slots: &mut Slots,
     ) -> EResult<MeshTriangle> {
         let smooth = t.keyword.name == "smooth_triangle";
-        self.in_block(&t.body, |ev| {
+        self.in_block(t, |ev| {
             let mut corners = [DVec3::ZERO; 3];
             let mut ns = [DVec3::ZERO; 3];
             for i in 0..3 {
@@ -304,7 +299,7 @@ impl Evaluator<'_> {
     /// face_indices {..} normal_indices {..} uv_indices {..} inside_vector <..> ... }`.
     pub(super) fn mesh2_block(&mut self, b: &Block) -> EResult<Object> {
         let src = SourceRef(b.span);
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut vertices: Option<(Vec<DVec3>, Span)> = None;
             let mut normals: Option<(Vec<DVec3>, Span)> = None;
             let mut uvs: Option<(Vec<DVec2>, Span)> = None;
@@ -313,9 +308,27 @@ impl Evaluator<'_> {
             let mut normal_idx: Option<(Vec<Indices>, Span)> = None;
             let mut uv_idx: Option<(Vec<Indices>, Span)> = None;
             let mut inside_vector = None;
-            let mut rest = Vec::new();
+            // The lists first; the object modifiers after them are read once the mesh is built.
             while let Some(el) = ev.peek()? {
-                ev.advance();
+                match &el {
+                    Element::Block(bb)
+                        if !matches!(
+                            bb.keyword.name,
+                            "vertex_vectors"
+                                | "normal_vectors"
+                                | "uv_vectors"
+                                | "texture_list"
+                                | "face_indices"
+                                | "normal_indices"
+                                | "uv_indices"
+                        ) =>
+                    {
+                        break;
+                    }
+                    Element::Keyword(k) if k.name != "inside_vector" => break,
+                    Element::Block(_) | Element::Keyword(_) => ev.advance(),
+                    _ => break,
+                }
                 match &el {
                     Element::Block(bb) => match bb.keyword.name {
                         "vertex_vectors" => vertices = Some((ev.vector_list(bb)?, bb.span)),
@@ -337,12 +350,9 @@ impl Evaluator<'_> {
                         }
                         "normal_indices" => normal_idx = Some((ev.index_list(bb)?, bb.span)),
                         "uv_indices" => uv_idx = Some((ev.index_list(bb)?, bb.span)),
-                        _ => rest.push(el.clone()),
+                        _ => unreachable!("checked above"),
                     },
-                    Element::Keyword(k) if k.name == "inside_vector" => {
-                        inside_vector = Some(ev.mesh_vector("the inside vector")?);
-                    }
-                    _ => rest.push(el.clone()),
+                    _ => inside_vector = Some(ev.mesh_vector("the inside vector")?),
                 }
             }
             let Some((vertices, _)) = vertices else {
@@ -471,7 +481,7 @@ impl Evaluator<'_> {
                 .collect();
             let mesh = Mesh::new(tris, normals_list, uv_list, inside_vector);
             let slots = Slots { textures };
-            ev.finish_mesh(mesh, slots, rest, src, "mesh2")
+            ev.finish_mesh(mesh, slots, src, "mesh2")
         })
     }
 
@@ -482,7 +492,7 @@ impl Evaluator<'_> {
         mut item: impl FnMut(&mut Self, Item<'_>) -> EResult<T>,
     ) -> EResult<Vec<T>> {
         let name = b.keyword.name;
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let count_e = ev.mesh_expr(&format!("the number of {name}"), "3")?;
             let count = ev.float(&count_e, "the count")?;
             if !(count >= 0.0 && count <= MAX_ITEMS as f64) {
@@ -591,7 +601,7 @@ impl Evaluator<'_> {
         }
         // With textures the items are not all vectors: read them by hand.
         let name = b.keyword.name;
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let count_e = ev.mesh_expr("the number of faces", "3")?;
             let count = ev.float(&count_e, "the count")?.max(0.0) as usize;
             let mut out: Vec<Face> = Vec::with_capacity(count.min(1 << 20));
@@ -643,7 +653,7 @@ impl Evaluator<'_> {
     }
 
     fn texture_list(&mut self, b: &Block) -> EResult<Vec<Arc<Texture>>> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let count_e = ev.mesh_expr("the number of textures", "2")?;
             let count = ev.float(&count_e, "the count")?.max(0.0) as usize;
             let mut out = Vec::new();

@@ -1,20 +1,22 @@
-//! The interpreter: walks the syntax tree in order, as POV-Ray's parser walks its tokens, and
-//! builds a `scene::Scene`.
+//! The interpreter: reads the scene's tokens in order, as POV-Ray's parser does, and builds a
+//! `scene::Scene`.
 //!
-//! Elements are read through a cursor over a stack of frames (the file, a block's contents, an
-//! `#if` branch, a loop body, a macro body, an included file). Reading the next element runs every
-//! directive in the way and expands macro calls in place, so a directive may stand wherever a
-//! statement, a modifier, a block item or a list element may. Blocks are boundaries: a builder
-//! reading a sphere's contents sees the end of the sphere, never the elements after it.
+//! Tokens come from a stack of sources (the scene file, include files, macro bodies: `cursor`),
+//! and every directive runs where it stands in that stream (`directive`). Builders read elements
+//! (`read`: a keyword, an expression, the opening of a block) one at a time and read a block's
+//! items up to its closing `}`, wherever that comes from; so a block may open in one `#if` branch
+//! and close after `#end`, and a macro may open a block its caller closes.
 //!
-//! - `value`: the values; `scope`: `#declare`/`#local`; `directive`: `#if`, loops, macros,
-//!   includes; `expr` and `builtin`: expressions and functions; `build`: blocks to scene types.
+//! - `value`: the values; `scope`: `#declare`/`#local`; `expr` and `builtin`: evaluating
+//!   expressions and functions; `build`: blocks to scene types.
 
 mod build;
 pub mod builtin;
+mod cursor;
 mod directive;
 mod expr;
 mod mesh;
+mod read;
 pub mod scope;
 pub mod value;
 
@@ -22,15 +24,14 @@ use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use std::sync::Arc;
 
-use crate::lang::ast::{Body, Directive, Element, Expr};
+use crate::lang::ast::Element;
 use crate::lang::diagnostic::{Diagnostic, TraceStep};
-use crate::lang::parser::parse_file;
+use crate::lang::lexer::Token;
 use crate::lang::source::{SourceMap, Span};
 use crate::scene::Scene;
 
 pub use build::CameraSpec;
 use scope::Scopes;
-use value::Value;
 
 /// Bounds on what a scene may make Prism do. Scenes come from strangers.
 #[derive(Clone, Debug)]
@@ -182,17 +183,10 @@ fn run(
     let mut sources = SourceMap::new();
     let path = dir.join(Path::new(&name).file_name().unwrap_or_default());
     let file = sources.add(&path, name, text.into());
-    let body = match parse_file(&sources.file(file).text.clone(), file) {
-        Ok(b) => b,
-        Err(diagnostics) => {
-            return Err(LoadFailure {
-                diagnostics,
-                sources,
-            });
-        }
-    };
+    let tokens: Rc<[Token]> =
+        crate::lang::lexer::lex(&sources.file(file).text.clone(), file).into();
     let mut ev = Evaluator::new(&mut sources, options, dir);
-    ev.run_file(body);
+    ev.run_file(tokens);
     let Evaluator {
         diagnostics,
         scene,
@@ -219,42 +213,6 @@ fn run(
 
 pub(crate) type EResult<T> = Result<T, Diagnostic>;
 
-/// What happens when a frame's elements run out.
-#[derive(Clone, Debug)]
-enum FrameKind {
-    /// The scene file: the end of input.
-    File,
-    /// A block's contents, or any other boundary a reader must not cross.
-    Block,
-    /// An `#if` branch or a `#switch` case: falls back to the enclosing frame.
-    Branch,
-    /// A `#switch` case body (a `#break` target).
-    Case,
-    While(Rc<Directive>),
-    For {
-        var: Rc<str>,
-        end: f64,
-        step: f64,
-        span: Span,
-    },
-    Macro {
-        scope_depth: usize,
-        name: Rc<str>,
-        call: Span,
-    },
-    Include {
-        scope_depth: usize,
-        directive: Span,
-    },
-}
-
-#[derive(Clone, Debug)]
-struct Frame {
-    body: Body,
-    pos: usize,
-    kind: FrameKind,
-}
-
 /// The `#default { ... }` texture parts.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Defaults {
@@ -272,7 +230,20 @@ pub(crate) struct Evaluator<'s> {
     /// Folders reads may come from (canonical).
     allowed: Vec<PathBuf>,
     scopes: Scopes,
-    frames: Vec<Frame>,
+    /// Where tokens come from, innermost last.
+    streams: Vec<cursor::Source>,
+    /// The conditionals and loops being read, innermost last.
+    conds: Vec<cursor::OpenCond>,
+    /// The blocks being read, innermost last.
+    blocks: Vec<cursor::Level>,
+    /// One element read ahead (`peek`).
+    peeked: Option<Element>,
+    /// Elements of a mesh list read ahead by hand.
+    pending: std::collections::VecDeque<Element>,
+    /// Whether a name read in an expression takes its value there (not in function bodies).
+    resolve_names: bool,
+    /// The last token read, for errors about what is missing after it.
+    last_span: Span,
     diagnostics: Vec<Diagnostic>,
     error_count: usize,
     scene: Scene,
@@ -306,7 +277,13 @@ impl<'s> Evaluator<'s> {
             options,
             allowed,
             scopes: Scopes::default(),
-            frames: Vec::new(),
+            streams: Vec::new(),
+            conds: Vec::new(),
+            blocks: Vec::new(),
+            peeked: None,
+            pending: Default::default(),
+            resolve_names: true,
+            last_span: Span::default(),
             diagnostics: Vec::new(),
             error_count: 0,
             scene: Scene::default(),
@@ -323,25 +300,26 @@ impl<'s> Evaluator<'s> {
         }
     }
 
-    fn run_file(&mut self, body: Body) {
-        self.frames.push(Frame {
-            body,
-            pos: 0,
-            kind: FrameKind::File,
-        });
+    fn run_file(&mut self, tokens: Rc<[Token]>) {
+        let n = tokens.len();
+        self.push_source(tokens, 0, n, cursor::SourceKind::File);
         loop {
             if self.error_count >= self.options.max_errors {
                 break;
             }
-            let depth = self.frames.len();
+            let sources = self.streams.len();
             let scope_depth = self.scopes.depth();
-            let next = self.next();
-            match next {
-                Ok(None) => break,
+            match self.next() {
+                Ok(None) => {
+                    if self.raw_peek().is_none() {
+                        break;
+                    }
+                    // A closer with nothing open: `read_element` reports it.
+                }
                 Ok(Some(el)) => {
                     if let Err(d) = self.statement(el) {
                         self.report(d);
-                        self.unwind_to(depth.min(self.frames.len()), scope_depth);
+                        self.recover(sources, scope_depth);
                     }
                 }
                 Err(d) => {
@@ -352,8 +330,15 @@ impl<'s> Evaluator<'s> {
                     if fatal {
                         break;
                     }
-                    self.unwind_to(depth.min(self.frames.len()), scope_depth);
+                    self.recover(sources, scope_depth);
                 }
+            }
+        }
+        // What the scene file leaves open (unless reading stopped before its end).
+        if self.raw_peek().is_none() {
+            while let Some(c) = self.conds.pop() {
+                let d = cursor::unclosed(c.head);
+                self.report(d);
             }
         }
         self.scene.settings.language_version = self.language_version();
@@ -396,16 +381,16 @@ impl<'s> Evaluator<'s> {
     /// The macro calls and includes the cursor is inside, innermost first.
     fn trace(&self) -> Vec<TraceStep> {
         let steps = self
-            .frames
+            .streams
             .iter()
             .rev()
-            .filter_map(|f| match &f.kind {
-                FrameKind::Macro { name, call, .. } => Some(TraceStep::Macro {
+            .filter_map(|s| match &s.kind {
+                cursor::SourceKind::Macro { name, call, .. } => Some(TraceStep::Macro {
                     name: name.to_string(),
                     call: *call,
                     times: 1,
                 }),
-                FrameKind::Include { directive, .. } => Some(TraceStep::Include {
+                cursor::SourceKind::Include { directive, .. } => Some(TraceStep::Include {
                     directive: *directive,
                 }),
                 _ => None,
@@ -420,142 +405,6 @@ impl<'s> Evaluator<'s> {
             d.trace = self.trace();
         }
         d
-    }
-
-    /// Pops frames down to `depth`, restoring the scopes and depth counters they held.
-    fn unwind_to(&mut self, depth: usize, scope_depth: usize) {
-        while self.frames.len() > depth {
-            self.pop_frame();
-        }
-        if self.scopes.depth() > scope_depth {
-            self.scopes.truncate(scope_depth);
-        }
-    }
-
-    fn pop_frame(&mut self) {
-        if let Some(f) = self.frames.pop() {
-            match f.kind {
-                FrameKind::Macro { scope_depth, .. } => {
-                    self.scopes.truncate(scope_depth);
-                    self.macro_depth -= 1;
-                }
-                FrameKind::Include { scope_depth, .. } => {
-                    self.scopes.truncate(scope_depth);
-                    self.include_depth -= 1;
-                }
-                _ => {}
-            }
-        }
-    }
-
-    fn push_frame(&mut self, body: Body, kind: FrameKind) {
-        self.frames.push(Frame { body, pos: 0, kind });
-    }
-
-    // -----------------------------------------------------------------------------------------
-    // The cursor
-    // -----------------------------------------------------------------------------------------
-
-    /// The next element at this level, running directives and expanding macro calls on the way;
-    /// `None` at the end of the current block (or of the file).
-    fn peek(&mut self) -> EResult<Option<Element>> {
-        loop {
-            let Some(frame) = self.frames.last_mut() else {
-                return Ok(None);
-            };
-            if frame.pos < frame.body.len() {
-                let el = frame.body[frame.pos].clone();
-                match &el {
-                    Element::Directive(d) => {
-                        frame.pos += 1;
-                        self.directive(d)?;
-                        continue;
-                    }
-                    Element::Expr(e) => {
-                        if let Expr::Call(name, args, span) = &**e
-                            && let Some(Value::Macro(def)) = self.scopes.get(&name.text)
-                        {
-                            frame.pos += 1;
-                            self.invoke_macro_inline(&def, args, *span)?;
-                            continue;
-                        }
-                        return Ok(Some(el));
-                    }
-                    _ => return Ok(Some(el)),
-                }
-            }
-            // The frame is exhausted.
-            match frame.kind.clone() {
-                FrameKind::File | FrameKind::Block => return Ok(None),
-                FrameKind::Branch | FrameKind::Case => {
-                    self.pop_frame();
-                }
-                FrameKind::Macro { .. } | FrameKind::Include { .. } => {
-                    self.pop_frame();
-                }
-                FrameKind::While(d) => {
-                    let body = frame.body.clone();
-                    self.pop_frame();
-                    self.loop_again_while(&d, body)?;
-                }
-                FrameKind::For {
-                    var,
-                    end,
-                    step,
-                    span,
-                } => {
-                    let body = frame.body.clone();
-                    self.pop_frame();
-                    self.loop_again_for(var, end, step, span, body)?;
-                }
-            }
-        }
-    }
-
-    /// Consumes the element `peek` returned.
-    fn advance(&mut self) {
-        if let Some(f) = self.frames.last_mut() {
-            f.pos += 1;
-        }
-    }
-
-    fn next(&mut self) -> EResult<Option<Element>> {
-        let el = self.peek()?;
-        if el.is_some() {
-            self.advance();
-        }
-        Ok(el)
-    }
-
-    /// Runs `f` over the contents of a block, which it must read to the end.
-    fn in_block<T>(&mut self, body: &Body, f: impl FnOnce(&mut Self) -> EResult<T>) -> EResult<T> {
-        let depth = self.frames.len();
-        let scope_depth = self.scopes.depth();
-        self.push_frame(body.clone(), FrameKind::Block);
-        let result = f(self).map_err(|d| self.traced(d));
-        self.unwind_to(depth, scope_depth);
-        result
-    }
-
-    /// Reads one optional comma.
-    fn skip_comma(&mut self) -> EResult<()> {
-        if let Some(Element::Comma(_)) = self.peek()? {
-            self.advance();
-        }
-        Ok(())
-    }
-
-    /// Where to point when something is missing at the end of a block.
-    fn end_span(&self) -> Span {
-        self.frames
-            .last()
-            .and_then(|f| f.body.last().map(|e| e.span()))
-            .map(|s| Span {
-                file: s.file,
-                start: s.end,
-                end: s.end,
-            })
-            .unwrap_or_default()
     }
 
     fn count_object(&mut self, span: Span) -> EResult<()> {
@@ -645,13 +494,13 @@ impl<'s> Evaluator<'s> {
         }
     }
 
-    /// Reads and parses a file found by `resolve_file`; returns its id and body.
+    /// Reads and lexes a file found by `resolve_file`.
     pub(crate) fn load_file(
         &mut self,
         resolved: Resolved,
         name: &str,
         span: Span,
-    ) -> EResult<(u32, Body)> {
+    ) -> EResult<Rc<[Token]>> {
         let (path, text): (PathBuf, Arc<str>) = match resolved {
             Resolved::File(p) => {
                 let text = read_text(&p).map_err(|e| {
@@ -670,19 +519,7 @@ impl<'s> Evaluator<'s> {
             ),
         };
         let id = self.sources.add(&path, name.to_string(), text.clone());
-        let body = match parse_file(&text, id) {
-            Ok(b) => b,
-            Err(mut errors) => {
-                // Report all but the last here; the last ends the include.
-                let last = errors.pop().expect("at least one error");
-                for d in errors {
-                    let d = self.traced(d);
-                    self.report(d);
-                }
-                return Err(self.traced(last));
-            }
-        };
-        Ok((id, body))
+        Ok(crate::lang::lexer::lex(&text, id).into())
     }
 
     pub(crate) fn source_text(&self, span: Span) -> &str {

@@ -97,10 +97,27 @@ const UNSUPPORTED_PATTERNS: &[&str] = &[
     "pigment_pattern",
 ];
 
+/// Whether `word` names a pattern (one Prism has, or one it knows it lacks).
+pub(super) fn is_pattern_keyword(word: &str) -> bool {
+    matches!(
+        word,
+        "checker"
+            | "hexagon"
+            | "brick"
+            | "gradient"
+            | "radial"
+            | "marble"
+            | "wood"
+            | "bozo"
+            | "spotted"
+            | "granite"
+    ) || UNSUPPORTED_PATTERNS.contains(&word)
+}
+
 impl Evaluator<'_> {
     /// A `pigment { ... }`.
     pub(in crate::lang::eval) fn pigment_block(&mut self, b: &Block) -> EResult<Pigment> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut p = Pigment::default();
             let mut mods = Mods::default();
             let mut first = true;
@@ -339,7 +356,7 @@ impl Evaluator<'_> {
 
     /// `color_map { [v colour] ... }`, the older `[v1, v2 colour colour]`, or a declared map.
     pub(in crate::lang::eval) fn colour_map_block(&mut self, b: &Block) -> EResult<Arc<ColourMap>> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut entries = Vec::new();
             let mut first = true;
             while let Some(el) = ev.next()? {
@@ -351,7 +368,7 @@ impl Evaluator<'_> {
                     },
                     Element::Bracket(br) => {
                         let span = br.span;
-                        ev.in_block(&br.body, |ev| {
+                        ev.in_bracket(br, |ev| {
                             let v = ev.expect_float("the entry's value")?;
                             ev.skip_comma()?;
                             let e = ev.expect_expr("the entry's colour", "rgb <1, 0, 0>")?;
@@ -402,7 +419,7 @@ impl Evaluator<'_> {
 
     /// `warp { repeat V [offset V] [flip V] }`.
     fn warp_block(&mut self, b: &Block) -> EResult<Repeat> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut repeat: Option<(Span, DVec3)> = None;
             let mut offset = DVec3::ZERO;
             let mut flip = DVec3::ZERO;
@@ -460,7 +477,7 @@ impl Evaluator<'_> {
 
     /// `image_map { png "file" map_type N interpolate N once filter all F transmit all T }`.
     fn image_map_block(&mut self, b: &Block) -> EResult<ImageMap> {
-        self.in_block(&b.body, |ev| {
+        self.in_block(b, |ev| {
             let mut format: Option<ImageFormat> = None;
             let mut file: Option<(String, Span)> = None;
             let mut map_type = MapType::Planar;

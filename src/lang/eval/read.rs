@@ -1,0 +1,954 @@
+//! Elements and expressions read from the token stream, as POV-Ray's parser reads them: one at a
+//! time, each where it stands, with the directives before and inside it run as they come and
+//! macro calls expanded in place as tokens (so `3 * Twice(2)` with `#macro Twice(A) A + A #end`
+//! is `3 * 2 + 2`). Expressions follow POV-Ray: arithmetic at the top level, comparisons, logic
+//! and `? :` only inside parentheses (so `color rgb <1, 0, 0>` and `box { <0,0,0> <1,1,1> }`
+//! never read `<` as an operator).
+
+use std::rc::Rc;
+
+use super::cursor::{SourceKind, describe_token};
+use super::value::Value;
+use super::{EResult, Evaluator};
+use crate::lang::ast::*;
+use crate::lang::diagnostic::Diagnostic;
+use crate::lang::lexer::{Tok, Token};
+use crate::lang::source::Span;
+
+/// Most operators in one expression.
+const MAX_OPERATORS: usize = 100_000;
+/// Deepest nesting of brackets and signs in one expression.
+const MAX_NESTING: usize = 256;
+
+/// POV-Ray's built-in functions: a reserved word that, followed by `(`, is a call.
+const BUILTINS: &[&str] = &[
+    "abs",
+    "acos",
+    "acosh",
+    "asc",
+    "asin",
+    "asinh",
+    "atan",
+    "atan2",
+    "atanh",
+    "bitwise_and",
+    "bitwise_or",
+    "bitwise_xor",
+    "ceil",
+    "chr",
+    "concat",
+    "cos",
+    "cosh",
+    "defined",
+    "degrees",
+    "dimension_size",
+    "dimensions",
+    "div",
+    "exp",
+    "file_exists",
+    "floor",
+    "inside",
+    "int",
+    "ln",
+    "log",
+    "max",
+    "max_extent",
+    "min",
+    "min_extent",
+    "mod",
+    "pow",
+    "prod",
+    "radians",
+    "rand",
+    "seed",
+    "select",
+    "sin",
+    "sinh",
+    "sqrt",
+    "str",
+    "strcmp",
+    "strlen",
+    "strlwr",
+    "strupr",
+    "substr",
+    "sum",
+    "tan",
+    "tanh",
+    "trace",
+    "val",
+    "vaxis_rotate",
+    "vcross",
+    "vdot",
+    "vlength",
+    "vnormalize",
+    "vrotate",
+    "vstr",
+    "vturbulence",
+];
+
+fn constant(s: &str) -> Option<Constant> {
+    Some(match s {
+        "pi" => Constant::Pi,
+        "tau" => Constant::Tau,
+        "true" | "yes" | "on" => Constant::True,
+        "false" | "no" | "off" => Constant::False,
+        "x" => Constant::X,
+        "y" => Constant::Y,
+        "z" => Constant::Z,
+        "t" => Constant::T,
+        "u" => Constant::U,
+        "v" => Constant::V,
+        "clock" => Constant::Clock,
+        "clock_delta" => Constant::ClockDelta,
+        "clock_on" => Constant::ClockOn,
+        "frame_number" => Constant::FrameNumber,
+        "initial_clock" => Constant::InitialClock,
+        "final_clock" => Constant::FinalClock,
+        "initial_frame" => Constant::InitialFrame,
+        "final_frame" => Constant::FinalFrame,
+        "image_width" => Constant::ImageWidth,
+        "image_height" => Constant::ImageHeight,
+        "version" => Constant::Version,
+        _ => return None,
+    })
+}
+
+fn rgb_kind(w: &str) -> Option<RgbKind> {
+    let rest = w.strip_prefix('s').unwrap_or(w);
+    let suffix = rest.strip_prefix("rgb")?;
+    if !matches!(suffix, "" | "f" | "t" | "ft") {
+        return None;
+    }
+    Some(RgbKind {
+        srgb: w.starts_with('s'),
+        filter: suffix.contains('f'),
+        transmit: suffix.contains('t'),
+    })
+}
+
+fn component(w: &str) -> Option<Component> {
+    Some(match w {
+        "red" => Component::Red,
+        "green" => Component::Green,
+        "blue" => Component::Blue,
+        "filter" => Component::Filter,
+        "transmit" => Component::Transmit,
+        _ => return None,
+    })
+}
+
+fn binary_op(op: &str, full: bool) -> Option<BinaryOp> {
+    Some(match op {
+        "+" => BinaryOp::Add,
+        "-" => BinaryOp::Sub,
+        "*" => BinaryOp::Mul,
+        "/" => BinaryOp::Div,
+        "^" => BinaryOp::Pow,
+        "<" if full => BinaryOp::Lt,
+        "<=" if full => BinaryOp::Le,
+        ">" if full => BinaryOp::Gt,
+        ">=" if full => BinaryOp::Ge,
+        "=" if full => BinaryOp::Eq,
+        "!=" if full => BinaryOp::Ne,
+        "&" if full => BinaryOp::And,
+        "|" if full => BinaryOp::Or,
+        _ => return None,
+    })
+}
+
+/// POV-Ray's precedence, loosest first: `&` and `|` together, comparisons, `+ -`, `* /`.
+fn precedence(op: BinaryOp) -> u8 {
+    match op {
+        BinaryOp::Or | BinaryOp::And => 2,
+        BinaryOp::Lt | BinaryOp::Le | BinaryOp::Gt | BinaryOp::Ge | BinaryOp::Eq | BinaryOp::Ne => {
+            3
+        }
+        BinaryOp::Add | BinaryOp::Sub => 4,
+        BinaryOp::Mul | BinaryOp::Div => 5,
+        BinaryOp::Pow => 6,
+    }
+}
+
+/// Operator-precedence climbing over `a op b op c ...`, all operators left-associative.
+fn climb(operands: Vec<Expr>, ops: Vec<BinaryOp>) -> Expr {
+    let mut values: Vec<Expr> = Vec::with_capacity(operands.len());
+    let mut stack: Vec<BinaryOp> = Vec::with_capacity(ops.len());
+    let mut operands = operands.into_iter();
+    values.push(operands.next().expect("at least one operand"));
+    fn reduce(values: &mut Vec<Expr>, op: BinaryOp) {
+        let b = values.pop().expect("right operand");
+        let a = values.pop().expect("left operand");
+        let span = a.span().to(b.span());
+        values.push(Expr::Binary(op, Box::new(a), Box::new(b), span));
+    }
+    for (op, rhs) in ops.into_iter().zip(operands) {
+        while let Some(&top) = stack.last() {
+            if precedence(top) >= precedence(op) {
+                stack.pop();
+                reduce(&mut values, top);
+            } else {
+                break;
+            }
+        }
+        stack.push(op);
+        values.push(rhs);
+    }
+    while let Some(op) = stack.pop() {
+        reduce(&mut values, op);
+    }
+    values.pop().expect("one value remains")
+}
+
+/// A macro argument: a name passed by reference, or a value.
+pub(super) enum MacroArg {
+    Name(Name),
+    Value(Value),
+}
+
+impl Evaluator<'_> {
+    // -----------------------------------------------------------------------------------------
+    // Elements
+    // -----------------------------------------------------------------------------------------
+
+    /// The next element at this level, running directives and expanding macro calls on the way;
+    /// `None` at the end of the current block (or of the file).
+    pub(super) fn peek(&mut self) -> EResult<Option<Element>> {
+        if self.peeked.is_none() {
+            self.peeked = self.read_element()?;
+        }
+        Ok(self.peeked.clone())
+    }
+
+    pub(super) fn next(&mut self) -> EResult<Option<Element>> {
+        match self.peeked.take() {
+            Some(el) => Ok(Some(el)),
+            None => self.read_element(),
+        }
+    }
+
+    /// Consumes the element `peek` returned.
+    pub(super) fn advance(&mut self) {
+        self.peeked = None;
+    }
+
+    /// Runs `f` over the contents of a block, which it must read to the end.
+    pub(super) fn in_block<T>(
+        &mut self,
+        b: &Block,
+        f: impl FnOnce(&mut Self) -> EResult<T>,
+    ) -> EResult<T> {
+        self.in_level(b.span, f)
+    }
+
+    /// Runs `f` over the items of a `[ ... ]`.
+    pub(super) fn in_bracket<T>(
+        &mut self,
+        b: &Bracket,
+        f: impl FnOnce(&mut Self) -> EResult<T>,
+    ) -> EResult<T> {
+        self.in_level(b.span, f)
+    }
+
+    /// Reads one optional comma.
+    pub(super) fn skip_comma(&mut self) -> EResult<()> {
+        if let Some(Element::Comma(_)) = self.peek()? {
+            self.advance();
+        }
+        Ok(())
+    }
+
+    /// Where to point when something is missing at the end of a block: the token that ends it.
+    pub(super) fn end_span(&mut self) -> Span {
+        let s = self.last_span;
+        Span {
+            file: s.file,
+            start: s.end,
+            end: s.end,
+        }
+    }
+
+    fn read_element(&mut self) -> EResult<Option<Element>> {
+        if let Some(el) = self.pending.pop_front() {
+            return Ok(Some(el));
+        }
+        self.skip_unentered();
+        loop {
+            let Some(t) = self.token_peek()? else {
+                return Ok(None);
+            };
+            let span = t.span;
+            match &t.tok {
+                Tok::Op(c @ ("}" | "]" | ")")) => {
+                    if self.blocks.last().is_some_and(|l| l.close == *c) {
+                        return Ok(None);
+                    }
+                    self.raw_advance();
+                    return Err(stray_closer(c, span));
+                }
+                Tok::Op(",") => {
+                    self.raw_advance();
+                    return Ok(Some(Element::Comma(span)));
+                }
+                Tok::Op(";") => {
+                    self.raw_advance();
+                    return Ok(Some(Element::Semicolon(span)));
+                }
+                Tok::Op("[") => {
+                    self.raw_advance();
+                    self.open_level("]", span, span);
+                    return Ok(Some(Element::Bracket(Rc::new(Bracket { span }))));
+                }
+                Tok::ListText => {
+                    self.raw_advance();
+                    self.read_list(span)?;
+                    if let Some(el) = self.pending.pop_front() {
+                        return Ok(Some(el));
+                    }
+                }
+                Tok::Reserved(w) => {
+                    let w = *w;
+                    if self.raw_peek2().is_some_and(|n| n.is_op("{")) {
+                        let open = self.raw_peek2().map_or(span, |n| n.span);
+                        self.raw_advance();
+                        self.raw_advance();
+                        let span = span.to(self.block_end().unwrap_or(open));
+                        self.open_level("}", span, open);
+                        return Ok(Some(Element::Block(Rc::new(Block {
+                            keyword: Keyword {
+                                name: w,
+                                span: t.span,
+                            },
+                            span,
+                        }))));
+                    }
+                    if self.starts_value(w) {
+                        let e = self.parse_expr()?;
+                        return Ok(Some(Element::Expr(Rc::new(e))));
+                    }
+                    self.raw_advance();
+                    return Ok(Some(Element::Keyword(Keyword { name: w, span })));
+                }
+                Tok::Ident(name) if self.is_macro_call(name) => {
+                    self.raw_advance();
+                    self.call_macro(name.clone(), span)?;
+                }
+                Tok::Ident(name) if self.raw_peek2().is_some_and(|n| n.is_op("{")) => {
+                    // `sphear { ... }`: a name where a block's keyword should be.
+                    let open = self.raw_peek2().map_or(span, |n| n.span);
+                    self.raw_advance();
+                    self.raw_advance();
+                    self.open_level("}", span.to(open), open);
+                    let mut d = Diagnostic::error(
+                        "prism::parse::unknown_block",
+                        format!("`{name}` is not a keyword that opens a block"),
+                    )
+                    .at(span, "unknown block keyword");
+                    d = match super::suggest(name, crate::lang::keywords::RESERVED.iter().copied())
+                    {
+                        Some(s) => d.help(format!("did you mean `{s}`?")),
+                        None => d.help(
+                            "a block starts with a keyword such as sphere, box, pigment or texture",
+                        ),
+                    };
+                    return Err(d);
+                }
+                Tok::Number(_)
+                | Tok::Str(_)
+                | Tok::Ident(_)
+                | Tok::Op("<" | "(" | "-" | "+" | "!") => {
+                    let e = self.parse_expr()?;
+                    return Ok(Some(Element::Expr(Rc::new(e))));
+                }
+                Tok::UnterminatedString => {
+                    self.raw_advance();
+                    return Err(Diagnostic::error(
+                        "prism::parse::syntax",
+                        "a string that never closes",
+                    )
+                    .at(span, "this string has no closing `\"`")
+                    .help("close the string on the same line"));
+                }
+                Tok::UnterminatedComment => {
+                    self.raw_advance();
+                    return Err(Diagnostic::error(
+                        "prism::parse::syntax",
+                        "a comment that never closes",
+                    )
+                    .at(
+                        Span {
+                            end: span.start + 2,
+                            ..span
+                        },
+                        "this `/*` is never closed",
+                    )
+                    .help("close the comment with `*/` (POV-Ray's block comments nest)"));
+                }
+                _ => {
+                    self.raw_advance();
+                    return Err(unexpected_token(&t));
+                }
+            }
+        }
+    }
+
+    /// A mesh list's text: read by hand when it is plain numbers and vectors, else as tokens.
+    fn read_list(&mut self, span: Span) -> EResult<()> {
+        let file = self.sources.file(span.file).text.clone();
+        let text = &file[span.start as usize..span.end as usize];
+        if let Some(items) = crate::lang::lists::scan_list(text, span.file, span.start as usize) {
+            self.pending.extend(items);
+            return Ok(());
+        }
+        let tokens = crate::lang::lexer::lex_at(text, span.file, span.start as usize);
+        let n = tokens.len();
+        self.push_source(tokens.into(), 0, n, SourceKind::Splice);
+        Ok(())
+    }
+
+    /// Whether a reserved word begins a value here: a colour, a constant, a built-in call.
+    fn starts_value(&mut self, w: &str) -> bool {
+        if matches!(w, "color" | "colour") || rgb_kind(w).is_some() || constant(w).is_some() {
+            return true;
+        }
+        BUILTINS.contains(&w) && self.raw_peek2().is_some_and(|n| n.is_op("("))
+    }
+
+    fn is_macro_call(&mut self, name: &str) -> bool {
+        matches!(self.scopes.get(name), Some(Value::Macro(_)))
+            && self.raw_peek2().is_some_and(|n| n.is_op("("))
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Macros
+    // -----------------------------------------------------------------------------------------
+
+    /// `Name(args)` with the name just read: binds the arguments and reads on in the body.
+    pub(super) fn call_macro(&mut self, name: Rc<str>, span: Span) -> EResult<()> {
+        let Some(Value::Macro(def)) = self.scopes.get(&name) else {
+            return Err(
+                Diagnostic::error("prism::internal", format!("`{name}` is not a macro"))
+                    .at(span, "here"),
+            );
+        };
+        let mut close = self.expect_op("(", "after the macro's name")?;
+        let mut args = Vec::new();
+        if !self.next_token_is(")")? {
+            loop {
+                args.push(self.macro_arg()?);
+                match self.token_next()? {
+                    Some(t) if t.is_op(",") => continue,
+                    Some(t) if t.is_op(")") => {
+                        close = t.span;
+                        break;
+                    }
+                    Some(t) => {
+                        return Err(Diagnostic::error(
+                            "prism::parse::syntax",
+                            format!(
+                                "expected `,` or `)` in the call of `{name}`, found {}",
+                                describe_token(&t)
+                            ),
+                        )
+                        .at(t.span, "here")
+                        .help("separate the arguments with commas and close the call with `)`"));
+                    }
+                    None => {
+                        return Err(Diagnostic::error(
+                            "prism::parse::syntax",
+                            format!("the call of `{name}` is never closed"),
+                        )
+                        .at(span, "this call")
+                        .help("close the call with `)`"));
+                    }
+                }
+            }
+        } else {
+            close = self.raw_next().map_or(close, |t| t.span);
+        }
+        let call = span.to(close);
+        let scope_depth = self.bind_macro(&def, args, call)?;
+        let body = def.body.clone();
+        self.push_source(
+            body.tokens,
+            body.start,
+            body.end,
+            SourceKind::Macro {
+                scope_depth,
+                name: def.name.text.clone(),
+                call,
+            },
+        );
+        Ok(())
+    }
+
+    /// One macro argument: a bare name (passed by reference), a block, or an expression.
+    fn macro_arg(&mut self) -> EResult<MacroArg> {
+        let Some(t) = self.token_peek()? else {
+            return Err(self.expected_value_at_end());
+        };
+        if let Tok::Ident(name) = &t.tok
+            && !self.is_macro_call(name)
+            && self
+                .raw_peek2()
+                .is_some_and(|n| n.is_op(",") || n.is_op(")"))
+        {
+            self.raw_advance();
+            return Ok(MacroArg::Name(Name {
+                text: name.clone(),
+                span: t.span,
+                reserved: false,
+            }));
+        }
+        if let Tok::Reserved(_) = &t.tok
+            && self.raw_peek2().is_some_and(|n| n.is_op("{"))
+        {
+            let Some(Element::Block(b)) = self.read_element()? else {
+                unreachable!("a keyword and `{{` are a block");
+            };
+            let v = self.block_value(&b)?;
+            return Ok(MacroArg::Value(v));
+        }
+        let e = self.parse_full_expr(0)?;
+        let v = self.eval(&e)?;
+        Ok(MacroArg::Value(v))
+    }
+
+    pub(super) fn next_token_is(&mut self, op: &str) -> EResult<bool> {
+        Ok(self.token_peek()?.is_some_and(|t| t.is_op(op)))
+    }
+
+    // -----------------------------------------------------------------------------------------
+    // Expressions
+    // -----------------------------------------------------------------------------------------
+
+    /// An arithmetic expression (POV-Ray's top level: no comparisons).
+    pub(super) fn parse_expr(&mut self) -> EResult<Expr> {
+        self.parse_binary(false, 0)
+    }
+
+    /// An expression where everything is allowed: inside parentheses, a call's argument.
+    pub(super) fn parse_full_expr(&mut self, depth: usize) -> EResult<Expr> {
+        let cond = self.parse_binary(true, depth)?;
+        if self.next_is_op("?") {
+            self.raw_advance();
+            let a = self.parse_full_expr(depth + 1)?;
+            self.expect_op(":", "between the two values of `? :`")?;
+            let b = self.parse_full_expr(depth + 1)?;
+            let span = cond.span().to(b.span());
+            return Ok(Expr::Ternary(
+                Box::new(cond),
+                Box::new(a),
+                Box::new(b),
+                span,
+            ));
+        }
+        Ok(cond)
+    }
+
+    fn parse_binary(&mut self, full: bool, depth: usize) -> EResult<Expr> {
+        let first = self.parse_operand(depth)?;
+        let is_op = |t: &Token| matches!(&t.tok, Tok::Op(o) if binary_op(o, full).is_some());
+        if !self.peek_through().is_some_and(is_op) {
+            return Ok(first);
+        }
+        let mut operands = vec![first];
+        let mut ops = Vec::new();
+        while let Some(op) = self.peek_through().and_then(|t| match &t.tok {
+            Tok::Op(o) => binary_op(o, full),
+            _ => None,
+        }) {
+            self.raw_advance();
+            ops.push(op);
+            if ops.len() > MAX_OPERATORS {
+                return Err(Diagnostic::error(
+                    "prism::parse::too_long",
+                    format!("an expression with more than {MAX_OPERATORS} operators"),
+                )
+                .at(operands[0].span(), "this expression")
+                .help("split it with #declare"));
+            }
+            operands.push(self.parse_operand(depth)?);
+        }
+        Ok(climb(operands, ops))
+    }
+
+    fn parse_operand(&mut self, depth: usize) -> EResult<Expr> {
+        if depth > MAX_NESTING {
+            let span = self.end_span();
+            return Err(Diagnostic::error(
+                "prism::parse::too_deep",
+                format!("brackets or signs nested more than {MAX_NESTING} deep"),
+            )
+            .at(span, "here")
+            .help("split the expression with #declare"));
+        }
+        let Some(t) = self.token_peek()? else {
+            return Err(self.expected_value_at_end());
+        };
+        let unary = match &t.tok {
+            Tok::Op("-") => Some(UnaryOp::Neg),
+            Tok::Op("+") => Some(UnaryOp::Plus),
+            Tok::Op("!") => Some(UnaryOp::Not),
+            _ => None,
+        };
+        if let Some(op) = unary {
+            self.raw_advance();
+            let e = self.parse_operand(depth + 1)?;
+            let span = t.span.to(e.span());
+            return Ok(Expr::Unary(op, Box::new(e), span));
+        }
+        let mut e = self.parse_primary(depth)?;
+        // `.x`, `.red`, ...
+        while self.next_is_op(".") {
+            self.raw_advance();
+            match self.raw_next() {
+                Some(Token {
+                    tok: Tok::Ident(w),
+                    span,
+                }) => {
+                    let s = e.span().to(span);
+                    e = Expr::Member(
+                        Box::new(e),
+                        Name {
+                            text: w,
+                            span,
+                            reserved: false,
+                        },
+                        s,
+                    );
+                }
+                Some(Token {
+                    tok: Tok::Reserved(w),
+                    span,
+                }) => {
+                    let s = e.span().to(span);
+                    e = Expr::Member(
+                        Box::new(e),
+                        Name {
+                            text: w.into(),
+                            span,
+                            reserved: true,
+                        },
+                        s,
+                    );
+                }
+                other => {
+                    let span = other.map_or(e.span(), |t| t.span);
+                    return Err(Diagnostic::error(
+                        "prism::parse::syntax",
+                        "expected a component name after `.`",
+                    )
+                    .at(span, "a name like x, y, z, red or filter is expected here")
+                    .help("write `.x`, `.y`, `.z`, `.red`, `.green`, `.blue`, `.filter`, `.transmit`, ..."));
+                }
+            }
+        }
+        Ok(e)
+    }
+
+    fn parse_primary(&mut self, depth: usize) -> EResult<Expr> {
+        loop {
+            let Some(t) = self.token_peek()? else {
+                return Err(self.expected_value_at_end());
+            };
+            let span = t.span;
+            match t.tok {
+                Tok::Number(n) => {
+                    self.raw_advance();
+                    return Ok(Expr::Number(n, span));
+                }
+                Tok::Str(s) => {
+                    self.raw_advance();
+                    return Ok(Expr::Str(s, span));
+                }
+                Tok::Op("(") => {
+                    self.raw_advance();
+                    let e = self.parse_full_expr(depth + 1)?;
+                    self.expect_op(")", "to close the `(`")?;
+                    return Ok(e);
+                }
+                Tok::Op("<") => {
+                    self.raw_advance();
+                    return self.parse_vector(span, depth);
+                }
+                Tok::Ident(name) => {
+                    if self.is_macro_call(&name) {
+                        self.raw_advance();
+                        self.call_macro(name, span)?;
+                        continue;
+                    }
+                    self.raw_advance();
+                    // Its value now, before a look at the next token can end the macro whose
+                    // local it may be (see `Expr::Value`).
+                    let value = if self.resolve_names {
+                        self.scopes.get(&name)
+                    } else {
+                        None
+                    };
+                    let name = Name {
+                        text: name,
+                        span,
+                        reserved: false,
+                    };
+                    if self.next_is_op("(") {
+                        self.raw_advance();
+                        let args = self.parse_args(depth)?;
+                        let end = self.expect_op(")", "to close the call")?;
+                        return Ok(Expr::Call(name, args, span.to(end)));
+                    }
+                    let mut indices = Vec::new();
+                    let mut end = span;
+                    while self.next_is_op("[") {
+                        self.raw_advance();
+                        indices.push(self.parse_full_expr(depth + 1)?);
+                        end = self.expect_op("]", "to close the index")?;
+                    }
+                    let span = span.to(end);
+                    // Read as POV-Ray reads a name: its value now (see `Expr::Value`).
+                    if let Some(v) = value {
+                        return Ok(Expr::Value(name, Rc::new(v), indices, span));
+                    }
+                    return Ok(Expr::Ident(name, indices, span));
+                }
+                Tok::Reserved(w) => {
+                    if matches!(w, "color" | "colour") || rgb_kind(w).is_some() {
+                        return self.parse_colour(depth);
+                    }
+                    if let Some(c) = constant(w) {
+                        self.raw_advance();
+                        return Ok(Expr::Const(c, span));
+                    }
+                    if BUILTINS.contains(&w) && self.raw_peek2().is_some_and(|n| n.is_op("(")) {
+                        self.raw_advance();
+                        self.raw_advance();
+                        // The arguments of these are names (the counter of `sum`, what
+                        // `defined` asks about) and expressions of them: read, not resolved.
+                        let names = matches!(w, "sum" | "prod" | "defined");
+                        let resolve = self.resolve_names;
+                        self.resolve_names = resolve && !names;
+                        let args = self.parse_args(depth);
+                        self.resolve_names = resolve;
+                        let args = args?;
+                        let end = self.expect_op(")", "to close the call")?;
+                        return Ok(Expr::Builtin(w, args, span.to(end)));
+                    }
+                    return Err(self.expected_value(&t));
+                }
+                _ => return Err(self.expected_value(&t)),
+            }
+        }
+    }
+
+    fn parse_args(&mut self, depth: usize) -> EResult<Vec<Arg>> {
+        let mut args = Vec::new();
+        if self.next_token_is(")")? {
+            return Ok(args);
+        }
+        loop {
+            // An object written in place (`min_extent(sphere { ... })`) is read as its value.
+            if let Some(Token {
+                tok: Tok::Reserved(w),
+                span,
+            }) = self.token_peek()?
+                && self.raw_peek2().is_some_and(|n| n.is_op("{"))
+            {
+                let Some(Element::Block(b)) = self.read_element()? else {
+                    unreachable!("a keyword and `{{` are a block");
+                };
+                let v = self.block_value(&b)?;
+                let name = Name {
+                    text: w.into(),
+                    span,
+                    reserved: true,
+                };
+                args.push(Arg::Expr(Expr::Value(name, Rc::new(v), Vec::new(), b.span)));
+            } else {
+                args.push(Arg::Expr(self.parse_full_expr(depth + 1)?));
+            }
+            if self.next_token_is(",")? {
+                self.raw_advance();
+            } else {
+                return Ok(args);
+            }
+        }
+    }
+
+    /// `<a, b, c>` after its `<`: commas between components may be left out.
+    fn parse_vector(&mut self, open: Span, depth: usize) -> EResult<Expr> {
+        let mut comps = Vec::new();
+        loop {
+            comps.push(self.parse_binary(false, depth + 1)?);
+            let Some(t) = self.token_peek()? else {
+                return Err(
+                    Diagnostic::error("prism::parse::syntax", "unexpected end of file")
+                        .at(open, "this `<` is never closed")
+                        .help("close the vector with `>`"),
+                );
+            };
+            if t.is_op(">") {
+                self.raw_advance();
+                let span = open.to(t.span);
+                // A `matrix` is written as a vector of 12; the evaluator limits others to 5.
+                if comps.len() > 64 {
+                    return Err(Diagnostic::error(
+                        "prism::parse::vector_too_long",
+                        "a vector has at most 5 components",
+                    )
+                    .at(span, "this vector")
+                    .help(
+                        "POV-Ray reads `<1 -2 3>` as `<1-2, 3>`: write commas between components",
+                    ));
+                }
+                if comps.len() == 1 {
+                    return Ok(comps.pop().expect("one component"));
+                }
+                return Ok(literal(comps, span));
+            }
+            if t.is_op(",") {
+                self.raw_advance();
+            }
+        }
+    }
+
+    /// `color rgb <..> filter 0.5`, `rgbt <..>`, `color Red transmit 0.3`, `color <..>`.
+    fn parse_colour(&mut self, depth: usize) -> EResult<Expr> {
+        let first = self.token_peek()?.expect("at a colour keyword");
+        let start = first.span;
+        let mut parts = Vec::new();
+        let mut end = start;
+        let with_kw = matches!(first.tok, Tok::Reserved("color" | "colour"));
+        if with_kw {
+            self.raw_advance();
+            // `color` then a spec, components, or a value.
+            let starts_part = match self.token_peek()? {
+                Some(Token {
+                    tok: Tok::Reserved(w),
+                    ..
+                }) => rgb_kind(w).is_some() || component(w).is_some(),
+                _ => false,
+            };
+            if !starts_part {
+                let e = self.parse_binary(false, depth + 1)?;
+                end = e.span();
+                parts.push(ColourPart::Base(e));
+            }
+        }
+        while let Some(Token {
+            tok: Tok::Reserved(w),
+            span,
+        }) = self.peek_through().cloned()
+        {
+            if let Some(kind) = rgb_kind(w) {
+                self.raw_advance();
+                let e = self.parse_binary(false, depth + 1)?;
+                end = e.span();
+                parts.push(ColourPart::Spec(kind, e, span.to(end)));
+            } else if let Some(c) = component(w) {
+                // A component after a colour; `filter` or `transmit` with no colour before
+                // is a keyword of the block, not part of a value.
+                if parts.is_empty() && !with_kw {
+                    break;
+                }
+                self.raw_advance();
+                let e = self.parse_binary(false, depth + 1)?;
+                end = e.span();
+                parts.push(ColourPart::Component(c, e, span.to(end)));
+            } else {
+                break;
+            }
+        }
+        if parts.is_empty() {
+            let span = self.end_span();
+            return Err(Diagnostic::error(
+                "prism::parse::syntax",
+                "expected a colour after `color`",
+            )
+            .at(span, "a colour is expected here")
+            .help("write `color rgb <1, 0, 0>`, `color Red` or `color red 1 green 0.5`"));
+        }
+        Ok(Expr::Colour(parts, start.to(end)))
+    }
+
+    fn expected_value(&self, t: &Token) -> Diagnostic {
+        Diagnostic::error(
+            "prism::parse::syntax",
+            format!("expected a value, found {}", describe_token(t)),
+        )
+        .at(t.span, "a value is expected here")
+        .help("a value is a number, a vector like <1, 2, 3>, a colour like `rgb <1, 0, 0>` or a declared name")
+    }
+
+    fn expected_value_at_end(&self) -> Diagnostic {
+        Diagnostic::error(
+            "prism::parse::syntax",
+            "expected a value, found the end of the file",
+        )
+        .at(self.end_of_input(), "a value is expected here")
+        .help("a value is a number, a vector like <1, 2, 3>, a colour like `rgb <1, 0, 0>` or a declared name")
+    }
+}
+
+/// Whether a reserved word can begin a value (a colour, a constant, a built-in function).
+pub(super) fn reserved_starts_value(w: &str) -> bool {
+    matches!(w, "color" | "colour")
+        || rgb_kind(w).is_some()
+        || constant(w).is_some()
+        || BUILTINS.contains(&w)
+}
+
+/// A vector, as a literal when its components are plain numbers.
+fn literal(comps: Vec<Expr>, span: Span) -> Expr {
+    if comps.len() <= 5 {
+        let mut values = [0.0; 5];
+        let mut plain = true;
+        for (slot, c) in values.iter_mut().zip(&comps) {
+            match c {
+                Expr::Number(n, _) => *slot = *n,
+                Expr::Unary(UnaryOp::Neg, inner, _) if matches!(**inner, Expr::Number(..)) => {
+                    let Expr::Number(n, _) = **inner else {
+                        unreachable!()
+                    };
+                    *slot = -n;
+                }
+                _ => plain = false,
+            }
+        }
+        if plain {
+            return Expr::Literal(
+                LiteralVector {
+                    len: comps.len() as u8,
+                    values,
+                },
+                span,
+            );
+        }
+    }
+    Expr::Vector(comps, span)
+}
+
+fn stray_closer(c: &str, span: Span) -> Diagnostic {
+    Diagnostic::error("prism::parse::syntax", format!("unexpected `{c}`"))
+        .at(span, "this closes nothing")
+        .help(format!(
+            "remove it, or look for a missing `{}` before it",
+            match c {
+                "}" => "{",
+                "]" => "[",
+                _ => "(",
+            }
+        ))
+}
+
+fn unexpected_token(t: &Token) -> Diagnostic {
+    match &t.tok {
+        Tok::Op("{") => Diagnostic::error("prism::parse::syntax", "unexpected `{`")
+            .at(t.span, "a block needs a keyword before its `{`")
+            .help("write the block's keyword first: `sphere { ... }`, `pigment { ... }`"),
+        _ => Diagnostic::error(
+            "prism::parse::syntax",
+            format!("unexpected {}", describe_token(t)),
+        )
+        .at(t.span, "not expected here")
+        .help("check the line for a typo or a missing value"),
+    }
+}

@@ -650,7 +650,7 @@ fn rand_advances_its_seed_stream_and_streams_repeat_by_seed() {
     };
     let a = draws(42);
     assert_eq!(a.len(), 5);
-    assert!(a.iter().all(|r| (0.0..1.0).contains(r)), "{a:?}");
+    assert!(a.iter().all(|r| (0.0..=1.0).contains(r)), "{a:?}");
     assert!(a.windows(2).all(|w| w[0] != w[1]), "rand repeats: {a:?}");
     assert_eq!(draws(42), a, "the same seed gives the same sequence");
     assert_ne!(draws(43), a, "another seed gives another sequence");

@@ -118,6 +118,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ),
     ("36_inverse_parts", "36_inverse_parts", 320, 240, Aa::Off),
     ("37_shadow_fade", "37_shadow_fade", 320, 240, Aa::Off),
+    ("38_rand_scatter", "38_rand_scatter", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

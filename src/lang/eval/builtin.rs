@@ -3,7 +3,8 @@
 
 use glam::DVec3;
 
-use super::value::{RandomStream, Value, VecN};
+use super::random::RandomStream;
+use super::value::{Value, VecN};
 use super::{EResult, Evaluator};
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Arg, Expr};

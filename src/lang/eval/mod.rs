@@ -15,6 +15,7 @@ pub mod builtin;
 mod directive;
 mod expr;
 mod mesh;
+pub mod random;
 pub mod scope;
 pub mod value;
 

@@ -11,6 +11,7 @@ use crate::lang::ast::{FunctionDef, MacroDef};
 use crate::scene::{Finish, Interior, Light, Object, Pigment, Rgbft, Texture};
 
 use super::build::CameraSpec;
+use super::random::RandomStream;
 
 /// Up to five components: uv (2), vectors (3), 4-D vectors (4), colours (5).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -98,8 +99,8 @@ pub enum Value {
     Function(Rc<FunctionDef>),
     /// `material { texture { ... } interior { ... } }`: either part may be missing.
     Material(Rc<Material>),
-    /// A random stream from `seed(n)`. Copies share the state, so `rand(R)` advances `R`
-    /// wherever it was declared, as a POV-Ray seed identifier does.
+    /// A random stream from `seed(n)`. Copies (`#declare Q = R;`, a macro parameter, an array
+    /// element) share the state, so `rand(Q)` advances `R` too, as in POV-Ray.
     Seed(Rc<RandomStream>),
 }
 
@@ -108,35 +109,6 @@ pub enum Value {
 pub struct Material {
     pub texture: Option<Texture>,
     pub interior: Option<Interior>,
-}
-
-/// The state of one `seed()` stream: SplitMix64 (Steele, Lea and Flood, "Fast splittable
-/// pseudorandom number generators", 2014). Prism's own sequence, not POV-Ray's.
-#[derive(Debug)]
-pub struct RandomStream {
-    state: std::cell::Cell<u64>,
-}
-
-impl RandomStream {
-    pub fn new(seed: f64) -> RandomStream {
-        // POV-Ray truncates the seed to an integer; negative seeds are valid and distinct.
-        let n = seed.floor() as i64;
-        RandomStream {
-            state: std::cell::Cell::new(n as u64),
-        }
-    }
-
-    /// The next number in [0, 1), advancing the stream.
-    pub fn next_unit(&self) -> f64 {
-        let s = self.state.get().wrapping_add(0x9E37_79B9_7F4A_7C15);
-        self.state.set(s);
-        let mut z = s;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        // The top 53 bits: exactly representable, and strictly below 1.
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 impl Value {

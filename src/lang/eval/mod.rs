@@ -16,6 +16,7 @@ mod cursor;
 mod directive;
 mod expr;
 mod mesh;
+pub mod random;
 mod read;
 pub mod scope;
 pub mod value;

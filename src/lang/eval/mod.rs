@@ -104,6 +104,8 @@ pub struct Loaded {
 pub struct LoadFailure {
     pub diagnostics: Vec<Diagnostic>,
     pub sources: SourceMap,
+    /// Everything `#debug` wrote before the scene stopped (empty if it never ran).
+    pub debug_output: String,
 }
 
 /// The scene's own file, or text given directly (tests, stdin).
@@ -141,6 +143,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
                             .help("check the path and that the file is readable text"),
                         ],
                         sources: SourceMap::new(),
+                        debug_output: String::new(),
                     });
                 }
             }
@@ -161,6 +164,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
                     "the interpreter stopped unexpectedly",
                 )],
                 sources: SourceMap::new(),
+                debug_output: String::new(),
             })
         }),
         Err(e) => Err(LoadFailure {
@@ -169,6 +173,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
                 format!("cannot start the interpreter: {e}"),
             )],
             sources: SourceMap::new(),
+            debug_output: String::new(),
         }),
     }
 }
@@ -188,6 +193,7 @@ fn run(
             return Err(LoadFailure {
                 diagnostics,
                 sources,
+                debug_output: String::new(),
             });
         }
     };
@@ -213,6 +219,7 @@ fn run(
         Err(LoadFailure {
             diagnostics: all,
             sources,
+            debug_output,
         })
     }
 }

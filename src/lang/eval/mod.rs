@@ -106,6 +106,8 @@ pub struct Loaded {
 pub struct LoadFailure {
     pub diagnostics: Vec<Diagnostic>,
     pub sources: SourceMap,
+    /// Everything `#debug` wrote before the scene stopped (empty if it never ran).
+    pub debug_output: String,
 }
 
 /// The scene's own file, or text given directly (tests, stdin).
@@ -143,6 +145,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
                             .help("check the path and that the file is readable text"),
                         ],
                         sources: SourceMap::new(),
+                        debug_output: String::new(),
                     });
                 }
             }
@@ -163,6 +166,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
                     "the interpreter stopped unexpectedly",
                 )],
                 sources: SourceMap::new(),
+                debug_output: String::new(),
             })
         }),
         Err(e) => Err(LoadFailure {
@@ -171,6 +175,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
                 format!("cannot start the interpreter: {e}"),
             )],
             sources: SourceMap::new(),
+            debug_output: String::new(),
         }),
     }
 }
@@ -208,6 +213,7 @@ fn run(
         Err(LoadFailure {
             diagnostics: all,
             sources,
+            debug_output,
         })
     }
 }

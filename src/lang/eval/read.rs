@@ -547,16 +547,13 @@ impl Evaluator<'_> {
 
     fn parse_binary(&mut self, full: bool, depth: usize) -> EResult<Expr> {
         let first = self.parse_operand(depth)?;
-        let is_op = |t: &Token| matches!(&t.tok, Tok::Op(o) if binary_op(o, full).is_some());
-        if !self.peek_through().is_some_and(is_op) {
+        let Some(op) = self.operator_next(full)? else {
             return Ok(first);
-        }
+        };
         let mut operands = vec![first];
         let mut ops = Vec::new();
-        while let Some(op) = self.peek_through().and_then(|t| match &t.tok {
-            Tok::Op(o) => binary_op(o, full),
-            _ => None,
-        }) {
+        let mut next = Some(op);
+        while let Some(op) = next {
             self.raw_advance();
             ops.push(op);
             if ops.len() > MAX_OPERATORS {
@@ -568,8 +565,39 @@ impl Evaluator<'_> {
                 .help("split it with #declare"));
             }
             operands.push(self.parse_operand(depth)?);
+            next = self.operator_next(full)?;
         }
         Ok(climb(operands, ops))
+    }
+
+    /// Expands the macro calls at the next token, running the directives on the way: what they
+    /// stand for is read in their place.
+    fn expand_macros(&mut self) -> EResult<()> {
+        loop {
+            match self.token_peek()? {
+                Some(Token {
+                    tok: Tok::Ident(name),
+                    span,
+                }) if self.is_macro_call(&name) => {
+                    self.raw_advance();
+                    self.call_macro(name, span)?;
+                }
+                _ => return Ok(()),
+            }
+        }
+    }
+
+    /// The binary operator after an operand, if one follows. Inside parentheses the directives
+    /// and macro calls there run first, as POV-Ray reads them (`(10 #if (B) + 1 #end)`,
+    /// `(5 Plus() 3)`); at the top level a directive after a value ends it.
+    fn operator_next(&mut self, full: bool) -> EResult<Option<BinaryOp>> {
+        if full {
+            self.expand_macros()?;
+        }
+        Ok(self.peek_through().and_then(|t| match &t.tok {
+            Tok::Op(o) => binary_op(o, full),
+            _ => None,
+        }))
     }
 
     fn parse_operand(&mut self, depth: usize) -> EResult<Expr> {
@@ -582,6 +610,7 @@ impl Evaluator<'_> {
             .at(span, "here")
             .help("split the expression with #declare"));
         }
+        self.expand_macros()?;
         let Some(t) = self.token_peek()? else {
             return Err(self.expected_value_at_end());
         };
@@ -778,6 +807,7 @@ impl Evaluator<'_> {
         let mut comps = Vec::new();
         loop {
             comps.push(self.parse_binary(false, depth + 1)?);
+            self.expand_macros()?;
             let Some(t) = self.token_peek()? else {
                 return Err(
                     Diagnostic::error("prism::parse::syntax", "unexpected end of file")

@@ -326,12 +326,13 @@ fn explain_prints_the_plan() {
 #[test]
 fn check_names_each_unsupported_feature_once() {
     let d = tempfile::tempdir().unwrap();
-    // agate three times (twice in one declaration-free object, once in a texture), a normal in
-    // the same object as an agate, a sky_sphere, and one feature inside an include.
+    // agate twice in the scene and once through a declared texture that is used; another
+    // declared texture with agate is never used, which is only a warning; a normal in the same
+    // object as an agate, a sky_sphere, a media, photons.
     scene(
         d.path(),
         "inc.inc",
-        "#declare T = texture { pigment { agate } }\n",
+        "#declare T = texture { pigment { agate } }\n#declare Unused = texture { pigment { agate } }\n",
     );
     scene(
         d.path(),
@@ -341,7 +342,8 @@ fn check_names_each_unsupported_feature_once() {
          sky_sphere { pigment { color rgb 1 } }\n\
          sphere { 0, 1 texture { pigment { agate } normal { bumps 0.5 } } }\n\
          sphere { 1, 1 pigment { agate } interior { media { } } }\n\
-         box { 0, 1 photons { target } }\n",
+         box { 0, 1 photons { target } }\n\
+         sphere { 2, 1 texture { T } }\n",
     );
     let o = prism(&["check", "many.pov"], d.path());
     assert_eq!(o.status.code(), Some(1));
@@ -349,15 +351,18 @@ fn check_names_each_unsupported_feature_once() {
     assert_no_panic(&o);
     let last = e.lines().last().unwrap_or_default();
     assert_eq!(
-        last, "unsupported features used: agate (3 places), sky_sphere, normal, media, photons",
+        last, "unsupported features used: sky_sphere, agate (3 places), normal, media, photons",
         "{e}"
     );
-    // Each is reported as an error once, at its first use.
+    // Each is reported as an error once, at its first use; the use of `T` names `T`.
     assert_eq!(
         e.matches("`agate` pattern is not supported").count(),
         1,
         "{e}"
     );
-    assert!(e.contains("inc.inc:1:"), "{e}");
+    assert!(e.contains("many.pov:4:"), "{e}");
     assert!(e.contains("(and in 2 more places)"), "{e}");
+    // The unused declaration is a warning naming it.
+    assert!(e.contains("prism::compat::unsupported_declaration"), "{e}");
+    assert!(e.contains("`Unused` uses `agate`"), "{e}");
 }

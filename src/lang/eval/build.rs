@@ -1409,14 +1409,7 @@ impl Evaluator<'_> {
                             if std::mem::replace(&mut texture_seen, true) {
                                 // POV-Ray layers a second texture over the first; Prism's
                                 // shading has one texture per surface.
-                                self.warn(
-                                    Diagnostic::warning(
-                                        "prism::compat::layered_texture",
-                                        "layered textures are not supported: only the last `texture` is used",
-                                    )
-                                    .at(b.keyword.span, "replaces the texture before it")
-                                    .help("write one texture: POV-Ray shows the earlier layers through the filter and transmit of the later ones"),
-                                );
+                                self.warn(layered_texture(b.keyword.span));
                             }
                             let t = self.texture_block(b, None)?;
                             obj.texture = Some(Arc::new(t));
@@ -1864,6 +1857,16 @@ impl Evaluator<'_> {
 enum ObjectOrLight {
     Object(Box<Object>),
     Light(Light),
+}
+
+/// The warning for a second texture where Prism keeps one.
+pub(super) fn layered_texture(span: Span) -> Diagnostic {
+    Diagnostic::warning(
+        "prism::compat::layered_texture",
+        "layered textures are not supported: only the last `texture` is used",
+    )
+    .at(span, "replaces the texture before it")
+    .help("write one texture: POV-Ray shows the earlier layers through the filter and transmit of the later ones")
 }
 
 fn unsupported(k: &Keyword) -> Diagnostic {

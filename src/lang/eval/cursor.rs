@@ -495,6 +495,23 @@ impl Evaluator<'_> {
         .help("remove it, or check what the block takes")
     }
 
+    /// Skips the rest of the blocks opened above `depth`, with their closing tokens (after an
+    /// error inside them that is not the statement's).
+    pub(super) fn skip_levels_to(&mut self, depth: usize) {
+        self.peeked = None;
+        self.pending.clear();
+        let mut open = self.blocks.len().saturating_sub(depth);
+        self.blocks.truncate(depth);
+        while open > 0 {
+            let Some(t) = self.raw_next() else { return };
+            match &t.tok {
+                Tok::Op("{" | "[") => open += 1,
+                Tok::Op("}" | "]") => open -= 1,
+                _ => {}
+            }
+        }
+    }
+
     /// Skips the items of a level nobody read, with its closing token; directives in it do not
     /// run (POV-Ray would not have read them either: the block was not wanted).
     pub(super) fn skip_unentered(&mut self) {

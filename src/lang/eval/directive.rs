@@ -506,9 +506,61 @@ impl Evaluator<'_> {
             .help(format!("write `{what} {} = value;`", target.name.text)));
         }
         self.raw_advance();
-        let v = self.decl_value(head)?;
+        // An unsupported feature in the value is a warning until the name is used: the errors
+        // the value reported are taken back, and the name stands for what it could not be.
+        let before = self.diagnostics.len();
+        let errors_before = self.error_count;
+        let levels = self.blocks.len();
+        let v = self.decl_value(head);
+        let mut features: Vec<String> = self.diagnostics[before..]
+            .iter()
+            .filter(|d| d.is_error())
+            .filter_map(|d| d.feature.clone())
+            .collect();
+        if let Err(d) = &v
+            && let Some(f) = &d.feature
+        {
+            features.push(f.clone());
+        }
+        if features.is_empty() {
+            let v = v?;
+            self.optional_semicolon();
+            return self.assign(local, &target, v);
+        }
+        features.dedup();
+        let kept: Vec<Diagnostic> = self
+            .diagnostics
+            .drain(before..)
+            .filter(|d| !d.is_error())
+            .collect();
+        self.diagnostics.extend(kept);
+        self.error_count = errors_before;
+        if v.is_err() {
+            // The rest of the value's blocks.
+            self.skip_levels_to(levels);
+        }
         self.optional_semicolon();
-        self.assign(local, &target, v)
+        let list = features
+            .iter()
+            .map(|f| format!("`{f}`"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        self.warn(
+            Diagnostic::warning(
+                "prism::compat::unsupported_declaration",
+                format!(
+                    "`{}` uses {list}, which Prism does not support: it is an error only where it is used",
+                    target.name.text
+                ),
+            )
+            .at(target.name.span, "declared here"),
+        );
+        let at = target.name.span;
+        self.assign(
+            local,
+            &target,
+            Value::Unsupported(Rc::new(super::value::UnsupportedDecl { features, at })),
+        )
     }
 
     fn decl_value(&mut self, head: Span) -> EResult<Value> {
@@ -528,7 +580,21 @@ impl Evaluator<'_> {
             return self.function_value(t.span);
         }
         match self.next()? {
-            Some(Element::Block(b)) => self.block_value(&b),
+            Some(Element::Block(b)) => {
+                let mut v = self.block_value(&b)?;
+                // `#declare T = texture { A } texture { B }`: a layered texture.
+                while b.keyword.name == "texture"
+                    && self.raw_peek().is_some_and(|t| t.is_reserved("texture"))
+                    && self.raw_peek2().is_some_and(|t| t.is_op("{"))
+                {
+                    let Some(Element::Block(layer)) = self.read_element()? else {
+                        unreachable!("a keyword and `{{` are a block");
+                    };
+                    self.warn(super::build::layered_texture(layer.keyword.span));
+                    v = self.block_value(&layer)?;
+                }
+                Ok(v)
+            }
             Some(Element::Expr(e)) => self.eval(&e),
             Some(el) => Err(Diagnostic::error(
                 "prism::parse::syntax",

@@ -505,6 +505,38 @@ fn member(v: &Value, name: &Name, span: crate::lang::source::Span) -> EResult<Va
 }
 
 impl Evaluator<'_> {
+    /// The error where a declaration that used an unsupported feature is used.
+    fn use_of_unsupported(
+        &self,
+        name: &Name,
+        u: &super::value::UnsupportedDecl,
+        span: crate::lang::source::Span,
+    ) -> Diagnostic {
+        let list = u
+            .features
+            .iter()
+            .map(|f| format!("`{f}`"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let (file, line) = {
+            let f = self.sources.file(u.at.file);
+            (f.name.clone(), f.line_col(u.at.start).0)
+        };
+        Diagnostic::error(
+            "prism::unsupported::feature",
+            format!(
+                "`{}` is used here, but its declaration uses {list}, which Prism does not support",
+                name.text
+            ),
+        )
+        .at(span, "used here")
+        .feature(u.features[0].clone())
+        .help(format!(
+            "`{}` is declared at {file}:{line}; see docs/porting.md for what Prism supports",
+            name.text
+        ))
+    }
+
     /// A name's value, indexed by `indices` when it is an array.
     fn indexed(
         &mut self,
@@ -513,6 +545,9 @@ impl Evaluator<'_> {
         indices: &[Expr],
         span: crate::lang::source::Span,
     ) -> EResult<Value> {
+        if let Value::Unsupported(u) = &v {
+            return Err(self.use_of_unsupported(name, u, span));
+        }
         if indices.is_empty() {
             return Ok(v);
         }

@@ -251,6 +251,8 @@ pub(crate) struct Evaluator<'s> {
     resolve_names: bool,
     /// The last token read, for errors about what is missing after it.
     last_span: Span,
+    /// How many sources were open where the current statement's first token stood.
+    statement_depth: Option<usize>,
     diagnostics: Vec<Diagnostic>,
     error_count: usize,
     scene: Scene,
@@ -291,6 +293,7 @@ impl<'s> Evaluator<'s> {
             pending: Default::default(),
             resolve_names: true,
             last_span: Span::default(),
+            statement_depth: None,
             diagnostics: Vec::new(),
             error_count: 0,
             scene: Scene::default(),
@@ -314,9 +317,12 @@ impl<'s> Evaluator<'s> {
             if self.error_count >= self.options.max_errors {
                 break;
             }
-            let sources = self.streams.len();
             let scope_depth = self.scopes.depth();
-            match self.next() {
+            self.statement_depth = None;
+            let result = self.next();
+            // The sources the statement began in (a directive's error stays in its file).
+            let sources = self.statement_depth.unwrap_or(self.streams.len());
+            match result {
                 Ok(None) => {
                     if self.raw_peek().is_none() {
                         break;
@@ -365,7 +371,7 @@ impl<'s> Evaluator<'s> {
             if let Some(first) = self
                 .diagnostics
                 .iter_mut()
-                .find(|e| e.feature.as_ref() == Some(f))
+                .find(|e| e.feature.as_ref() == Some(f) && e.is_error())
             {
                 first.more_places += 1;
                 return;

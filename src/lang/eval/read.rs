@@ -267,7 +267,7 @@ impl Evaluator<'_> {
         }
     }
 
-    fn read_element(&mut self) -> EResult<Option<Element>> {
+    pub(super) fn read_element(&mut self) -> EResult<Option<Element>> {
         if let Some(el) = self.pending.pop_front() {
             return Ok(Some(el));
         }
@@ -276,6 +276,9 @@ impl Evaluator<'_> {
             let Some(t) = self.token_peek()? else {
                 return Ok(None);
             };
+            if self.blocks.is_empty() && self.statement_depth.is_none() {
+                self.statement_depth = Some(self.streams.len());
+            }
             let span = t.span;
             match &t.tok {
                 Tok::Op(c @ ("}" | "]" | ")")) => {

@@ -102,6 +102,18 @@ pub enum Value {
     /// A random stream from `seed(n)`. Copies (`#declare Q = R;`, a macro parameter, an array
     /// element) share the state, so `rand(Q)` advances `R` too, as in POV-Ray.
     Seed(Rc<RandomStream>),
+    /// What a declaration made of a POV-Ray feature Prism does not support: nothing, until it is
+    /// used (an include file declares dozens of textures; a scene uses two).
+    Unsupported(Rc<UnsupportedDecl>),
+}
+
+/// A declaration that used unsupported features.
+#[derive(Debug)]
+pub struct UnsupportedDecl {
+    /// The features, as `Diagnostic::feature` names them.
+    pub features: Vec<String>,
+    /// The declared name, where it was declared.
+    pub at: crate::lang::source::Span,
 }
 
 /// A declared material: the texture and interior it gives an object.
@@ -136,6 +148,7 @@ impl Value {
             Value::Function(_) => "a function",
             Value::Seed(_) => "a random stream",
             Value::Material(_) => "a material",
+            Value::Unsupported(_) => "a declaration Prism could not make",
         }
     }
 

@@ -172,11 +172,18 @@ impl Row {
             && self.rendered()
             && self.prism.difference.is_some_and(|d| d.within_tolerance())
     }
-    fn uses_noise(&self) -> bool {
-        self.prism
-            .warnings
-            .iter()
-            .any(|w| w == "prism::compat::noise")
+    /// The approximations Prism warned of that can change the image: its own noise, only the
+    /// last of layered textures.
+    fn approximations(&self) -> Vec<&'static str> {
+        let has = |code: &str| self.prism.warnings.iter().any(|w| w == code);
+        let mut out = Vec::new();
+        if has("prism::compat::noise") {
+            out.push("noise");
+        }
+        if has("prism::compat::layered_texture") {
+            out.push("layered textures");
+        }
+        out
     }
     fn status(&self) -> String {
         if let PovRay::Failed { why } = &self.povray {
@@ -204,7 +211,9 @@ impl Row {
         match self.prism.difference {
             None => "differs (image size)".into(),
             Some(d) if d.within_tolerance() => "passes".into(),
-            Some(_) if self.uses_noise() => "differs (uses noise)".into(),
+            Some(_) if !self.approximations().is_empty() => {
+                format!("differs (uses {})", self.approximations().join(", "))
+            }
             Some(_) => "differs".into(),
         }
     }
@@ -433,10 +442,11 @@ fn report(rows: &[Row], examples: &Path) -> String {
         count(&|r| r.passes()),
     );
     s += "*Prism checks*: `prism check` finds no error; *renders*: it also makes an image; the \
-          last three columns count only scenes POV-Ray renders. A scene that differs only because \
-          it uses Prism's own noise (`bozo`, `granite`, `turbulence`, … warned as \
-          `prism::compat::noise`) is marked *uses noise*: the textures issue makes that noise \
-          POV-Ray's.\n\n";
+          last three columns count only scenes POV-Ray renders. A scene that differs and uses \
+          what Prism only approximates is marked with it: *noise* (Prism's own noise for \
+          `bozo`, `granite`, `wood` or `marble` with turbulence, … warned as \
+          `prism::compat::noise`), *layered textures* (only the last layer is drawn, \
+          `prism::compat::layered_texture`). The textures issue makes both POV-Ray's.\n\n";
     s += &blockers(&povray_ok);
     s += "## Every scene\n\n";
     s += "| scene | status | RMSE | pixels > 8/255 | POV-Ray s | Prism s |\n";

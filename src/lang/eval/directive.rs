@@ -840,9 +840,12 @@ impl Evaluator<'_> {
                     name: self.directive_name("#macro Name (")?,
                     optional,
                 });
+                // POV-Ray reads the commas between parameters as optional, and one after the
+                // last (shapes3.inc has both).
                 if self.next_token_is(",")? {
                     self.raw_advance();
-                } else {
+                }
+                if self.next_token_is(")")? {
                     break;
                 }
             }

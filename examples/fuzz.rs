@@ -689,8 +689,7 @@ fn corpus_dirs(o: &Options) -> Vec<PathBuf> {
 
 fn load_corpus(o: &Options) -> Result<Corpus, String> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let grammar = std::fs::read_to_string(root.join("grammar/scene.pest")).unwrap_or_default();
-    let mut corpus = Corpus::load(&corpus_dirs(o), o.max_bytes, &grammar);
+    let mut corpus = Corpus::load(&corpus_dirs(o), o.max_bytes);
     corpus.unbalanced_max = o.unbalanced;
     if corpus.seeds.is_empty() {
         return Err("no scene files to mutate".into());

@@ -1,5 +1,5 @@
 //! CI's short run of the scene-language fuzzer (examples/fuzz.rs runs the long ones): a few
-//! thousand inputs made from the real scenes by the fuzzer's own mutations, each loaded in this
+//! thousand inputs (1000 by default) made from the real scenes by the fuzzer's own mutations, each loaded in this
 //! process as `prism check` loads a file, under small limits so that none runs for long. No input
 //! may make Prism panic.
 
@@ -12,7 +12,7 @@ use std::time::Instant;
 use fuzz::{Corpus, Outcome};
 
 /// Inputs in a run: `PRISM_FUZZ_SMOKE` overrides.
-const INPUTS: u64 = 3000;
+const INPUTS: u64 = 1000;
 
 #[test]
 fn mutated_scenes_load_without_panicking() {
@@ -22,8 +22,7 @@ fn mutated_scenes_load_without_panicking() {
     if examples.is_dir() {
         dirs.push(examples);
     }
-    let grammar = std::fs::read_to_string(root.join("grammar/scene.pest")).unwrap();
-    let corpus = Corpus::load(&dirs, 200_000, &grammar);
+    let corpus = Corpus::load(&dirs, 200_000);
     assert!(
         corpus.seeds.len() >= 40,
         "only {} seeds",

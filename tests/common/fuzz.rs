@@ -225,7 +225,7 @@ pub struct Corpus {
     pub seeds: Vec<Seed>,
     /// Files left out for their size, with it.
     pub skipped: Vec<(PathBuf, u64)>,
-    /// POV-Ray's reserved words (from the grammar), for a word to become.
+    /// POV-Ray's reserved words, for a word to become.
     pub keywords: Vec<String>,
     /// Most openings (`#if`, `/*`, `(`...) the nesting mutation puts in without closing them, and
     /// the deepest it nests directives and comments. Kept small by default: Prism's parser takes
@@ -263,9 +263,8 @@ pub fn scene_files(dirs: &[PathBuf]) -> Vec<PathBuf> {
 }
 
 impl Corpus {
-    /// The corpus below `dirs`; `grammar` is the text of grammar/scene.pest, whose reserved
-    /// words a word may be replaced by.
-    pub fn load(dirs: &[PathBuf], max_bytes: u64, grammar: &str) -> Corpus {
+    /// The corpus below `dirs`; a word may be replaced by one of POV-Ray's reserved words.
+    pub fn load(dirs: &[PathBuf], max_bytes: u64) -> Corpus {
         let mut seeds = Vec::new();
         let mut skipped = Vec::new();
         for path in scene_files(dirs) {
@@ -288,7 +287,10 @@ impl Corpus {
         Corpus {
             seeds,
             skipped,
-            keywords: reserved_words(grammar),
+            keywords: prism::lang::keywords::RESERVED
+                .iter()
+                .map(|w| w.to_string())
+                .collect(),
             unbalanced_max: 12,
         }
     }
@@ -310,47 +312,6 @@ impl Corpus {
         }
         self.any_token(rng)
     }
-}
-
-/// The quoted words of the grammar's `reserved` rule; a short list if there is no grammar.
-pub fn reserved_words(grammar: &str) -> Vec<String> {
-    let body = grammar
-        .find("\nreserved = @{")
-        .map(|at| &grammar[at..])
-        .and_then(|s| s.find("\n}").map(|end| &s[..end]));
-    let mut words: Vec<String> = match body {
-        Some(b) => b
-            .split('"')
-            .skip(1)
-            .step_by(2)
-            .filter(|w| !w.is_empty())
-            .map(str::to_string)
-            .collect(),
-        None => Vec::new(),
-    };
-    if words.is_empty() {
-        words = [
-            "sphere",
-            "box",
-            "union",
-            "object",
-            "pigment",
-            "texture",
-            "finish",
-            "rgb",
-            "color",
-            "translate",
-            "rotate",
-            "scale",
-            "camera",
-            "light_source",
-            "mesh",
-            "mesh2",
-        ]
-        .map(String::from)
-        .to_vec();
-    }
-    words
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -253,6 +253,8 @@ pub(crate) struct Evaluator<'s> {
     last_span: Span,
     /// How many sources were open where the current statement's first token stood.
     statement_depth: Option<usize>,
+    /// The warnings given so far, by code and place.
+    warned: std::collections::HashSet<(&'static str, Option<Span>)>,
     diagnostics: Vec<Diagnostic>,
     error_count: usize,
     scene: Scene,
@@ -294,6 +296,7 @@ impl<'s> Evaluator<'s> {
             resolve_names: true,
             last_span: Span::default(),
             statement_depth: None,
+            warned: Default::default(),
             diagnostics: Vec::new(),
             error_count: 0,
             scene: Scene::default(),
@@ -378,6 +381,9 @@ impl<'s> Evaluator<'s> {
             }
         } else if d.is_error() {
             self.error_count += 1;
+        } else if !self.warned.insert((d.code, d.span)) {
+            // The same warning at the same place (a loop, a macro called again) once.
+            return;
         }
         if d.trace.is_empty() {
             d.trace = self.trace();

@@ -688,7 +688,6 @@ fn corpus_dirs(o: &Options) -> Vec<PathBuf> {
 }
 
 fn load_corpus(o: &Options) -> Result<Corpus, String> {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let mut corpus = Corpus::load(&corpus_dirs(o), o.max_bytes);
     corpus.unbalanced_max = o.unbalanced;
     if corpus.seeds.is_empty() {

@@ -540,6 +540,30 @@ fn limits_end_runaway_scenes() {
 }
 
 #[test]
+fn copies_of_declared_objects_count_towards_the_object_limit() {
+    // Each pass copies everything so far: the limit counts what the copies hold.
+    let text = "#declare D = sphere { 0, 1 }\n\
+                #for (I, 1, 100000) #declare D = union { object { D } sphere { 0, 1 } } #end";
+    let opts = prism::LoadOptions {
+        limits: prism::Limits {
+            max_objects: 10_000,
+            ..prism::Limits::default()
+        },
+        ..prism::LoadOptions::default()
+    };
+    let f = prism::load(
+        prism::Input::Text {
+            name: "t.scn",
+            text,
+            dir: &root(),
+        },
+        &opts,
+    )
+    .unwrap_err();
+    assert_eq!(f.diagnostics[0].code, "prism::limit::objects");
+}
+
+#[test]
 fn an_include_that_includes_itself_hits_the_depth_limit() {
     let d = tempfile::tempdir().unwrap();
     std::fs::write(d.path().join("self.inc"), "#include \"self.inc\"\n").unwrap();

@@ -238,6 +238,9 @@ mod tests {
             ]
         );
         assert_eq!(toks("@"), vec![Tok::Stray('@')]);
+        // 5,000 nested comments that never close: one token (a grammar that tried every way of
+        // reading them took seconds for 22, and would not end here).
+        assert_eq!(toks(&"/* ".repeat(5000)), vec![Tok::UnterminatedComment]);
         assert_eq!(toks(""), vec![]);
     }
 

@@ -1157,8 +1157,10 @@ impl Evaluator<'_> {
                 let e = ev.expect_expr("a declared object", "`object { MyObject }`")?;
                 match ev.eval(&e)? {
                     Value::Object(o) => {
+                        // A copy costs what it holds: the limit counts its primitives, so a
+                        // loop that nests a declared object in itself ends.
+                        ev.count_objects(o.primitive_count().max(1), b.span)?;
                         let mut o = (*o).clone();
-                        ev.count_object(b.span)?;
                         ev.object_modifiers(&mut o, "object")?;
                         Ok(ObjectOrLight::Object(Box::new(o)))
                     }

@@ -427,7 +427,11 @@ impl<'s> Evaluator<'s> {
     }
 
     fn count_object(&mut self, span: Span) -> EResult<()> {
-        self.objects_created += 1;
+        self.count_objects(1, span)
+    }
+
+    fn count_objects(&mut self, n: usize, span: Span) -> EResult<()> {
+        self.objects_created = self.objects_created.saturating_add(n);
         if self.objects_created > self.options.limits.max_objects {
             return Err(Diagnostic::error(
                 "prism::limit::objects",

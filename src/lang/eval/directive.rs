@@ -289,20 +289,8 @@ impl Evaluator<'_> {
                         .at(c.head, "this loop"));
                     }
                 };
-                let next = current + step;
-                self.set_loop_var(&var, next);
-                if for_continues(next, end, step) {
-                    self.count_iteration(c.head)?;
+                if self.for_pass(var, current + step, end, step, body, c.head)? {
                     self.set_source_pos(body);
-                    self.open_cond(
-                        Cond::For {
-                            var,
-                            end,
-                            step,
-                            body,
-                        },
-                        c.head,
-                    );
                 }
                 Ok(())
             }
@@ -357,23 +345,40 @@ impl Evaluator<'_> {
         };
         self.expect_op(")", "to close `#for`")?;
         let var = var.text;
-        self.set_loop_var(&var, start);
-        if for_continues(start, end, step) {
-            self.count_iteration(head)?;
-            let body = self.source_pos();
-            self.open_cond(
-                Cond::For {
-                    var,
-                    end,
-                    step,
-                    body,
-                },
-                head,
-            );
+        let body = self.source_pos();
+        if self.for_pass(var, start, end, step, body, head)? {
             Ok(())
         } else {
             self.skip_to_end(head)
         }
+    }
+
+    /// Sets a `#for` variable to `value` and, if the loop goes on, opens its next pass (whose
+    /// body starts at `body`); returns whether it does.
+    fn for_pass(
+        &mut self,
+        var: Rc<str>,
+        value: f64,
+        end: f64,
+        step: f64,
+        body: usize,
+        head: Span,
+    ) -> EResult<bool> {
+        self.set_loop_var(&var, value);
+        if !for_continues(value, end, step) {
+            return Ok(false);
+        }
+        self.count_iteration(head)?;
+        self.open_cond(
+            Cond::For {
+                var,
+                end,
+                step,
+                body,
+            },
+            head,
+        );
+        Ok(true)
     }
 
     fn next_token_is_comma(&mut self) -> EResult<bool> {

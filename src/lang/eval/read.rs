@@ -633,38 +633,23 @@ impl Evaluator<'_> {
         // `.x`, `.red`, ...
         while self.next_is_op(".") {
             self.raw_advance();
-            match self.raw_next() {
-                Some(Token {
-                    tok: Tok::Ident(w),
-                    span,
-                }) => {
-                    let s = e.span().to(span);
-                    e = Expr::Member(
-                        Box::new(e),
-                        Name {
-                            text: w,
-                            span,
-                            reserved: false,
-                        },
-                        s,
-                    );
+            let next = self.raw_next();
+            let word = match next.as_ref().map(|t| &t.tok) {
+                Some(Tok::Ident(w)) => Some((w.clone(), false)),
+                Some(Tok::Reserved(w)) => Some(((*w).into(), true)),
+                _ => None,
+            };
+            match (word, next) {
+                (Some((text, reserved)), Some(t)) => {
+                    let s = e.span().to(t.span);
+                    let name = Name {
+                        text,
+                        span: t.span,
+                        reserved,
+                    };
+                    e = Expr::Member(Box::new(e), name, s);
                 }
-                Some(Token {
-                    tok: Tok::Reserved(w),
-                    span,
-                }) => {
-                    let s = e.span().to(span);
-                    e = Expr::Member(
-                        Box::new(e),
-                        Name {
-                            text: w.into(),
-                            span,
-                            reserved: true,
-                        },
-                        s,
-                    );
-                }
-                other => {
+                (_, other) => {
                     let span = other.map_or(e.span(), |t| t.span);
                     return Err(Diagnostic::error(
                         "prism::parse::syntax",

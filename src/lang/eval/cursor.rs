@@ -500,16 +500,9 @@ impl Evaluator<'_> {
     pub(super) fn skip_levels_to(&mut self, depth: usize) {
         self.peeked = None;
         self.pending.clear();
-        let mut open = self.blocks.len().saturating_sub(depth);
+        let open = self.blocks.len().saturating_sub(depth);
         self.blocks.truncate(depth);
-        while open > 0 {
-            let Some(t) = self.raw_next() else { return };
-            match &t.tok {
-                Tok::Op("{" | "[") => open += 1,
-                Tok::Op("}" | "]") => open -= 1,
-                _ => {}
-            }
-        }
+        self.skip_raw_closing(open);
     }
 
     /// Skips the items of a level nobody read, with its closing token; directives in it do not
@@ -517,14 +510,18 @@ impl Evaluator<'_> {
     pub(super) fn skip_unentered(&mut self) {
         while self.blocks.last().is_some_and(|l| !l.entered) && self.peeked.is_none() {
             self.blocks.pop();
-            let mut depth = 1usize;
-            while depth > 0 {
-                let Some(t) = self.raw_next() else { return };
-                match &t.tok {
-                    Tok::Op("{" | "[") => depth += 1,
-                    Tok::Op("}" | "]") => depth -= 1,
-                    _ => {}
-                }
+            self.skip_raw_closing(1);
+        }
+    }
+
+    /// Skips raw tokens until `open` brackets are closed (nested ones count), directives unrun.
+    fn skip_raw_closing(&mut self, mut open: usize) {
+        while open > 0 {
+            let Some(t) = self.raw_next() else { return };
+            match &t.tok {
+                Tok::Op("{" | "[") => open += 1,
+                Tok::Op("}" | "]") => open -= 1,
+                _ => {}
             }
         }
     }

@@ -418,8 +418,9 @@ fn report(rows: &[Row], examples: &Path) -> String {
         s,
         "from `{}`, on {} ({}, {} cores), with {}. POV-Ray: `povray +I<scene> {} +L<scene's \
          folder>`, run in the scene's folder (its `povray.ini` adds the include folder). Prism: \
-         the library's load and render, as `prism render <scene> --width 320 --height 240`, \
-         which finds POV-Ray's include folder through the same `povray.ini`. The scenes that \
+         the library's load and render, as `prism render <scene> --width 320 --height 240 --allow-path <scene's folder>` (POV-Ray's \
+         default I/O restriction lets a scene write in its folder), which finds POV-Ray's \
+         include folder through the same `povray.ini`. The scenes that \
          pass are listed in [tests/corpus/pass.txt](../tests/corpus/pass.txt); CI renders them \
          with both programs again (`tests/corpus.rs`).\n",
         examples.display(),

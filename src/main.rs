@@ -77,7 +77,8 @@ struct SceneArgs {
     /// A folder to search for #include files, after the scene's own (repeatable).
     #[arg(long = "include-path", value_name = "DIR")]
     include_paths: Vec<PathBuf>,
-    /// A folder the scene may read files from, besides its own and the include paths (repeatable).
+    /// A folder the scene may read files from and write files in with #fopen, besides its own
+    /// and the include paths, where it may only read (repeatable).
     #[arg(long = "allow-path", value_name = "DIR")]
     allow_paths: Vec<PathBuf>,
     /// The value of `clock`, for animation.

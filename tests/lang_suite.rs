@@ -20,11 +20,6 @@ use common::root;
 /// What Prism does not reproduce yet: (scene, case, why). The case is a line's label (the text
 /// before its first " = "), a label prefix ending in `*`, or "" for the whole scene.
 const KNOWN: &[(&str, &str, &str)] = &[
-    (
-        "11_file_io",
-        "",
-        "#fopen, #read, #write and #fclose are prism::unsupported::directive",
-    ),
     // Prism differs on purpose (docs/language.md): it stops where POV-Ray answers something.
     (
         "02_maths",
@@ -67,48 +62,12 @@ const KNOWN: &[(&str, &str, &str)] = &[
         "a zero vector is an error; POV-Ray answers <0, 0, 0>",
     ),
     // Functions Prism does not have.
-    ("01_strings", "datetime(*", "Prism has no datetime()"),
     (
         "02_maths",
         "vturbulence(2, 0.5, 6, <1, 2, 3>)",
         "Prism has no vturbulence() (nor POV-Ray's noise)",
     ),
-    // Plain differences in features Prism has.
-    (
-        "01_strings",
-        "vstr(1, <7, 8, 9>, ',', 0, 0)",
-        "POV-Ray prints at least 2 components; Prism prints 1",
-    ),
-    (
-        "01_strings",
-        "val('0x10')",
-        "POV-Ray's val is C's atof, which reads hex (16); Prism gives 0",
-    ),
-    ("01_strings", "strcmp('abc', 'abz')", STRCMP),
-    ("01_strings", "strcmp('', 'a')", STRCMP),
-    ("01_strings", "strcmp('a', '')", STRCMP),
-    ("01_strings", "strcmp('A', 'a')", STRCMP),
-    ("01_strings", "strcmp('abc', 'ab')", STRCMP),
-    ("01_strings", "strcmp('ab', 'abc')", STRCMP),
-    (
-        "02_maths",
-        "int(-0.2)",
-        "Prism's int() gives -0 (prints -0.000000); POV-Ray's gives 0",
-    ),
-    (
-        "03_operators",
-        "str(1e300 * 1e300, -8, 2)",
-        "a zero-padded inf: C pads it with spaces, Prism with zeros (00000inf)",
-    ),
-    (
-        "05_macros",
-        "Arr[1] after ElementArg(Arr[1])",
-        "POV-Ray passes an array element by reference; Prism by value",
-    ),
 ];
-
-const STRCMP: &str = "POV-Ray's strcmp is C's: the difference of the first differing bytes \
-                      (-23); Prism gives -1, 0 or 1";
 
 /// Files the scenes write beside themselves, removed after each run.
 const WRITTEN: &[&str] = &["11_file_io.tmp"];
@@ -173,12 +132,14 @@ struct Run {
 
 fn run(scene: &Path) -> Run {
     // Every error reported, so that one failing case does not cut the rest short.
+    // Writing beside itself, as POV-Ray's default I/O restriction lets a scene do.
+    let dir = scene.parent().unwrap();
     let options = prism::LoadOptions {
         max_errors: 10_000,
+        allow_paths: vec![dir.to_path_buf()],
         ..prism::LoadOptions::default()
     };
     let result = prism::load(prism::Input::File(scene), &options);
-    let dir = scene.parent().unwrap();
     for f in WRITTEN {
         let _ = std::fs::remove_file(dir.join(f));
     }

@@ -222,6 +222,8 @@ pub enum Constant {
     ImageWidth,
     ImageHeight,
     Version,
+    /// Days since 2000-01-01 00:00:00 UTC.
+    Now,
 }
 
 #[derive(Debug)]

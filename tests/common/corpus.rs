@@ -119,12 +119,14 @@ pub struct PrismResult {
     pub image: Result<image::RgbImage, String>,
 }
 
-/// Loads and renders a scene as `prism render SCENE --width 320 --height 240` does: the
-/// include folders of an installed POV-Ray found as the CLI finds them, one ray a pixel.
+/// Loads and renders a scene as `prism render SCENE --width 320 --height 240 --allow-path DIR`
+/// does (DIR the scene's folder, where POV-Ray's default I/O restriction lets a scene write):
+/// the include folders of an installed POV-Ray found as the CLI finds them, one ray a pixel.
 pub fn prism_render(scene: &Path) -> PrismResult {
     let opts = prism::LoadOptions {
         image_size: (WIDTH, HEIGHT),
         library_paths: prism::lang::library::installed::discover(),
+        allow_paths: scene.parent().map(Path::to_path_buf).into_iter().collect(),
         ..prism::LoadOptions::default()
     };
     let loaded = match prism::load(prism::Input::File(scene), &opts) {

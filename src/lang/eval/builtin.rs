@@ -3,6 +3,7 @@
 
 use glam::DVec3;
 
+use super::cfmt;
 use super::random::RandomStream;
 use super::value::{Value, VecN};
 use super::{EResult, Evaluator};
@@ -20,7 +21,7 @@ fn arity(name: &str) -> (usize, usize) {
         | "chr" | "asc" | "val" | "defined" | "file_exists" | "dimensions" | "seed" | "rand" => {
             (1, 1)
         }
-        "atan" => (1, 2),
+        "atan" | "datetime" => (1, 2),
         "pow" | "atan2" | "mod" | "div" | "vdot" | "vcross" | "vrotate" | "strcmp"
         | "dimension_size" => (2, 2),
         "bitwise_and" | "bitwise_or" | "bitwise_xor" => (2, usize::MAX),
@@ -178,7 +179,7 @@ impl Evaluator<'_> {
             "degrees" => Value::Float(f1(self)?.to_degrees()),
             "floor" => Value::Float(f1(self)?.floor()),
             "ceil" => Value::Float(f1(self)?.ceil()),
-            "int" => Value::Float(f1(self)?.trunc()),
+            "int" => Value::Float(c_int(f1(self)?)),
             "pow" => {
                 let (a, b) = (self.farg(args, 0)?, self.farg(args, 1)?);
                 Value::Float(a.powf(b))
@@ -284,15 +285,11 @@ impl Evaluator<'_> {
             ),
             "val" => {
                 let s = self.sarg(args, 0)?;
-                Value::Float(leading_number(&s))
+                Value::Float(cfmt::atof(&s))
             }
             "strcmp" => {
                 let (a, b) = (self.sarg(args, 0)?, self.sarg(args, 1)?);
-                Value::Float(match a.cmp(&b) {
-                    std::cmp::Ordering::Less => -1.0,
-                    std::cmp::Ordering::Equal => 0.0,
-                    std::cmp::Ordering::Greater => 1.0,
-                })
+                Value::Float(f64::from(cfmt::strcmp(&a, &b)))
             }
             "concat" => {
                 let mut s = String::new();
@@ -331,7 +328,7 @@ impl Evaluator<'_> {
                 let x = self.farg(args, 0)?;
                 let width = self.farg(args, 1)? as i64;
                 let prec = self.farg(args, 2)? as i64;
-                Value::Str(format_number(x, width, prec).into())
+                Value::Str(cfmt::format_number(x, width, prec).into())
             }
             "vstr" => {
                 let n = self.farg(args, 0)? as usize;
@@ -339,10 +336,19 @@ impl Evaluator<'_> {
                 let sep = self.sarg(args, 2)?;
                 let width = self.farg(args, 3)? as i64;
                 let prec = self.farg(args, 4)? as i64;
-                let parts: Vec<String> = (0..n.min(5))
-                    .map(|i| format_number(v.c[i], width, prec))
+                // POV-Ray prints two components at least, five at most.
+                let parts: Vec<String> = (0..n.clamp(2, 5))
+                    .map(|i| cfmt::format_number(v.c[i], width, prec))
                     .collect();
                 Value::Str(parts.join(&sep).into())
+            }
+            "datetime" => {
+                let days = self.farg(args, 0)?;
+                let format = match args.len() {
+                    1 => "%Y-%m-%d %H:%M:%SZ".to_string(),
+                    _ => self.sarg(args, 1)?,
+                };
+                Value::Str(cfmt::datetime(days, &format).into())
             }
             "file_exists" => {
                 let name = self.sarg(args, 0)?;
@@ -465,60 +471,7 @@ fn domain(name: &str, x: f64, arg: &Arg, wants: &str) -> Diagnostic {
     .help(format!("`{name}` takes {wants}"))
 }
 
-/// POV-Ray's `str(value, width, precision)`: at least `|width|` characters (zero-padded when
-/// `width` is negative), `precision` decimals (a negative precision: six).
-pub fn format_number(x: f64, width: i64, prec: i64) -> String {
-    // Bounded so a scene cannot ask for a gigabyte of padding.
-    let width = width.clamp(-1000, 1000);
-    let prec = prec.min(50);
-    let body = format!("{:.*}", if prec >= 0 { prec as usize } else { 6 }, x);
-    let w = width.unsigned_abs() as usize;
-    if body.len() >= w {
-        return body;
-    }
-    if width < 0 {
-        let (sign, digits) = body
-            .strip_prefix('-')
-            .map_or(("", body.as_str()), |d| ("-", d));
-        format!("{sign}{}{digits}", "0".repeat(w - body.len()))
-    } else {
-        format!("{}{body}", " ".repeat(w - body.len()))
-    }
-}
-
-/// The number a string starts with, 0 if none (POV-Ray's `val`).
-fn leading_number(s: &str) -> f64 {
-    let s = s.trim_start();
-    let mut end = 0;
-    for i in (1..=s.len()).rev() {
-        if s.is_char_boundary(i) && s[..i].parse::<f64>().is_ok() {
-            end = i;
-            break;
-        }
-    }
-    if end == 0 {
-        0.0
-    } else {
-        s[..end].parse().unwrap_or(0.0)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn str_pads_and_rounds_like_pov_ray() {
-        assert_eq!(format_number(1.0, -3, 0), "001");
-        assert_eq!(format_number(1.23456, 0, 2), "1.23");
-        assert_eq!(format_number(2.5, 6, 1), "   2.5");
-        assert_eq!(format_number(0.25, 0, -1), "0.250000");
-        assert_eq!(format_number(-4.0, -4, 0), "-004");
-    }
-
-    #[test]
-    fn val_reads_the_leading_number() {
-        assert_eq!(leading_number("12.5abc"), 12.5);
-        assert_eq!(leading_number("x"), 0.0);
-    }
+/// C's `(int)x` as a float: toward zero, and never -0 (POV-Ray's `int(-0.2)` prints `0`).
+fn c_int(x: f64) -> f64 {
+    x.trunc() + 0.0
 }

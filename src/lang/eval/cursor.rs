@@ -9,6 +9,7 @@
 
 use std::rc::Rc;
 
+use super::value::Value;
 use super::{EResult, Evaluator};
 use crate::lang::ast::Element;
 use crate::lang::diagnostic::Diagnostic;
@@ -35,9 +36,21 @@ pub(crate) enum SourceKind {
         scope_depth: usize,
         name: Rc<str>,
         call: Span,
+        /// The array elements passed to it, written back when it returns.
+        write_back: Vec<ElementRef>,
     },
     /// Tokens lexed from a mesh list's text, read in place of it.
     Splice,
+}
+
+/// An array element passed to a macro: the array's slot, the element's place in it, and the
+/// parameter's slot, whose value goes back into the element when the macro returns (an element
+/// is passed by reference, as a name is).
+#[derive(Clone, Debug)]
+pub(crate) struct ElementRef {
+    pub array: super::scope::Slot,
+    pub flat: usize,
+    pub param: super::scope::Slot,
 }
 
 /// An open conditional or loop, in the source it was opened in.
@@ -188,9 +201,21 @@ impl Evaluator<'_> {
             self.report(d);
         }
         match s.kind {
-            SourceKind::Macro { scope_depth, .. } => {
+            SourceKind::Macro {
+                scope_depth,
+                write_back,
+                ..
+            } => {
                 self.scopes.truncate(scope_depth);
                 self.macro_depth -= 1;
+                for e in write_back {
+                    let v = e.param.borrow().clone();
+                    if let Value::Array(arr) = &mut *e.array.borrow_mut()
+                        && let Some(item) = Rc::make_mut(arr).items.get_mut(e.flat)
+                    {
+                        *item = Some(v);
+                    }
+                }
             }
             SourceKind::Include { scope_depth, .. } => {
                 self.scopes.truncate(scope_depth);

@@ -21,12 +21,11 @@ use crate::lang::source::Span;
 const MAX_ARRAY: usize = 4_000_000;
 
 /// Directives POV-Ray has that Prism does not.
-const UNSUPPORTED_DIRECTIVES: &[&str] =
-    &["fopen", "fclose", "read", "write", "statistics", "render"];
+const UNSUPPORTED_DIRECTIVES: &[&str] = &["statistics", "render"];
 const DIRECTIVES: &[&str] = &[
     "declare", "local", "undef", "if", "ifdef", "ifndef", "elseif", "else", "end", "while", "for",
     "switch", "case", "range", "break", "macro", "include", "version", "debug", "warning", "error",
-    "default",
+    "default", "fopen", "fclose", "read", "write",
 ];
 
 impl Evaluator<'_> {
@@ -112,13 +111,10 @@ impl Evaluator<'_> {
                 }
             }
             "default" => self.default_directive(head),
-            "fopen" | "fclose" | "read" | "write" => Err(Diagnostic::error(
-                "prism::unsupported::directive",
-                format!("`#{word}` is a POV-Ray directive Prism does not support"),
-            )
-            .at(head, "file input and output are not supported")
-            .feature(format!("#{word}"))
-            .help("a scene cannot read or write files in Prism; declare the data in the scene or an #include file")),
+            "fopen" => self.fopen(head),
+            "fclose" => self.fclose(head),
+            "read" => self.read_directive(head),
+            "write" => self.write_directive(head),
             _ => {
                 // POV-Ray's message streams take a string (`#render "text"`): read with it.
                 if matches!(self.raw_peek().map(|t| &t.tok), Some(Tok::Str(_))) {
@@ -136,7 +132,7 @@ impl Evaluator<'_> {
     }
 
     /// A name after a directive: `#undef Name`, `#declare Name`.
-    fn directive_name(&mut self, what: &str) -> EResult<Name> {
+    pub(super) fn directive_name(&mut self, what: &str) -> EResult<Name> {
         match self.raw_next() {
             Some(Token {
                 tok: Tok::Ident(w),
@@ -943,7 +939,7 @@ impl Evaluator<'_> {
         })
     }
 
-    fn assign(&mut self, local: bool, target: &LValue, v: Value) -> EResult<()> {
+    pub(super) fn assign(&mut self, local: bool, target: &LValue, v: Value) -> EResult<()> {
         let name = &target.name;
         if name.reserved {
             return Err(Diagnostic::error(
@@ -1050,7 +1046,7 @@ impl Evaluator<'_> {
         def: &Rc<MacroDef>,
         args: Vec<MacroArg>,
         span: Span,
-    ) -> EResult<usize> {
+    ) -> EResult<(usize, Vec<super::cursor::ElementRef>)> {
         if self.macro_depth >= self.options.limits.max_depth {
             return Err(Diagnostic::error(
                 "prism::limit::depth",
@@ -1089,6 +1085,7 @@ impl Evaluator<'_> {
         }
         enum Bound {
             Slot(super::scope::Slot),
+            Element(super::scope::Slot, usize, Value),
             Value(Value),
         }
         let mut bound = Vec::with_capacity(args.len());
@@ -1098,19 +1095,43 @@ impl Evaluator<'_> {
                     Some(slot) => Bound::Slot(slot.clone()),
                     None => return Err(self.undeclared(&name)),
                 },
+                MacroArg::Element {
+                    name,
+                    indices,
+                    value,
+                } => {
+                    let Some(slot) = self.scopes.slot(&name.text).cloned() else {
+                        return Err(self.undeclared(&name));
+                    };
+                    let flat = match &*slot.borrow() {
+                        Value::Array(arr) => flat_index(&arr.dims, &indices, &name, name.span)?,
+                        _ => return Err(self.undeclared(&name)),
+                    };
+                    Bound::Element(slot, flat, value)
+                }
                 MacroArg::Value(v) => Bound::Value(v),
             });
         }
         let scope_depth = self.scopes.depth();
         self.scopes.push();
+        let mut write_back = Vec::new();
         for (param, b) in def.params.iter().zip(bound) {
             match b {
                 Bound::Slot(s) => self.scopes.bind(&param.name.text, s),
+                Bound::Element(array, flat, v) => {
+                    let param_slot: super::scope::Slot = Rc::new(std::cell::RefCell::new(v));
+                    self.scopes.bind(&param.name.text, param_slot.clone());
+                    write_back.push(super::cursor::ElementRef {
+                        array,
+                        flat,
+                        param: param_slot,
+                    });
+                }
                 Bound::Value(v) => self.scopes.local(&param.name.text, v),
             }
         }
         self.macro_depth += 1;
-        Ok(scope_depth)
+        Ok((scope_depth, write_back))
     }
 
     pub(super) fn undeclared(&self, name: &Name) -> Diagnostic {

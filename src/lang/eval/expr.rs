@@ -130,6 +130,13 @@ impl Evaluator<'_> {
             Constant::ImageWidth => Value::Float(self.options.image_size.0 as f64),
             Constant::ImageHeight => Value::Float(self.options.image_size.1 as f64),
             Constant::Version => Value::Float(self.scene.settings.language_version.unwrap_or(3.7)),
+            Constant::Now => {
+                // 2000-01-01 00:00:00 UTC is 946684800 s after the Unix epoch.
+                let unix = std::time::SystemTime::now()
+                    .duration_since(std::time::UNIX_EPOCH)
+                    .map_or(0.0, |d| d.as_secs_f64());
+                Value::Float((unix - 946_684_800.0) / 86400.0)
+            }
         }
     }
 

@@ -11,10 +11,12 @@
 //!   expressions and functions; `build`: blocks to scene types.
 
 mod build;
-pub mod builtin;
+mod builtin;
+mod cfmt;
 mod cursor;
 mod directive;
 mod expr;
+mod files;
 mod mesh;
 pub mod random;
 mod read;
@@ -193,6 +195,7 @@ fn run(
         crate::lang::lexer::lex(&sources.file(file).text.clone(), file).into();
     let mut ev = Evaluator::new(&mut sources, options, dir);
     ev.run_file(tokens);
+    ev.close_all_files();
     let Evaluator {
         diagnostics,
         scene,
@@ -236,6 +239,10 @@ pub(crate) struct Evaluator<'s> {
     options: LoadOptions,
     /// Folders reads may come from (canonical).
     allowed: Vec<PathBuf>,
+    /// Folders `#fopen ... write` may write below: the `--allow-path` ones (canonical).
+    writable: Vec<PathBuf>,
+    /// The files `#fopen` opened that are not closed yet.
+    open_files: Vec<Rc<files::DataFile>>,
     scopes: Scopes,
     /// Where tokens come from, innermost last.
     streams: Vec<cursor::Source>,
@@ -283,10 +290,17 @@ impl<'s> Evaluator<'s> {
             .into_iter()
             .filter_map(|p| std::fs::canonicalize(p).ok())
             .collect();
+        let writable = options
+            .allow_paths
+            .iter()
+            .filter_map(|p| std::fs::canonicalize(p).ok())
+            .collect();
         Evaluator {
             sources,
             options,
             allowed,
+            writable,
+            open_files: Vec::new(),
             scopes: Scopes::default(),
             streams: Vec::new(),
             conds: Vec::new(),

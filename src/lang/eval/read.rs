@@ -39,6 +39,7 @@ const BUILTINS: &[&str] = &[
     "concat",
     "cos",
     "cosh",
+    "datetime",
     "defined",
     "degrees",
     "dimension_size",
@@ -109,6 +110,7 @@ fn constant(s: &str) -> Option<Constant> {
         "image_width" => Constant::ImageWidth,
         "image_height" => Constant::ImageHeight,
         "version" => Constant::Version,
+        "now" => Constant::Now,
         _ => return None,
     })
 }
@@ -202,6 +204,13 @@ fn climb(operands: Vec<Expr>, ops: Vec<BinaryOp>) -> Expr {
 /// A macro argument: a name passed by reference, or a value.
 pub(super) enum MacroArg {
     Name(Name),
+    /// An array element, `A[i]`: passed by reference too (its value is written back into the
+    /// array when the macro returns).
+    Element {
+        name: Name,
+        indices: Vec<i64>,
+        value: Value,
+    },
     Value(Value),
 }
 
@@ -469,7 +478,7 @@ impl Evaluator<'_> {
             close = self.raw_next().map_or(close, |t| t.span);
         }
         let call = span.to(close);
-        let scope_depth = self.bind_macro(&def, args, call)?;
+        let (scope_depth, write_back) = self.bind_macro(&def, args, call)?;
         let body = def.body.clone();
         self.push_source(
             body.tokens,
@@ -479,6 +488,7 @@ impl Evaluator<'_> {
                 scope_depth,
                 name: def.name.text.clone(),
                 call,
+                write_back,
             },
         );
         Ok(())
@@ -513,6 +523,22 @@ impl Evaluator<'_> {
         }
         let e = self.parse_full_expr(0)?;
         let v = self.eval(&e)?;
+        if let Expr::Value(name, _, indices, _) = &e
+            && !indices.is_empty()
+            && self
+                .peek_through()
+                .is_some_and(|n| n.is_op(",") || n.is_op(")"))
+        {
+            let indices = indices
+                .iter()
+                .map(|i| self.index(i))
+                .collect::<EResult<Vec<_>>>()?;
+            return Ok(MacroArg::Element {
+                name: name.clone(),
+                indices,
+                value: v,
+            });
+        }
         Ok(MacroArg::Value(v))
     }
 

@@ -105,6 +105,8 @@ pub enum Value {
     /// What a declaration made of a POV-Ray feature Prism does not support: nothing, until it is
     /// used (an include file declares dozens of textures; a scene uses two).
     Unsupported(Rc<UnsupportedDecl>),
+    /// A file opened with `#fopen`.
+    File(Rc<super::files::DataFile>),
 }
 
 /// A declaration that used unsupported features.
@@ -149,6 +151,7 @@ impl Value {
             Value::Seed(_) => "a random stream",
             Value::Material(_) => "a material",
             Value::Unsupported(_) => "a declaration Prism could not make",
+            Value::File(_) => "a file",
         }
     }
 

@@ -122,6 +122,63 @@ fn colours_and_their_modifiers() {
 }
 
 #[test]
+fn a_pigment_takes_a_colour_without_its_keyword() {
+    // POV-Ray's colour keyword group: `pigment { red 0.75 green 0.5 }` and a colour's name
+    // followed by the components it changes (`White filter 0.25`), as POV-Ray 3.7's sample
+    // scenes write them (interior/ballbox1.pov, advanced/drums2/drums.inc).
+    let img = |pigment: &str| {
+        render_text(
+            &format!(
+                "camera {{ location <0, 0, -3> look_at 0 }}\n\
+                 #declare White = rgb 1;\n\
+                 sphere {{ 0, 1 pigment {{ {pigment} }} finish {{ ambient 1 diffuse 0 }} }}"
+            ),
+            16,
+            16,
+        )
+    };
+    assert_eq!(
+        img("red 0.75 green 0.5 blue 0.25"),
+        img("rgb <0.75, 0.5, 0.25>")
+    );
+    assert_eq!(img("White transmit 0.5"), img("rgbt <1, 1, 1, 0.5>"));
+    assert_ne!(img("White transmit 0.5"), img("White"));
+}
+
+#[test]
+fn povray_2_directives_without_their_hash() {
+    // POV-Ray 3.7 reads `declare`, `default` and `include` without `#`, and warns.
+    let l = load_text(
+        "declare A = 2;\ndefault { finish { ambient 0.3 } }\n#debug str(A, 0, 0)",
+        &root(),
+    )
+    .unwrap_or_else(|_| panic!("the scene loads"));
+    assert_eq!(l.debug_output, "2");
+    let codes: Vec<_> = l.warnings.iter().map(|w| w.code).collect();
+    assert_eq!(
+        codes,
+        [
+            "prism::compat::directive_without_hash",
+            "prism::compat::directive_without_hash"
+        ]
+    );
+    // Not `local`, `if` or the others, which POV-Ray 3.7 refuses without `#` too.
+    assert!(load_text("local A = 2;", &root()).is_err());
+}
+
+#[test]
+fn a_union_of_light_sources_only() {
+    // POV-Ray lets a union hold only lights, to move them together (interior/iortest.pov).
+    let l = load_text(
+        "union { light_source { <0, 1, 0> rgb 1 } light_source { <0, 2, 0> rgb 1 } translate x }",
+        &root(),
+    )
+    .unwrap_or_else(|_| panic!("the scene loads"));
+    assert_eq!(l.scene.lights.len(), 2);
+    assert!(load_text("union { }", &root()).is_err());
+}
+
+#[test]
 fn constants() {
     assert_eq!(float("pi"), "3.141593");
     assert_eq!(float("true + yes + on"), "3.000000");

@@ -1329,7 +1329,11 @@ impl Evaluator<'_> {
             };
             ev.object_modifiers(&mut obj, k)?;
             if let Geometry::Csg(op, children) = &mut obj.geometry {
-                if children.is_empty() && matches!(k, "triangle" | "smooth_triangle") {
+                // A left-out triangle; a union of light sources only, which POV-Ray allows
+                // (its lights move with it).
+                if children.is_empty()
+                    && (matches!(k, "triangle" | "smooth_triangle") || !obj.lights.is_empty())
+                {
                     return Ok(obj);
                 }
                 if children.is_empty() {

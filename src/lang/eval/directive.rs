@@ -35,6 +35,18 @@ impl Evaluator<'_> {
             unreachable!("a directive token");
         };
         let head = t.span;
+        if !self.source_text(head).starts_with('#') {
+            self.warn(
+                Diagnostic::warning(
+                    "prism::compat::directive_without_hash",
+                    format!("`{word}` without `#` is POV-Ray 2's syntax"),
+                )
+                .at(head, format!("read as `#{word}`"))
+                .help(format!(
+                    "write `#{word}`, as POV-Ray 3.7 asks (it reads this too, with a warning)"
+                )),
+            );
+        }
         let r = self.run_directive(word, head);
         if r.is_err()
             && matches!(
@@ -524,7 +536,19 @@ impl Evaluator<'_> {
             features.push(f.clone());
         }
         if features.is_empty() {
-            let v = v?;
+            let v = match v {
+                Ok(v) => v,
+                Err(d) => {
+                    // The name stands for a declaration that failed, so that its uses do not
+                    // each report it again as undeclared.
+                    let failed = super::value::UnsupportedDecl {
+                        features: Vec::new(),
+                        at: target.name.span,
+                    };
+                    let _ = self.assign(local, &target, Value::Unsupported(Rc::new(failed)));
+                    return Err(d);
+                }
+            };
             self.optional_semicolon();
             return self.assign(local, &target, v);
         }

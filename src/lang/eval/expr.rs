@@ -12,6 +12,10 @@ use crate::lang::diagnostic::Diagnostic;
 use crate::scene::Rgbft;
 use crate::scene::colour::{grey, srgb_decode};
 
+/// The error where a name whose declaration failed is used: never shown (the declaration's own
+/// error says what went wrong), but it stops what uses the name.
+pub(super) const FAILED_DECLARATION: &str = "prism::eval::failed_declaration";
+
 impl Evaluator<'_> {
     pub(super) fn eval(&mut self, e: &Expr) -> EResult<Value> {
         match e {
@@ -519,6 +523,13 @@ impl Evaluator<'_> {
         u: &super::value::UnsupportedDecl,
         span: crate::lang::source::Span,
     ) -> Diagnostic {
+        if u.features.is_empty() {
+            return Diagnostic::error(
+                FAILED_DECLARATION,
+                format!("`{}` is used here, but its declaration failed", name.text),
+            )
+            .at(span, "used here");
+        }
         let list = u
             .features
             .iter()

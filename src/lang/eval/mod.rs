@@ -384,6 +384,10 @@ impl<'s> Evaluator<'s> {
     /// Those reports do not count towards `max_errors` (there are only so many features), so a
     /// scene's every unsupported feature is named.
     fn report(&mut self, mut d: Diagnostic) {
+        if d.code == expr::FAILED_DECLARATION {
+            // Follows from the declaration's own error, reported already.
+            return;
+        }
         if let Some(f) = &d.feature {
             if let Some(first) = self
                 .diagnostics

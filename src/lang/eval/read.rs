@@ -419,7 +419,7 @@ impl Evaluator<'_> {
 
     /// Whether a reserved word begins a value here: a colour, a constant, a built-in call.
     fn starts_value(&mut self, w: &str) -> bool {
-        if matches!(w, "color" | "colour") || rgb_kind(w).is_some() || constant(w).is_some() {
+        if starts_colour(w) || constant(w).is_some() {
             return true;
         }
         BUILTINS.contains(&w) && self.raw_peek2().is_some_and(|n| n.is_op("("))
@@ -749,12 +749,25 @@ impl Evaluator<'_> {
                     let span = span.to(end);
                     // Read as POV-Ray reads a name: its value now (see `Expr::Value`).
                     if let Some(v) = value {
-                        return Ok(Expr::Value(name, Rc::new(v), indices, span));
+                        let is_colour = matches!(v, Value::Colour(_));
+                        let e = Expr::Value(name, Rc::new(v), indices, span);
+                        if is_colour
+                            && self.peek_through().is_some_and(|t| {
+                                matches!(&t.tok, Tok::Reserved(w)
+                                    if component(w).is_some() || rgb_kind(w).is_some())
+                            })
+                        {
+                            // `White filter 0.25`: a colour name and the components it changes.
+                            let mut parts = vec![ColourPart::Base(e)];
+                            let end = self.colour_components(&mut parts, true, span, depth)?;
+                            return Ok(Expr::Colour(parts, span.to(end)));
+                        }
+                        return Ok(e);
                     }
                     return Ok(Expr::Ident(name, indices, span));
                 }
                 Tok::Reserved(w) => {
-                    if matches!(w, "color" | "colour") || rgb_kind(w).is_some() {
+                    if starts_colour(w) {
                         return self.parse_colour(depth);
                     }
                     if let Some(c) = constant(w) {
@@ -877,6 +890,28 @@ impl Evaluator<'_> {
                 parts.push(ColourPart::Base(e));
             }
         }
+        end = self.colour_components(&mut parts, with_kw, end, depth)?;
+        if parts.is_empty() {
+            let span = self.end_span();
+            return Err(Diagnostic::error(
+                "prism::parse::syntax",
+                "expected a colour after `color`",
+            )
+            .at(span, "a colour is expected here")
+            .help("write `color rgb <1, 0, 0>`, `color Red` or `color red 1 green 0.5`"));
+        }
+        Ok(Expr::Colour(parts, start.to(end)))
+    }
+
+    /// The specs (`rgb <..>`) and components (`red 1`, `filter 0.5`) of a colour, after what
+    /// `parts` holds; returns where the last one ends (`end` if there is none).
+    fn colour_components(
+        &mut self,
+        parts: &mut Vec<ColourPart>,
+        with_kw: bool,
+        mut end: Span,
+        depth: usize,
+    ) -> EResult<Span> {
         while let Some(Token {
             tok: Tok::Reserved(w),
             span,
@@ -890,7 +925,10 @@ impl Evaluator<'_> {
             } else if let Some(c) = component(w) {
                 // A component after a colour; `filter` or `transmit` with no colour before
                 // is a keyword of the block, not part of a value.
-                if parts.is_empty() && !with_kw {
+                if parts.is_empty()
+                    && !with_kw
+                    && matches!(c, Component::Filter | Component::Transmit)
+                {
                     break;
                 }
                 self.raw_advance();
@@ -901,16 +939,7 @@ impl Evaluator<'_> {
                 break;
             }
         }
-        if parts.is_empty() {
-            let span = self.end_span();
-            return Err(Diagnostic::error(
-                "prism::parse::syntax",
-                "expected a colour after `color`",
-            )
-            .at(span, "a colour is expected here")
-            .help("write `color rgb <1, 0, 0>`, `color Red` or `color red 1 green 0.5`"));
-        }
-        Ok(Expr::Colour(parts, start.to(end)))
+        Ok(end)
     }
 
     fn expected_value(&self, t: &Token) -> Diagnostic {
@@ -934,10 +963,15 @@ impl Evaluator<'_> {
 
 /// Whether a reserved word can begin a value (a colour, a constant, a built-in function).
 pub(super) fn reserved_starts_value(w: &str) -> bool {
-    matches!(w, "color" | "colour")
-        || rgb_kind(w).is_some()
-        || constant(w).is_some()
-        || BUILTINS.contains(&w)
+    starts_colour(w) || constant(w).is_some() || BUILTINS.contains(&w)
+}
+
+/// Whether a reserved word begins a colour: `color`, `rgb` and its kin, or `red`, `green`,
+/// `blue` (POV-Ray's colour keyword group, `pigment { red 1 green 0.5 }`). `filter` and
+/// `transmit` do not: with no colour before them they are keywords of their block
+/// (`image_map { filter all 0.5 }`).
+fn starts_colour(w: &str) -> bool {
+    matches!(w, "color" | "colour" | "red" | "green" | "blue") || rgb_kind(w).is_some()
 }
 
 /// A vector, as a literal when its components are plain numbers.

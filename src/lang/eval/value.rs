@@ -109,10 +109,10 @@ pub enum Value {
     File(Rc<super::files::DataFile>),
 }
 
-/// A declaration that used unsupported features.
+/// A declaration that used unsupported features, or (with none) one that failed with an error.
 #[derive(Debug)]
 pub struct UnsupportedDecl {
-    /// The features, as `Diagnostic::feature` names them.
+    /// The features, as `Diagnostic::feature` names them; none for a declaration that failed.
     pub features: Vec<String>,
     /// The declared name, where it was declared.
     pub at: crate::lang::source::Span,

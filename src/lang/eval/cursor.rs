@@ -342,12 +342,23 @@ impl Evaluator<'_> {
 
     /// After an error in a statement: drops what the statement had open (sources above
     /// `sources`, blocks, lookahead), skipping the rest of its blocks' tokens.
+    /// Leaves the sources above the first `keep` (the macros and includes an error stopped in,
+    /// never to be read to their end): their open conditionals go with them unreported, since
+    /// they were not left open by the scene.
+    pub(super) fn abandon_sources(&mut self, keep: usize) {
+        let keep = keep.max(1);
+        while self.conds.last().is_some_and(|c| c.source >= keep) {
+            self.conds.pop();
+        }
+        while self.streams.len() > keep {
+            self.pop_source();
+        }
+    }
+
     pub(super) fn recover(&mut self, sources: usize, scope_depth: usize) {
         self.peeked = None;
         self.pending.clear();
-        while self.streams.len() > sources.max(1) {
-            self.pop_source();
-        }
+        self.abandon_sources(sources);
         let mut depth = self.blocks.len();
         self.blocks.clear();
         // Directives opened and closed inside the skipped tokens nest; an `#end` beyond them

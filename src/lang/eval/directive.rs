@@ -269,9 +269,15 @@ impl Evaluator<'_> {
         match c.cond {
             Cond::If | Cond::Switch => Ok(()),
             Cond::While { start } => {
-                // Back to the `#while`'s condition, read again.
+                // Back to the `#while`'s condition, read again. A condition that fails now
+                // (a name the body made unusable) ends the loop: its body is not read again.
                 self.set_source_pos(start);
-                self.while_test(c.head)
+                let r = self.while_test(c.head);
+                if r.is_err() {
+                    self.abandon_sources(c.source + 1);
+                    let _ = self.skip_to(&["end"]);
+                }
+                r
             }
             Cond::For {
                 var,
@@ -524,7 +530,12 @@ impl Evaluator<'_> {
         let before = self.diagnostics.len();
         let errors_before = self.error_count;
         let levels = self.blocks.len();
+        let sources = self.streams.len();
         let v = self.decl_value(head);
+        if v.is_err() {
+            // The macros the value was expanding stop where it failed.
+            self.abandon_sources(sources);
+        }
         let mut features: Vec<String> = self.diagnostics[before..]
             .iter()
             .filter(|d| d.is_error())

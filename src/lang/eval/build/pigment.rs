@@ -9,7 +9,6 @@ use glam::DVec3;
 use super::super::expr::{colour_of, type_error};
 use super::super::value::Value;
 use super::super::{EResult, Evaluator, Resolved};
-use super::PIGMENT_KEYWORDS;
 use crate::lang::ast::{Block, Element};
 use crate::lang::diagnostic::Diagnostic;
 use crate::lang::source::Span;
@@ -19,6 +18,45 @@ use crate::scene::pattern::{
     BlockPattern, ColourMap, MAX_MAP_ENTRIES, Mapped, Turbulence, ValuePattern, Wave,
 };
 use crate::scene::texture::{PigmentKind, Repeat};
+
+const PIGMENT_KEYWORDS: &[&str] = &[
+    "color",
+    "rgb",
+    "checker",
+    "hexagon",
+    "brick",
+    "gradient",
+    "radial",
+    "marble",
+    "wood",
+    "bozo",
+    "spotted",
+    "granite",
+    "image_map",
+    "color_map",
+    "uv_mapping",
+    "frequency",
+    "phase",
+    "ramp_wave",
+    "triangle_wave",
+    "sine_wave",
+    "scallop_wave",
+    "cubic_wave",
+    "poly_wave",
+    "turbulence",
+    "octaves",
+    "omega",
+    "lambda",
+    "brick_size",
+    "mortar",
+    "warp",
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
+    "quick_color",
+];
 
 /// Modifiers a pigment's pattern takes, gathered over the block and applied at its end (POV-Ray
 /// takes them in any order after the pattern).
@@ -291,7 +329,7 @@ impl Evaluator<'_> {
                             .feature(bb.keyword.name)
                             .help("a pattern takes a color_map or a list of colours"));
                         }
-                        "function" => ev.report(super::unsupported(&bb.keyword)),
+                        "function" => ev.report(super::unsupported::unsupported(&bb.keyword)),
                         _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
                     },
                     _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
@@ -398,7 +436,7 @@ impl Evaluator<'_> {
                             "prism::eval::map_entry",
                             format!(
                                 "expected a `[value colour]` entry, found {}",
-                                super::describe(&el)
+                                super::args::describe(&el)
                             ),
                         )
                         .at(el.span(), "not a color_map entry")

@@ -1,0 +1,165 @@
+//! Blocks to scene types, one file per family: camera, lights, objects and their modifiers,
+//! pigments, finishes, textures, interiors, global settings. Each builder reads its block's
+//! elements in order through the cursor, so directives and macro calls may stand between any two
+//! of them. This file dispatches a statement or a block value to its builder.
+
+use std::rc::Rc;
+
+mod args;
+mod camera;
+mod finish;
+mod global_settings;
+mod interior;
+mod light;
+mod material;
+mod object;
+mod pigment;
+mod texture;
+mod transform;
+mod unsupported;
+
+use super::value::Value;
+use super::{EResult, Evaluator};
+use crate::lang::ast::{Block, Element, Keyword};
+use crate::lang::diagnostic::Diagnostic;
+use crate::scene::Interior;
+use object::{ObjectOrLight, is_object_keyword};
+use unsupported::{UNSUPPORTED, unsupported};
+
+pub(super) use args::describe;
+pub use camera::CameraSpec;
+pub(super) use texture::layered_texture;
+
+impl Evaluator<'_> {
+    /// One top-level element of the scene.
+    pub(super) fn statement(&mut self, el: Element) -> EResult<()> {
+        match &el {
+            Element::Block(b) => {
+                let k = b.keyword.name;
+                match k {
+                    "camera" => {
+                        let spec = self.camera_block(b, None)?;
+                        self.set_camera(&spec, b.span)
+                    }
+                    "light_source" => {
+                        let l = self.light_block(b, None)?;
+                        self.scene.lights.push(l);
+                        Ok(())
+                    }
+                    "background" => {
+                        self.scene.background = self.in_block(b, |ev| {
+                            let c = ev.expect_colour("the background colour")?;
+                            ev.expect_end("background")?;
+                            Ok(c)
+                        })?;
+                        Ok(())
+                    }
+                    "global_settings" => self.global_settings(b),
+                    _ if is_object_keyword(k) => {
+                        match self.object_or_light(b)? {
+                            ObjectOrLight::Object(mut o) => {
+                                o.take_lights(&mut self.scene.lights);
+                                if o.texture.is_none() {
+                                    o.texture = self.defaults.texture.clone();
+                                }
+                                self.scene.objects.push(*o);
+                            }
+                            ObjectOrLight::Light(l) => self.scene.lights.push(l),
+                        }
+                        Ok(())
+                    }
+                    _ => Err(self.unknown_statement(&b.keyword)),
+                }
+            }
+            Element::Keyword(k) => Err(self.unknown_statement(k)),
+            Element::Expr(e) => {
+                // A declared camera or light on its own is not POV-Ray either; say what is.
+                let v = self.eval(e)?;
+                Err(Diagnostic::error(
+                    "prism::eval::stray_value",
+                    format!("{} cannot stand on its own here", v.kind()),
+                )
+                .at(e.span(), "a value where a statement is expected")
+                .help(match v {
+                    Value::Object(_) => "place a declared object with `object { Name }`",
+                    _ => "a statement is an object, a camera, a light_source, a #declare, ...",
+                }))
+            }
+            Element::Comma(s) | Element::Semicolon(s) => Err(Diagnostic::error(
+                "prism::parse::stray_punctuation",
+                format!("unexpected `{}`", self.source_text(*s)),
+            )
+            .at(*s, "nothing expects this here")
+            .help("a `;` ends a #declare of a number, vector or colour; commas separate values inside a block")),
+            Element::Bracket(b) => Err(Diagnostic::error(
+                "prism::parse::stray_bracket",
+                "a `[ ... ]` entry outside a map",
+            )
+            .at(b.span, "not inside a color_map")),
+            Element::Numbers(n) => Err(Diagnostic::error(
+                "prism::eval::stray_value",
+                "a list of vectors cannot stand on its own here",
+            )
+            .at(n.span, "vectors where a statement is expected")),
+        }
+    }
+
+    fn unknown_statement(&self, k: &Keyword) -> Diagnostic {
+        if UNSUPPORTED.contains(&k.name) {
+            return unsupported(k);
+        }
+        let mut d = Diagnostic::error(
+            "prism::eval::unexpected_keyword",
+            format!("`{}` cannot start a statement", k.name),
+        )
+        .at(k.span, "not a statement");
+        let starts = [
+            "camera",
+            "light_source",
+            "background",
+            "global_settings",
+            "sphere",
+            "plane",
+            "object",
+            "union",
+            "merge",
+            "intersection",
+            "difference",
+        ];
+        if let Some(s) = super::suggest(k.name, starts) {
+            d = d.help(format!("did you mean `{s}`?"));
+        } else {
+            d = d.help("a statement is an object (sphere, plane, union, ...), a camera, a light_source, a background, global_settings or a directive");
+        }
+        d
+    }
+
+    /// Any block where a value is expected (`#declare X = block`, a macro argument).
+    pub(super) fn block_value(&mut self, b: &Rc<Block>) -> EResult<Value> {
+        let k = b.keyword.name;
+        Ok(match k {
+            "pigment" => Value::Pigment(Rc::new(self.pigment_block(b)?)),
+            "color_map" | "colour_map" => Value::ColourMap(self.colour_map_block(b)?),
+            "finish" => Value::Finish(Rc::new(self.finish_block(b, self.defaults.finish)?)),
+            "texture" => Value::Texture(Rc::new(self.texture_block(b, None)?)),
+            "interior" => Value::Interior(Rc::new(self.interior_block(b, Interior::default())?)),
+            "camera" => Value::Camera(Rc::new(self.camera_block(b, None)?)),
+            "light_source" => Value::Light(Rc::new(self.light_block(b, None)?)),
+            "transform" => Value::Transform(Rc::new(self.transform_block(b)?)),
+            "material" => Value::Material(Rc::new(self.material_value(b, None)?)),
+            "color" | "colour" => {
+                return Err(Diagnostic::error(
+                    "prism::parse::colour_block",
+                    "a colour is written without braces",
+                )
+                .at(b.span, "not a block")
+                .help("write `color rgb <1, 0, 0>`"));
+            }
+            _ if is_object_keyword(k) => match self.object_or_light(b)? {
+                ObjectOrLight::Object(o) => Value::Object(Rc::new(*o)),
+                ObjectOrLight::Light(l) => Value::Light(Rc::new(l)),
+            },
+            _ => return Err(self.unknown_statement(&b.keyword)),
+        })
+    }
+}

@@ -1,0 +1,133 @@
+//! `texture { ... }`: a pigment and a finish with their transforms; one layer per surface.
+
+use super::super::expr::type_error;
+use super::super::value::Value;
+use super::super::{EResult, Evaluator};
+use super::pigment;
+use super::unsupported::{UNSUPPORTED, unsupported};
+use crate::lang::ast::{Block, Element};
+use crate::lang::diagnostic::Diagnostic;
+use crate::lang::source::Span;
+use crate::scene::Texture;
+
+pub(super) const TEXTURE_KEYWORDS: &[&str] = &[
+    "pigment",
+    "uv_mapping",
+    "finish",
+    "translate",
+    "rotate",
+    "scale",
+    "matrix",
+    "transform",
+];
+
+impl Evaluator<'_> {
+    pub(in crate::lang::eval) fn texture_block(
+        &mut self,
+        b: &Block,
+        base: Option<Texture>,
+    ) -> EResult<Texture> {
+        self.in_block(b, |ev| {
+            let mut t = base.unwrap_or_else(|| Texture {
+                pigment: ev.defaults.pigment.clone().unwrap_or_default(),
+                finish: ev.defaults.finish,
+            });
+            let mut first = true;
+            let mut uv = false;
+            while let Some(el) = ev.next()? {
+                let was_first = std::mem::replace(&mut first, false);
+                match &el {
+                    Element::Keyword(k) if k.name == "uv_mapping" => uv = true,
+                    Element::Expr(e) if ev.is_undeclared(e) => {
+                        return Err(ev.unexpected(&el, "texture", TEXTURE_KEYWORDS));
+                    }
+                    Element::Expr(e) if was_first => match ev.eval(e)? {
+                        Value::Texture(tex) => t = (*tex).clone(),
+                        other => return Err(type_error("a texture", &other, e.span())),
+                    },
+                    Element::Block(bb) => match bb.keyword.name {
+                        "transform" => {
+                            let m = ev.transform_block(bb)?;
+                            t.transform(&m);
+                        }
+                        "pigment" => t.pigment = ev.pigment_block(bb)?,
+                        "finish" => t.finish = ev.finish_block(bb, t.finish)?,
+                        k if UNSUPPORTED.contains(&k) => ev.report(unsupported(&bb.keyword)),
+                        _ => {
+                            return Err(ev.unexpected(
+                                &Element::Keyword(bb.keyword),
+                                "texture",
+                                TEXTURE_KEYWORDS,
+                            ));
+                        }
+                    },
+                    // A patterned texture (`texture { gradient x texture_map { ... } }`)
+                    // starts with its pattern: reported as the texture_map it leads to, with
+                    // the rest of the block skipped.
+                    Element::Keyword(k) if was_first && pigment::is_pattern_keyword(k.name) => {
+                        let mut map = None;
+                        while let Some(el) = ev.next()? {
+                            if let Element::Block(bb) = &el
+                                && bb.keyword.name == "texture_map"
+                            {
+                                map.get_or_insert(bb.keyword);
+                            }
+                        }
+                        ev.report(match map {
+                            Some(m) => unsupported(&m),
+                            None => unsupported(k).feature("texture_map"),
+                        });
+                        return Ok(t);
+                    }
+                    Element::Keyword(k) => match ev.transform_modifier(k)? {
+                        Some(m) => t.transform(&m),
+                        None => {
+                            return Err(ev.unexpected(
+                                &el,
+                                "texture",
+                                &[
+                                    "pigment",
+                                    "finish",
+                                    "translate",
+                                    "rotate",
+                                    "scale",
+                                    "matrix",
+                                    "transform",
+                                ],
+                            ));
+                        }
+                    },
+                    _ => {
+                        return Err(ev.unexpected(
+                            &el,
+                            "texture",
+                            &[
+                                "pigment",
+                                "finish",
+                                "translate",
+                                "rotate",
+                                "scale",
+                                "matrix",
+                                "transform",
+                            ],
+                        ));
+                    }
+                }
+            }
+            if uv {
+                t.pigment.uv = true;
+            }
+            Ok(t)
+        })
+    }
+}
+
+/// The warning for a second texture where Prism keeps one.
+pub(in crate::lang::eval) fn layered_texture(span: Span) -> Diagnostic {
+    Diagnostic::warning(
+        "prism::compat::layered_texture",
+        "layered textures are not supported: only the last `texture` is used",
+    )
+    .at(span, "replaces the texture before it")
+    .help("write one texture: POV-Ray shows the earlier layers through the filter and transmit of the later ones")
+}

@@ -1,0 +1,161 @@
+//! `translate`, `rotate`, `scale`, `matrix` and `transform { ... }`: the transforms every
+//! block takes.
+
+use glam::DVec3;
+
+use super::super::expr::type_error;
+use super::super::value::Value;
+use super::super::{EResult, Evaluator};
+use crate::geometry::transform::Transform;
+use crate::lang::ast::{Block, Element, Expr, Keyword};
+use crate::lang::diagnostic::Diagnostic;
+
+impl Evaluator<'_> {
+    /// `translate`, `rotate`, `scale`, `matrix`, `transform`: the transform, if `k` is one.
+    pub(super) fn transform_modifier(&mut self, k: &Keyword) -> EResult<Option<Transform>> {
+        Ok(Some(match k.name {
+            "translate" => Transform::translate(self.expect_vector("a translation")?),
+            "rotate" => Transform::rotate(self.expect_vector("a rotation in degrees")?),
+            "scale" => {
+                let e = self.expect_expr("a scale", "2 or <1, 2, 1>")?;
+                let mut v = self.vector(&e, "a scale")?;
+                if v.x == 0.0 || v.y == 0.0 || v.z == 0.0 {
+                    self.warn(
+                        Diagnostic::warning(
+                            "prism::eval::zero_scale",
+                            "scaling by 0 changed to 1, as POV-Ray does",
+                        )
+                        .at(e.span(), "a zero component"),
+                    );
+                    v = DVec3::new(
+                        if v.x == 0.0 { 1.0 } else { v.x },
+                        if v.y == 0.0 { 1.0 } else { v.y },
+                        if v.z == 0.0 { 1.0 } else { v.z },
+                    );
+                }
+                Transform::scale(v)
+            }
+            "matrix" => {
+                let e = self.expect_expr("a matrix", "<1,0,0, 0,1,0, 0,0,1, 0,0,0>")?;
+                self.matrix(&e)?
+            }
+            "transform" => match self.next()? {
+                Some(Element::Block(b)) if b.keyword.name == "transform" => {
+                    self.transform_block(&b)?
+                }
+                Some(Element::Expr(e)) => match self.eval(&e)? {
+                    Value::Transform(t) => *t,
+                    other => return Err(type_error("a transform", &other, e.span())),
+                },
+                Some(other) => {
+                    return Err(Diagnostic::error(
+                        "prism::eval::expected_transform",
+                        "expected a transform",
+                    )
+                    .at(other.span(), "not a transform"));
+                }
+                None => {
+                    return Err(Diagnostic::error(
+                        "prism::eval::expected_transform",
+                        "expected a transform after `transform`",
+                    )
+                    .at(k.span, "nothing follows"));
+                }
+            },
+            _ => return Ok(None),
+        }))
+    }
+
+    /// `matrix < 12 numbers >`: an expression of 12 components, written as a vector.
+    pub(super) fn matrix(&mut self, e: &Expr) -> EResult<Transform> {
+        let comps: Vec<f64> = match e {
+            Expr::Vector(cs, _) if cs.len() == 12 => {
+                let mut out = Vec::with_capacity(12);
+                for c in cs {
+                    out.push(self.float(c, "a matrix entry")?);
+                }
+                out
+            }
+            _ => {
+                return Err(Diagnostic::error(
+                    "prism::eval::matrix",
+                    "a matrix needs 12 numbers",
+                )
+                .at(e.span(), "not 12 numbers")
+                .help("write matrix <m00, m01, m02, m10, m11, m12, m20, m21, m22, m30, m31, m32>"));
+            }
+        };
+        let mut m = [0.0; 12];
+        m.copy_from_slice(&comps);
+        // POV-Ray: a column of zeros (a scale by 0) becomes a 1 on the diagonal, with a warning.
+        for i in 0..3 {
+            if [m[i], m[3 + i], m[6 + i]].iter().all(|v| v.abs() < 1e-10) {
+                m[4 * i] = 1.0;
+                self.warn(
+                    Diagnostic::warning(
+                        "prism::eval::zero_scale",
+                        "a matrix column of zeros changed to scale by 1, as POV-Ray does",
+                    )
+                    .at(e.span(), "a column of zeros"),
+                );
+            }
+        }
+        Transform::matrix(m).ok_or_else(|| {
+            Diagnostic::error("prism::eval::matrix", "this matrix cannot be inverted")
+                .at(e.span(), "singular matrix")
+                .help("its first nine entries must not flatten space onto a plane")
+        })
+    }
+
+    pub(in crate::lang::eval) fn transform_block(&mut self, b: &Block) -> EResult<Transform> {
+        self.in_block(b, |ev| {
+            let mut t = Transform::IDENTITY;
+            // POV-Ray 3.7: `inverse` anywhere in the block inverts the whole block.
+            let mut inverse = false;
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Keyword(k) if k.name == "inverse" => inverse = true,
+                    Element::Block(bb) if bb.keyword.name == "transform" => {
+                        t = t.then(&ev.transform_block(bb)?);
+                    }
+                    Element::Keyword(k) => match ev.transform_modifier(k)? {
+                        Some(m) => t = t.then(&m),
+                        None => {
+                            return Err(ev.unexpected(
+                                &el,
+                                "transform",
+                                &[
+                                    "translate",
+                                    "rotate",
+                                    "scale",
+                                    "matrix",
+                                    "transform",
+                                    "inverse",
+                                ],
+                            ));
+                        }
+                    },
+                    Element::Expr(e) => match ev.eval(e)? {
+                        Value::Transform(d) => t = t.then(&d),
+                        other => return Err(type_error("a transform", &other, e.span())),
+                    },
+                    _ => {
+                        return Err(ev.unexpected(
+                            &el,
+                            "transform",
+                            &[
+                                "translate",
+                                "rotate",
+                                "scale",
+                                "matrix",
+                                "transform",
+                                "inverse",
+                            ],
+                        ));
+                    }
+                }
+            }
+            Ok(if inverse { t.inverse() } else { t })
+        })
+    }
+}

@@ -1,0 +1,61 @@
+//! The POV-Ray features Prism does not support, and the error that names one.
+
+use crate::lang::ast::Keyword;
+use crate::lang::diagnostic::Diagnostic;
+
+/// POV-Ray features Prism does not support: a clear error instead of a syntax error.
+pub(super) const UNSUPPORTED: &[&str] = &[
+    "isosurface",
+    "media",
+    "radiosity",
+    "photons",
+    "fog",
+    "sky_sphere",
+    "rainbow",
+    "height_field",
+    "text",
+    "blob",
+    "lathe",
+    "sor",
+    "prism",
+    "superellipsoid",
+    "julia_fractal",
+    "bicubic_patch",
+    "polygon",
+    "sphere_sweep",
+    "quadric",
+    "poly",
+    "cubic",
+    "quartic",
+    "parametric",
+    "normal",
+    "bump_map",
+    "clipped_by",
+    "function",
+    "spline",
+    "interior_texture",
+    "material_map",
+    "light_group",
+    "subsurface",
+    "irid",
+    "scattering",
+    "density",
+    "looks_like",
+    "projected_through",
+    "pigment_map",
+    "texture_map",
+    "normal_map",
+    "slope_map",
+    "ovus",
+    "lemon",
+];
+
+pub(super) fn unsupported(k: &Keyword) -> Diagnostic {
+    Diagnostic::error(
+        "prism::unsupported::feature",
+        format!("`{}` is a POV-Ray feature Prism does not support", k.name),
+    )
+    .at(k.span, "not supported")
+    .feature(k.name)
+    .help("see docs/porting.md for what Prism supports and how to work around the rest")
+}

@@ -7,6 +7,7 @@ use glam::DVec3;
 
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
+use super::table::Table;
 use super::unsupported::{UNSUPPORTED, unsupported};
 use crate::lang::ast::{Element, Expr};
 use crate::lang::diagnostic::Diagnostic;
@@ -81,6 +82,11 @@ impl Evaluator<'_> {
     /// A bare name that nothing declared: most likely a misspelt keyword.
     pub(super) fn is_undeclared(&self, e: &Expr) -> bool {
         matches!(e, Expr::Ident(name, _, _) if !self.scopes.is_defined(&name.text))
+    }
+
+    /// `unexpected` for a block with a keyword table.
+    pub(super) fn unexpected_in<T>(&self, el: &Element, table: &Table<T>) -> Diagnostic {
+        self.unexpected(el, table.block, &table.takes())
     }
 
     /// An element a block's builder does not accept: names the likely intent.

@@ -5,30 +5,93 @@ use glam::DVec3;
 use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
+use super::table::{Entry, Table};
 use super::unsupported::unsupported;
 use crate::geometry::transform::Transform;
-use crate::lang::ast::{Block, Element};
+use crate::lang::ast::{Block, Element, Keyword};
 use crate::lang::diagnostic::Diagnostic;
 use crate::lang::source::Span;
 use crate::scene::Camera;
 use crate::scene::camera::Projection;
 
-pub(super) const CAMERA_KEYWORDS: &[&str] = &[
-    "perspective",
-    "orthographic",
-    "location",
-    "look_at",
-    "up",
-    "right",
-    "sky",
-    "direction",
-    "angle",
-    "translate",
-    "rotate",
-    "scale",
-    "matrix",
-    "transform",
-];
+/// The camera's keywords (and its transforms).
+pub(super) const CAMERA: Table<CameraSpec> = Table {
+    block: "camera",
+    transforms: true,
+    entries: &[
+        Entry::takes("perspective", |_, _, c| {
+            c.projection = Projection::Perspective;
+            Ok(())
+        }),
+        Entry::takes("orthographic", |_, _, c| {
+            c.projection = Projection::Orthographic;
+            Ok(())
+        }),
+        Entry::takes("location", |ev, _, c| {
+            c.location = ev.expect_vector("the camera's location")?;
+            Ok(())
+        }),
+        Entry::takes("look_at", |ev, _, c| {
+            c.look_at = Some(ev.expect_vector("the point to look at")?);
+            Ok(())
+        }),
+        Entry::takes("up", |ev, _, c| {
+            c.up = ev.expect_vector("the up vector")?;
+            Ok(())
+        }),
+        Entry::takes("right", |ev, _, c| {
+            c.right = ev.expect_vector("the right vector")?;
+            Ok(())
+        }),
+        Entry::takes("sky", |ev, _, c| {
+            c.sky = ev.expect_vector("the sky vector")?;
+            Ok(())
+        }),
+        Entry::takes("direction", |ev, _, c| {
+            c.direction = ev.expect_vector("the direction")?;
+            Ok(())
+        }),
+        Entry::takes("angle", |ev, _, c| {
+            c.angle = Some(ev.expect_float("the field of view in degrees")?);
+            Ok(())
+        }),
+        // Reported, and the camera read on, so that check names every feature.
+        Entry::reported("fisheye", other_projection),
+        Entry::reported("ultra_wide_angle", other_projection),
+        Entry::reported("omnimax", other_projection),
+        Entry::reported("panoramic", other_projection),
+        Entry::reported("spherical", other_projection),
+        Entry::reported("cylinder", |ev, k, _| {
+            ev.report(unsupported(k).feature("cylinder camera"));
+            ev.expect_float("the cylinder camera's type")?;
+            Ok(())
+        }),
+        Entry::reported("aperture", |ev, k, _| {
+            ev.report(unsupported(k).feature("focal blur"));
+            ev.expect_float("a value")?;
+            Ok(())
+        }),
+        Entry::reported("blur_samples", |ev, k, _| {
+            ev.report(unsupported(k).feature("focal blur"));
+            ev.expect_float("a value")?;
+            if let Some(Element::Expr(_)) = ev.peek()? {
+                ev.expect_float("a value")?;
+            }
+            Ok(())
+        }),
+        Entry::reported("focal_point", |ev, k, _| {
+            ev.report(unsupported(k).feature("focal blur"));
+            ev.expect_vector("the focal point")?;
+            Ok(())
+        }),
+    ],
+};
+
+/// A projection Prism does not have.
+fn other_projection(ev: &mut Evaluator<'_>, k: &Keyword, _: &mut CameraSpec) -> EResult<()> {
+    ev.report(unsupported(k).feature(format!("{} camera", k.name)));
+    Ok(())
+}
 
 /// A camera as written: POV-Ray applies its modifiers in a fixed order once the block ends, and a
 /// declared camera can be modified again (`camera { Cam rotate y*30 }`).
@@ -173,7 +236,7 @@ impl Evaluator<'_> {
                 let was_first = std::mem::replace(&mut first, false);
                 match &el {
                     Element::Expr(e) if ev.is_undeclared(e) => {
-                        return Err(ev.unexpected(&el, "camera", CAMERA_KEYWORDS));
+                        return Err(ev.unexpected_in(&el, &CAMERA));
                     }
                     Element::Expr(e) if was_first => match ev.eval(e)? {
                         Value::Camera(spec) => c = (*spec).clone(),
@@ -183,45 +246,16 @@ impl Evaluator<'_> {
                         let t = ev.transform_block(bb)?;
                         c.transform = Some(c.transform.map_or(t, |old| old.then(&t)));
                     }
-                    Element::Keyword(k) => match k.name {
-                        "perspective" => c.projection = Projection::Perspective,
-                        "orthographic" => c.projection = Projection::Orthographic,
-                        "location" => c.location = ev.expect_vector("the camera's location")?,
-                        "look_at" => c.look_at = Some(ev.expect_vector("the point to look at")?),
-                        "up" => c.up = ev.expect_vector("the up vector")?,
-                        "right" => c.right = ev.expect_vector("the right vector")?,
-                        "sky" => c.sky = ev.expect_vector("the sky vector")?,
-                        "direction" => c.direction = ev.expect_vector("the direction")?,
-                        "angle" => c.angle = Some(ev.expect_float("the field of view in degrees")?),
-                        // Reported, and the camera read on, so that check names every feature.
-                        "fisheye" | "ultra_wide_angle" | "omnimax" | "panoramic" | "spherical" => {
-                            ev.report(unsupported(k).feature(format!("{} camera", k.name)));
-                        }
-                        "cylinder" => {
-                            ev.report(unsupported(k).feature("cylinder camera"));
-                            ev.expect_float("the cylinder camera's type")?;
-                        }
-                        "aperture" | "blur_samples" => {
-                            ev.report(unsupported(k).feature("focal blur"));
-                            ev.expect_float("a value")?;
-                            if k.name == "blur_samples"
-                                && let Some(Element::Expr(_)) = ev.peek()?
-                            {
-                                ev.expect_float("a value")?;
-                            }
-                        }
-                        "focal_point" => {
-                            ev.report(unsupported(k).feature("focal blur"));
-                            ev.expect_vector("the focal point")?;
-                        }
-                        _ => match ev.transform_modifier(k)? {
+                    Element::Keyword(k) => match CAMERA.get(k.name) {
+                        Some(read) => read(ev, k, &mut c)?,
+                        None => match ev.transform_modifier(k)? {
                             Some(t) => {
                                 c.transform = Some(c.transform.map_or(t, |old| old.then(&t)));
                             }
-                            None => return Err(ev.unexpected(&el, "camera", CAMERA_KEYWORDS)),
+                            None => return Err(ev.unexpected_in(&el, &CAMERA)),
                         },
                     },
-                    _ => return Err(ev.unexpected(&el, "camera", CAMERA_KEYWORDS)),
+                    _ => return Err(ev.unexpected_in(&el, &CAMERA)),
                 }
             }
             Ok(c)

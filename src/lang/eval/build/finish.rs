@@ -3,28 +3,115 @@
 use glam::DVec3;
 
 use super::super::expr::{colour_of, type_error};
-use super::super::value::Value;
+use super::super::value::{Value, truthy};
 use super::super::{EResult, Evaluator};
+use super::table::{Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
 use crate::lang::ast::{Block, Element};
 use crate::lang::diagnostic::Diagnostic;
 use crate::scene::{Finish, Reflection};
 
-pub(super) const FINISH_KEYWORDS: &[&str] = &[
-    "ambient",
-    "diffuse",
-    "brilliance",
-    "phong",
-    "phong_size",
-    "specular",
-    "roughness",
-    "metallic",
-    "reflection",
-    "conserve_energy",
-    "emission",
-    "crand",
-    "reflection_exponent",
-];
+/// The finish's keywords.
+pub(super) const FINISH: Table<Finish> = Table {
+    block: "finish",
+    transforms: false,
+    entries: &[
+        Entry::takes("ambient", |ev, _, f| {
+            let e = ev.expect_expr("the ambient amount", "0.1 or rgb <0.1, 0, 0>")?;
+            f.ambient = colour_of(ev.eval(&e)?, e.span())?.rgb;
+            Ok(())
+        }),
+        Entry::takes("diffuse", |ev, _, f| {
+            f.diffuse = ev.expect_float("the diffuse amount")?;
+            Ok(())
+        }),
+        Entry::takes("brilliance", |ev, _, f| {
+            f.brilliance = ev.expect_float("the brilliance")?;
+            Ok(())
+        }),
+        Entry::takes("phong", |ev, _, f| {
+            f.phong = ev.expect_float("the phong amount")?;
+            Ok(())
+        }),
+        Entry::takes("phong_size", |ev, _, f| {
+            f.phong_size = ev.expect_float("the phong size")?;
+            Ok(())
+        }),
+        Entry::takes("specular", |ev, _, f| {
+            f.specular = ev.expect_float("the specular amount")?;
+            Ok(())
+        }),
+        Entry::takes("roughness", |ev, k, f| {
+            let r = ev.expect_float("the roughness")?;
+            if r <= 0.0 {
+                return Err(Diagnostic::error(
+                    "prism::eval::roughness",
+                    format!("roughness must be greater than 0, found {r}"),
+                )
+                .at(k.span, "here")
+                .help("small values (0.001) give tight highlights, large (0.5) broad ones"));
+            }
+            f.roughness = r;
+            Ok(())
+        }),
+        Entry::takes("metallic", |ev, _, f| {
+            f.metallic = ev.optional_float(1.0)?;
+            Ok(())
+        }),
+        Entry::takes("reflection", |ev, _, f| {
+            let e = ev.expect_expr("the reflection", "0.3 or rgb <0.3, 0.3, 0.3>")?;
+            let c = colour_of(ev.eval(&e)?, e.span())?.rgb;
+            f.reflection.min = c;
+            f.reflection.max = c;
+            Ok(())
+        }),
+        Entry::takes("conserve_energy", |ev, _, f| {
+            f.conserve_energy = ev.optional_float(1.0).map(truthy)?;
+            Ok(())
+        }),
+        Entry::takes("emission", |ev, _, f| {
+            let e = ev.expect_expr("the emission", "0.5 or rgb <1, 0.5, 0>")?;
+            f.emission = colour_of(ev.eval(&e)?, e.span())?.rgb;
+            Ok(())
+        }),
+        Entry::takes("crand", |ev, k, _| {
+            ev.expect_float("the crand amount")?;
+            ev.warn(
+                Diagnostic::warning("prism::eval::ignored", "`crand` is ignored by Prism")
+                    .at(k.span, "ignored"),
+            );
+            Ok(())
+        }),
+        Entry::takes("reflection_exponent", |ev, _, f| {
+            f.reflection.exponent = ev.expect_float("the reflection exponent")?;
+            Ok(())
+        }),
+    ],
+};
+
+/// The keywords of a finish's `reflection { ... }`.
+pub(super) const REFLECTION: Table<Reflection> = Table {
+    block: "reflection",
+    transforms: false,
+    entries: &[
+        Entry::takes("fresnel", |ev, _, r| {
+            r.fresnel = ev.optional_float(1.0).map(truthy)?;
+            Ok(())
+        }),
+        Entry::takes("falloff", |ev, _, r| {
+            r.falloff = ev.expect_float("the falloff")?;
+            Ok(())
+        }),
+        Entry::takes("exponent", |ev, _, r| {
+            r.exponent = ev.expect_float("the exponent")?;
+            Ok(())
+        }),
+        Entry::takes("metallic", |ev, _, r| {
+            r.metallic = ev.optional_float(1.0)?;
+            Ok(())
+        }),
+    ],
+};
 
 impl Evaluator<'_> {
     pub(in crate::lang::eval) fn finish_block(
@@ -39,57 +126,15 @@ impl Evaluator<'_> {
                 let was_first = std::mem::replace(&mut first, false);
                 match &el {
                     Element::Expr(e) if ev.is_undeclared(e) => {
-                        return Err(ev.unexpected(&el, "finish", FINISH_KEYWORDS));
+                        return Err(ev.unexpected_in(&el, &FINISH));
                     }
                     Element::Expr(e) if was_first => match ev.eval(e)? {
                         Value::Finish(fin) => f = *fin,
                         other => return Err(type_error("a finish", &other, e.span())),
                     },
-                    Element::Keyword(k) => match k.name {
-                        "ambient" => {
-                            let e = ev.expect_expr("the ambient amount", "0.1 or rgb <0.1, 0, 0>")?;
-                            f.ambient = colour_of(ev.eval(&e)?, e.span())?.rgb;
-                        }
-                        "emission" => {
-                            let e = ev.expect_expr("the emission", "0.5 or rgb <1, 0.5, 0>")?;
-                            f.emission = colour_of(ev.eval(&e)?, e.span())?.rgb;
-                        }
-                        "diffuse" => f.diffuse = ev.expect_float("the diffuse amount")?,
-                        "brilliance" => f.brilliance = ev.expect_float("the brilliance")?,
-                        "phong" => f.phong = ev.expect_float("the phong amount")?,
-                        "phong_size" => f.phong_size = ev.expect_float("the phong size")?,
-                        "specular" => f.specular = ev.expect_float("the specular amount")?,
-                        "roughness" => {
-                            let r = ev.expect_float("the roughness")?;
-                            if r <= 0.0 {
-                                return Err(Diagnostic::error(
-                                    "prism::eval::roughness",
-                                    format!("roughness must be greater than 0, found {r}"),
-                                )
-                                .at(k.span, "here")
-                                .help("small values (0.001) give tight highlights, large (0.5) broad ones"));
-                            }
-                            f.roughness = r;
-                        }
-                        "metallic" => f.metallic = ev.optional_float(1.0)?,
-                        "conserve_energy" => {
-                            f.conserve_energy = ev.optional_float(1.0).map(super::super::value::truthy)?;
-                        }
-                        "crand" => {
-                            ev.expect_float("the crand amount")?;
-                            ev.warn(
-                                Diagnostic::warning("prism::eval::ignored", "`crand` is ignored by Prism")
-                                    .at(k.span, "ignored"),
-                            );
-                        }
-                        "reflection_exponent" => f.reflection.exponent = ev.expect_float("the reflection exponent")?,
-                        "reflection" => {
-                            let e = ev.expect_expr("the reflection", "0.3 or rgb <0.3, 0.3, 0.3>")?;
-                            let c = colour_of(ev.eval(&e)?, e.span())?.rgb;
-                            f.reflection.min = c;
-                            f.reflection.max = c;
-                        }
-                        _ => return Err(ev.unexpected(&el, "finish", FINISH_KEYWORDS)),
+                    Element::Keyword(k) => match FINISH.get(k.name) {
+                        Some(read) => read(ev, k, &mut f)?,
+                        None => return Err(ev.unexpected_in(&el, &FINISH)),
                     },
                     Element::Block(bb) if bb.keyword.name == "reflection" => {
                         f.reflection = ev.reflection_block(bb, f.reflection)?;
@@ -97,7 +142,7 @@ impl Evaluator<'_> {
                     Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
                         ev.report(unsupported(&bb.keyword));
                     }
-                    _ => return Err(ev.unexpected(&el, "finish", FINISH_KEYWORDS)),
+                    _ => return Err(ev.unexpected_in(&el, &FINISH)),
                 }
             }
             Ok(f)
@@ -115,28 +160,11 @@ impl Evaluator<'_> {
                     Element::Expr(e) if colours.len() < 2 => {
                         colours.push(colour_of(ev.eval(e)?, e.span())?.rgb);
                     }
-                    Element::Keyword(k) => match k.name {
-                        "fresnel" => {
-                            r.fresnel = ev.optional_float(1.0).map(super::super::value::truthy)?
-                        }
-                        "falloff" => r.falloff = ev.expect_float("the falloff")?,
-                        "exponent" => r.exponent = ev.expect_float("the exponent")?,
-                        "metallic" => r.metallic = ev.optional_float(1.0)?,
-                        _ => {
-                            return Err(ev.unexpected(
-                                &el,
-                                "reflection",
-                                &["fresnel", "falloff", "exponent", "metallic"],
-                            ));
-                        }
+                    Element::Keyword(k) => match REFLECTION.get(k.name) {
+                        Some(read) => read(ev, k, &mut r)?,
+                        None => return Err(ev.unexpected_in(&el, &REFLECTION)),
                     },
-                    _ => {
-                        return Err(ev.unexpected(
-                            &el,
-                            "reflection",
-                            &["fresnel", "falloff", "exponent", "metallic"],
-                        ));
-                    }
+                    _ => return Err(ev.unexpected_in(&el, &REFLECTION)),
                 }
             }
             match colours.as_slice() {

@@ -1,76 +1,87 @@
 //! `global_settings { ... }`: gamma, ambient light, trace depth and bailout.
 
 use super::super::{EResult, Evaluator};
+use super::table::{Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
-use crate::lang::ast::{Block, Element};
+use crate::lang::ast::{Block, Element, Keyword};
 use crate::lang::diagnostic::Diagnostic;
 
-pub(super) const GLOBAL_KEYWORDS: &[&str] = &[
-    "assumed_gamma",
-    "ambient_light",
-    "max_trace_level",
-    "adc_bailout",
-];
+/// The settings' keywords; what they set is the scene's, so the table's value is `()`.
+pub(super) const GLOBAL_SETTINGS: Table<()> = Table {
+    block: "global_settings",
+    transforms: false,
+    entries: &[
+        Entry::takes("assumed_gamma", |ev, k, _| {
+            let g = ev.expect_float("the assumed gamma")?;
+            if g <= 0.0 {
+                return Err(Diagnostic::error(
+                    "prism::eval::gamma",
+                    format!("assumed_gamma must be positive, found {g}"),
+                )
+                .at(k.span, "here")
+                .help("use assumed_gamma 1.0 for linear, physically based colours"));
+            }
+            ev.scene.settings.assumed_gamma = Some(g);
+            Ok(())
+        }),
+        Entry::takes("ambient_light", |ev, _, _| {
+            let c = ev.expect_colour("the ambient light colour")?;
+            ev.scene.settings.ambient_light = c.rgb;
+            Ok(())
+        }),
+        Entry::takes("max_trace_level", |ev, k, _| {
+            let n = ev.expect_float("the maximum trace level")?;
+            if n.is_nan() || n < 1.0 {
+                return Err(Diagnostic::error(
+                    "prism::eval::trace_level",
+                    format!("max_trace_level must be at least 1, found {n}"),
+                )
+                .at(k.span, "here"));
+            }
+            ev.scene.settings.max_trace_level = n.min(256.0) as u32;
+            Ok(())
+        }),
+        Entry::takes("adc_bailout", |ev, _, _| {
+            ev.scene.settings.adc_bailout = ev.expect_float("the bailout weight")?;
+            Ok(())
+        }),
+        Entry::takes("charset", ignored),
+        Entry::takes("hf_gray_16", ignored),
+        Entry::takes("irid_wavelength", ignored),
+        Entry::takes("max_intersections", ignored),
+        Entry::takes("number_of_waves", ignored),
+        Entry::takes("noise_generator", ignored),
+    ],
+};
+
+/// A setting that changes nothing Prism draws: read and ignored.
+fn ignored(ev: &mut Evaluator<'_>, k: &Keyword, _: &mut ()) -> EResult<()> {
+    if let Some(Element::Expr(_)) = ev.peek()? {
+        ev.advance();
+    }
+    ev.warn(
+        Diagnostic::warning(
+            "prism::eval::ignored_setting",
+            format!("`{}` is ignored by Prism", k.name),
+        )
+        .at(k.span, "ignored"),
+    );
+    Ok(())
+}
 
 impl Evaluator<'_> {
     pub(super) fn global_settings(&mut self, b: &Block) -> EResult<()> {
         self.in_block(b, |ev| {
             while let Some(el) = ev.next()? {
                 match &el {
-                    Element::Keyword(k) => match k.name {
-                        "assumed_gamma" => {
-                            let g = ev.expect_float("the assumed gamma")?;
-                            if g <= 0.0 {
-                                return Err(Diagnostic::error(
-                                    "prism::eval::gamma",
-                                    format!("assumed_gamma must be positive, found {g}"),
-                                )
-                                .at(k.span, "here")
-                                .help(
-                                    "use assumed_gamma 1.0 for linear, physically based colours",
-                                ));
-                            }
-                            ev.scene.settings.assumed_gamma = Some(g);
-                        }
-                        "ambient_light" => {
-                            let c = ev.expect_colour("the ambient light colour")?;
-                            ev.scene.settings.ambient_light = c.rgb;
-                        }
-                        "max_trace_level" => {
-                            let n = ev.expect_float("the maximum trace level")?;
-                            if n.is_nan() || n < 1.0 {
-                                return Err(Diagnostic::error(
-                                    "prism::eval::trace_level",
-                                    format!("max_trace_level must be at least 1, found {n}"),
-                                )
-                                .at(k.span, "here"));
-                            }
-                            ev.scene.settings.max_trace_level = n.min(256.0) as u32;
-                        }
-                        "adc_bailout" => {
-                            ev.scene.settings.adc_bailout =
-                                ev.expect_float("the bailout weight")?;
-                        }
-                        "charset" | "hf_gray_16" | "irid_wavelength" | "max_intersections"
-                        | "number_of_waves" | "noise_generator" => {
-                            // Settings that change nothing Prism draws: read and ignore.
-                            if let Some(Element::Expr(_)) = ev.peek()? {
-                                ev.advance();
-                            }
-                            ev.warn(
-                                Diagnostic::warning(
-                                    "prism::eval::ignored_setting",
-                                    format!("`{}` is ignored by Prism", k.name),
-                                )
-                                .at(k.span, "ignored"),
-                            );
-                        }
-                        _ => return Err(ev.unexpected(&el, "global_settings", GLOBAL_KEYWORDS)),
+                    Element::Keyword(k) => match GLOBAL_SETTINGS.get(k.name) {
+                        Some(read) => read(ev, k, &mut ())?,
+                        None => return Err(ev.unexpected_in(&el, &GLOBAL_SETTINGS)),
                     },
                     Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
                         ev.report(unsupported(&bb.keyword));
                     }
-                    _ => return Err(ev.unexpected(&el, "global_settings", GLOBAL_KEYWORDS)),
+                    _ => return Err(ev.unexpected_in(&el, &GLOBAL_SETTINGS)),
                 }
             }
             Ok(())

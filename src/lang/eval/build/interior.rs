@@ -3,12 +3,63 @@
 use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
+use super::table::{Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
-use crate::lang::ast::{Block, Element};
+use crate::lang::ast::{Block, Element, Keyword};
 use crate::lang::diagnostic::Diagnostic;
 use crate::scene::Interior;
 
-pub(super) const INTERIOR_KEYWORDS: &[&str] = &["ior", "fade_distance", "fade_power", "fade_color"];
+/// The interior's keywords.
+pub(super) const INTERIOR: Table<Interior> = Table {
+    block: "interior",
+    transforms: false,
+    entries: &[
+        Entry::takes("ior", |ev, k, i| {
+            let v = ev.expect_float("the index of refraction")?;
+            if v <= 0.0 {
+                return Err(Diagnostic::error(
+                    "prism::eval::ior",
+                    format!("an index of refraction must be positive, found {v}"),
+                )
+                .at(k.span, "here")
+                .help("glass is about 1.5, water 1.33, air 1.0"));
+            }
+            i.ior = v;
+            Ok(())
+        }),
+        Entry::takes("fade_distance", |ev, _, i| {
+            i.fade_distance = ev.expect_float("the fade distance")?;
+            Ok(())
+        }),
+        Entry::takes("fade_power", |ev, _, i| {
+            i.fade_power = ev.expect_float("the fade power")?;
+            Ok(())
+        }),
+        Entry::takes("fade_color", fade_colour),
+        Entry::takes("fade_colour", fade_colour),
+        Entry::takes("caustics", ignored),
+        Entry::takes("dispersion", ignored),
+        Entry::takes("dispersion_samples", ignored),
+    ],
+};
+
+fn fade_colour(ev: &mut Evaluator<'_>, _: &Keyword, i: &mut Interior) -> EResult<()> {
+    i.fade_colour = ev.expect_colour("the fade colour")?.rgb;
+    Ok(())
+}
+
+/// A photon setting, which changes nothing Prism draws: its value is read and ignored.
+fn ignored(ev: &mut Evaluator<'_>, k: &Keyword, _: &mut Interior) -> EResult<()> {
+    ev.expect_float("a value")?;
+    ev.warn(
+        Diagnostic::warning(
+            "prism::eval::ignored",
+            format!("`{}` is ignored by Prism", k.name),
+        )
+        .at(k.span, "ignored"),
+    );
+    Ok(())
+}
 
 impl Evaluator<'_> {
     pub(in crate::lang::eval) fn interior_block(
@@ -23,51 +74,21 @@ impl Evaluator<'_> {
                 let was_first = std::mem::replace(&mut first, false);
                 match &el {
                     Element::Expr(e) if ev.is_undeclared(e) => {
-                        return Err(ev.unexpected(&el, "interior", INTERIOR_KEYWORDS));
+                        return Err(ev.unexpected_in(&el, &INTERIOR));
                     }
                     Element::Expr(e) if was_first => match ev.eval(e)? {
                         Value::Interior(int) => i = *int,
                         other => return Err(type_error("an interior", &other, e.span())),
                     },
-                    Element::Keyword(k) => match k.name {
-                        "ior" => {
-                            let v = ev.expect_float("the index of refraction")?;
-                            if v <= 0.0 {
-                                return Err(Diagnostic::error(
-                                    "prism::eval::ior",
-                                    format!("an index of refraction must be positive, found {v}"),
-                                )
-                                .at(k.span, "here")
-                                .help("glass is about 1.5, water 1.33, air 1.0"));
-                            }
-                            i.ior = v;
-                        }
-                        "fade_distance" => {
-                            i.fade_distance = ev.expect_float("the fade distance")?
-                        }
-                        "fade_power" => i.fade_power = ev.expect_float("the fade power")?,
-                        "fade_color" | "fade_colour" => {
-                            i.fade_colour = ev.expect_colour("the fade colour")?.rgb
-                        }
-                        "caustics" | "dispersion" | "dispersion_samples" => {
-                            ev.expect_float("a value")?;
-                            ev.warn(
-                                Diagnostic::warning(
-                                    "prism::eval::ignored",
-                                    format!("`{}` is ignored by Prism", k.name),
-                                )
-                                .at(k.span, "ignored"),
-                            );
-                        }
-                        _ => {
-                            return Err(ev.unexpected(&el, "interior", INTERIOR_KEYWORDS));
-                        }
+                    Element::Keyword(k) => match INTERIOR.get(k.name) {
+                        Some(read) => read(ev, k, &mut i)?,
+                        None => return Err(ev.unexpected_in(&el, &INTERIOR)),
                     },
                     Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
                         ev.report(unsupported(&bb.keyword));
                     }
                     _ => {
-                        return Err(ev.unexpected(&el, "interior", INTERIOR_KEYWORDS));
+                        return Err(ev.unexpected_in(&el, &INTERIOR));
                     }
                 }
             }

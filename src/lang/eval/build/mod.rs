@@ -14,6 +14,7 @@ mod light;
 mod material;
 mod object;
 mod pigment;
+mod table;
 mod texture;
 mod transform;
 mod unsupported;

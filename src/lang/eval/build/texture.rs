@@ -4,22 +4,24 @@ use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::pigment;
+use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
 use crate::lang::ast::{Block, Element};
 use crate::lang::diagnostic::Diagnostic;
 use crate::lang::source::Span;
 use crate::scene::Texture;
 
-pub(super) const TEXTURE_KEYWORDS: &[&str] = &[
-    "pigment",
-    "uv_mapping",
-    "finish",
-    "translate",
-    "rotate",
-    "scale",
-    "matrix",
-    "transform",
-];
+/// What `texture { ... }` takes besides the transforms: its two blocks and `uv_mapping`.
+pub(super) const TEXTURE_WORDS: &[&str] = &["pigment", "uv_mapping", "finish"];
+
+/// Everything `texture { ... }` takes, for its errors.
+fn texture_takes() -> Vec<&'static str> {
+    TEXTURE_WORDS
+        .iter()
+        .copied()
+        .chain(transform_names())
+        .collect()
+}
 
 impl Evaluator<'_> {
     pub(in crate::lang::eval) fn texture_block(
@@ -39,7 +41,7 @@ impl Evaluator<'_> {
                 match &el {
                     Element::Keyword(k) if k.name == "uv_mapping" => uv = true,
                     Element::Expr(e) if ev.is_undeclared(e) => {
-                        return Err(ev.unexpected(&el, "texture", TEXTURE_KEYWORDS));
+                        return Err(ev.unexpected(&el, "texture", &texture_takes()));
                     }
                     Element::Expr(e) if was_first => match ev.eval(e)? {
                         Value::Texture(tex) => t = (*tex).clone(),
@@ -57,7 +59,7 @@ impl Evaluator<'_> {
                             return Err(ev.unexpected(
                                 &Element::Keyword(bb.keyword),
                                 "texture",
-                                TEXTURE_KEYWORDS,
+                                &texture_takes(),
                             ));
                         }
                     },
@@ -82,35 +84,11 @@ impl Evaluator<'_> {
                     Element::Keyword(k) => match ev.transform_modifier(k)? {
                         Some(m) => t.transform(&m),
                         None => {
-                            return Err(ev.unexpected(
-                                &el,
-                                "texture",
-                                &[
-                                    "pigment",
-                                    "finish",
-                                    "translate",
-                                    "rotate",
-                                    "scale",
-                                    "matrix",
-                                    "transform",
-                                ],
-                            ));
+                            return Err(ev.unexpected(&el, "texture", &texture_takes()));
                         }
                     },
                     _ => {
-                        return Err(ev.unexpected(
-                            &el,
-                            "texture",
-                            &[
-                                "pigment",
-                                "finish",
-                                "translate",
-                                "rotate",
-                                "scale",
-                                "matrix",
-                                "transform",
-                            ],
-                        ));
+                        return Err(ev.unexpected(&el, "texture", &texture_takes()));
                     }
                 }
             }

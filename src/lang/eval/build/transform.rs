@@ -10,60 +10,86 @@ use crate::geometry::transform::Transform;
 use crate::lang::ast::{Block, Element, Expr, Keyword};
 use crate::lang::diagnostic::Diagnostic;
 
+/// Reads a transform keyword's argument.
+type TransformReader = fn(&mut Evaluator<'_>, &Keyword) -> EResult<Transform>;
+
+/// The transform keywords, in the order errors list them: every block that takes one takes all.
+pub(super) const TRANSFORMS: &[(&str, TransformReader)] = &[
+    ("translate", |ev, _| {
+        Ok(Transform::translate(ev.expect_vector("a translation")?))
+    }),
+    ("rotate", |ev, _| {
+        Ok(Transform::rotate(
+            ev.expect_vector("a rotation in degrees")?,
+        ))
+    }),
+    ("scale", |ev, _| ev.scale()),
+    ("matrix", |ev, _| {
+        let e = ev.expect_expr("a matrix", "<1,0,0, 0,1,0, 0,0,1, 0,0,0>")?;
+        ev.matrix(&e)
+    }),
+    ("transform", |ev, k| ev.transform_argument(k)),
+];
+
+/// The names of `TRANSFORMS`.
+pub(super) fn transform_names() -> impl Iterator<Item = &'static str> {
+    TRANSFORMS.iter().map(|(name, _)| *name)
+}
+
+/// What `transform { ... }` takes.
+fn transform_block_takes() -> Vec<&'static str> {
+    transform_names().chain(["inverse"]).collect()
+}
+
 impl Evaluator<'_> {
     /// `translate`, `rotate`, `scale`, `matrix`, `transform`: the transform, if `k` is one.
     pub(super) fn transform_modifier(&mut self, k: &Keyword) -> EResult<Option<Transform>> {
-        Ok(Some(match k.name {
-            "translate" => Transform::translate(self.expect_vector("a translation")?),
-            "rotate" => Transform::rotate(self.expect_vector("a rotation in degrees")?),
-            "scale" => {
-                let e = self.expect_expr("a scale", "2 or <1, 2, 1>")?;
-                let mut v = self.vector(&e, "a scale")?;
-                if v.x == 0.0 || v.y == 0.0 || v.z == 0.0 {
-                    self.warn(
-                        Diagnostic::warning(
-                            "prism::eval::zero_scale",
-                            "scaling by 0 changed to 1, as POV-Ray does",
-                        )
-                        .at(e.span(), "a zero component"),
-                    );
-                    v = DVec3::new(
-                        if v.x == 0.0 { 1.0 } else { v.x },
-                        if v.y == 0.0 { 1.0 } else { v.y },
-                        if v.z == 0.0 { 1.0 } else { v.z },
-                    );
-                }
-                Transform::scale(v)
-            }
-            "matrix" => {
-                let e = self.expect_expr("a matrix", "<1,0,0, 0,1,0, 0,0,1, 0,0,0>")?;
-                self.matrix(&e)?
-            }
-            "transform" => match self.next()? {
-                Some(Element::Block(b)) if b.keyword.name == "transform" => {
-                    self.transform_block(&b)?
-                }
-                Some(Element::Expr(e)) => match self.eval(&e)? {
-                    Value::Transform(t) => *t,
-                    other => return Err(type_error("a transform", &other, e.span())),
-                },
-                Some(other) => {
-                    return Err(Diagnostic::error(
-                        "prism::eval::expected_transform",
-                        "expected a transform",
-                    )
-                    .at(other.span(), "not a transform"));
-                }
-                None => {
-                    return Err(Diagnostic::error(
-                        "prism::eval::expected_transform",
-                        "expected a transform after `transform`",
-                    )
-                    .at(k.span, "nothing follows"));
-                }
+        match TRANSFORMS.iter().find(|(name, _)| *name == k.name) {
+            Some((_, read)) => read(self, k).map(Some),
+            None => Ok(None),
+        }
+    }
+
+    /// `scale S`: a zero component becomes 1, as in POV-Ray.
+    fn scale(&mut self) -> EResult<Transform> {
+        let e = self.expect_expr("a scale", "2 or <1, 2, 1>")?;
+        let mut v = self.vector(&e, "a scale")?;
+        if v.x == 0.0 || v.y == 0.0 || v.z == 0.0 {
+            self.warn(
+                Diagnostic::warning(
+                    "prism::eval::zero_scale",
+                    "scaling by 0 changed to 1, as POV-Ray does",
+                )
+                .at(e.span(), "a zero component"),
+            );
+            v = DVec3::new(
+                if v.x == 0.0 { 1.0 } else { v.x },
+                if v.y == 0.0 { 1.0 } else { v.y },
+                if v.z == 0.0 { 1.0 } else { v.z },
+            );
+        }
+        Ok(Transform::scale(v))
+    }
+
+    /// `transform { ... }` or `transform Name` after an object's `transform` keyword.
+    fn transform_argument(&mut self, k: &Keyword) -> EResult<Transform> {
+        match self.next()? {
+            Some(Element::Block(b)) if b.keyword.name == "transform" => self.transform_block(&b),
+            Some(Element::Expr(e)) => match self.eval(&e)? {
+                Value::Transform(t) => Ok(*t),
+                other => Err(type_error("a transform", &other, e.span())),
             },
-            _ => return Ok(None),
-        }))
+            Some(other) => Err(Diagnostic::error(
+                "prism::eval::expected_transform",
+                "expected a transform",
+            )
+            .at(other.span(), "not a transform")),
+            None => Err(Diagnostic::error(
+                "prism::eval::expected_transform",
+                "expected a transform after `transform`",
+            )
+            .at(k.span, "nothing follows")),
+        }
     }
 
     /// `matrix < 12 numbers >`: an expression of 12 components, written as a vector.
@@ -121,18 +147,7 @@ impl Evaluator<'_> {
                     Element::Keyword(k) => match ev.transform_modifier(k)? {
                         Some(m) => t = t.then(&m),
                         None => {
-                            return Err(ev.unexpected(
-                                &el,
-                                "transform",
-                                &[
-                                    "translate",
-                                    "rotate",
-                                    "scale",
-                                    "matrix",
-                                    "transform",
-                                    "inverse",
-                                ],
-                            ));
+                            return Err(ev.unexpected(&el, "transform", &transform_block_takes()));
                         }
                     },
                     Element::Expr(e) => match ev.eval(e)? {
@@ -140,18 +155,7 @@ impl Evaluator<'_> {
                         other => return Err(type_error("a transform", &other, e.span())),
                     },
                     _ => {
-                        return Err(ev.unexpected(
-                            &el,
-                            "transform",
-                            &[
-                                "translate",
-                                "rotate",
-                                "scale",
-                                "matrix",
-                                "transform",
-                                "inverse",
-                            ],
-                        ));
+                        return Err(ev.unexpected(&el, "transform", &transform_block_takes()));
                     }
                 }
             }

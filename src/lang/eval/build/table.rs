@@ -1,0 +1,61 @@
+//! The keywords a block takes, each with what reading it does: one table per block, which the
+//! block's reader dispatches on and its "did you mean" and "takes:" lists come from, so that what
+//! a block reads and what its errors say it reads cannot drift apart.
+
+use super::super::{EResult, Evaluator};
+use crate::lang::ast::Keyword;
+
+/// Reads a keyword's arguments into the value the block builds.
+pub(super) type Reader<T> = fn(&mut Evaluator<'_>, &Keyword, &mut T) -> EResult<()>;
+
+/// One keyword of a block.
+pub(super) struct Entry<T: 'static> {
+    pub name: &'static str,
+    pub read: Reader<T>,
+    /// A POV-Ray feature Prism lacks: read and reported, named in no list of what the block
+    /// takes.
+    pub reported: bool,
+}
+
+impl<T> Entry<T> {
+    /// A keyword the block takes (used, or ignored with a warning).
+    pub(super) const fn takes(name: &'static str, read: Reader<T>) -> Self {
+        Entry {
+            name,
+            read,
+            reported: false,
+        }
+    }
+
+    /// A keyword read only to report that Prism lacks the feature it belongs to.
+    pub(super) const fn reported(name: &'static str, read: Reader<T>) -> Self {
+        Entry {
+            name,
+            read,
+            reported: true,
+        }
+    }
+}
+
+/// Every keyword of one block.
+pub(super) struct Table<T: 'static> {
+    /// The block's keyword, as errors name it.
+    pub block: &'static str,
+    pub entries: &'static [Entry<T>],
+    /// Whether the block also takes `translate`, `rotate`, ... (read by `transform_modifier`).
+    pub transforms: bool,
+}
+
+impl<T> Table<T> {
+    /// The reader of `name`, if the block has it.
+    pub(super) fn get(&self, name: &str) -> Option<Reader<T>> {
+        self.entries.iter().find(|e| e.name == name).map(|e| e.read)
+    }
+
+    /// What the block takes, in the table's order: for suggestions and help.
+    pub(super) fn takes(&self) -> Vec<&'static str> {
+        let own = self.entries.iter().filter(|e| !e.reported).map(|e| e.name);
+        let transforms = self.transforms.then(super::transform::transform_names);
+        own.chain(transforms.into_iter().flatten()).collect()
+    }
+}

@@ -201,16 +201,26 @@ impl Shape {
         }
     }
 
-    pub fn name(&self) -> &'static str {
+    /// The shapes' names, by `index`: what `--stats` counts tests under.
+    pub const NAMES: [&'static str; 8] = [
+        "sphere", "plane", "box", "cone", "torus", "disc", "triangle", "mesh",
+    ];
+
+    /// The shape's place in `NAMES`.
+    pub fn index(&self) -> usize {
         match self {
-            Shape::Sphere(_) => "sphere",
-            Shape::Plane(_) => "plane",
-            Shape::Box(_) => "box",
-            Shape::Cone(_) => "cone",
-            Shape::Torus(_) => "torus",
-            Shape::Disc(_) => "disc",
-            Shape::Triangle(_) => "triangle",
-            Shape::Mesh(_) => "mesh",
+            Shape::Sphere(_) => 0,
+            Shape::Plane(_) => 1,
+            Shape::Box(_) => 2,
+            Shape::Cone(_) => 3,
+            Shape::Torus(_) => 4,
+            Shape::Disc(_) => 5,
+            Shape::Triangle(_) => 6,
+            Shape::Mesh(_) => 7,
         }
+    }
+
+    pub fn name(&self) -> &'static str {
+        Self::NAMES[self.index()]
     }
 }

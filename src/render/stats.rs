@@ -7,9 +7,7 @@ use std::ops::AddAssign;
 use crate::geometry::Shape;
 
 /// The shapes counted separately, in the order of `Stats::tests`.
-pub const SHAPE_NAMES: [&str; 8] = [
-    "sphere", "plane", "box", "cone", "torus", "disc", "triangle", "mesh",
-];
+pub const SHAPE_NAMES: [&str; 8] = Shape::NAMES;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
@@ -47,7 +45,7 @@ impl Stats {
     }
 
     pub fn count_test(&mut self, shape: &Shape) {
-        self.tests[shape_index(shape)] += 1;
+        self.tests[shape.index()] += 1;
     }
 
     /// The tests of the shape called `name`.
@@ -56,19 +54,6 @@ impl Stats {
             .iter()
             .position(|&n| n == name)
             .map_or(0, |i| self.tests[i])
-    }
-}
-
-fn shape_index(shape: &Shape) -> usize {
-    match shape {
-        Shape::Sphere(_) => 0,
-        Shape::Plane(_) => 1,
-        Shape::Box(_) => 2,
-        Shape::Cone(_) => 3,
-        Shape::Torus(_) => 4,
-        Shape::Disc(_) => 5,
-        Shape::Triangle(_) => 6,
-        Shape::Mesh(_) => 7,
     }
 }
 

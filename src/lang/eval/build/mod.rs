@@ -7,6 +7,7 @@ use std::rc::Rc;
 
 mod args;
 mod camera;
+mod csg;
 mod finish;
 mod global_settings;
 mod interior;
@@ -14,6 +15,7 @@ mod light;
 mod material;
 mod object;
 mod pigment;
+mod shape;
 mod table;
 mod texture;
 mod transform;
@@ -24,12 +26,37 @@ use super::{EResult, Evaluator};
 use crate::lang::ast::{Block, Element, Keyword};
 use crate::lang::diagnostic::Diagnostic;
 use crate::scene::Interior;
-use object::{ObjectOrLight, is_object_keyword};
+use object::{ObjectOrLight, is_object_keyword, object_entries};
 use unsupported::{UNSUPPORTED, unsupported};
 
 pub(super) use args::describe;
 pub use camera::CameraSpec;
 pub(super) use texture::layered_texture;
+
+/// Runs a statement block.
+type Statement = fn(&mut Evaluator<'_>, &Block) -> EResult<()>;
+
+/// The blocks that are statements, besides the objects (`object::OBJECTS`).
+const STATEMENTS: &[(&str, Statement)] = &[
+    ("camera", |ev, b| {
+        let spec = ev.camera_block(b, None)?;
+        ev.set_camera(&spec, b.span)
+    }),
+    ("light_source", |ev, b| {
+        let l = ev.light_block(b, None)?;
+        ev.scene.lights.push(l);
+        Ok(())
+    }),
+    ("background", |ev, b| {
+        ev.scene.background = ev.in_block(b, |ev| {
+            let c = ev.expect_colour("the background colour")?;
+            ev.expect_end("background")?;
+            Ok(c)
+        })?;
+        Ok(())
+    }),
+    ("global_settings", |ev, b| ev.global_settings(b)),
+];
 
 impl Evaluator<'_> {
     /// One top-level element of the scene.
@@ -37,40 +64,23 @@ impl Evaluator<'_> {
         match &el {
             Element::Block(b) => {
                 let k = b.keyword.name;
-                match k {
-                    "camera" => {
-                        let spec = self.camera_block(b, None)?;
-                        self.set_camera(&spec, b.span)
-                    }
-                    "light_source" => {
-                        let l = self.light_block(b, None)?;
-                        self.scene.lights.push(l);
-                        Ok(())
-                    }
-                    "background" => {
-                        self.scene.background = self.in_block(b, |ev| {
-                            let c = ev.expect_colour("the background colour")?;
-                            ev.expect_end("background")?;
-                            Ok(c)
-                        })?;
-                        Ok(())
-                    }
-                    "global_settings" => self.global_settings(b),
-                    _ if is_object_keyword(k) => {
-                        match self.object_or_light(b)? {
-                            ObjectOrLight::Object(mut o) => {
-                                o.take_lights(&mut self.scene.lights);
-                                if o.texture.is_none() {
-                                    o.texture = self.defaults.texture.clone();
-                                }
-                                self.scene.objects.push(*o);
-                            }
-                            ObjectOrLight::Light(l) => self.scene.lights.push(l),
-                        }
-                        Ok(())
-                    }
-                    _ => Err(self.unknown_statement(&b.keyword)),
+                if let Some((_, run)) = STATEMENTS.iter().find(|(name, _)| *name == k) {
+                    return run(self, b);
                 }
+                if !is_object_keyword(k) {
+                    return Err(self.unknown_statement(&b.keyword));
+                }
+                match self.object_or_light(b)? {
+                    ObjectOrLight::Object(mut o) => {
+                        o.take_lights(&mut self.scene.lights);
+                        if o.texture.is_none() {
+                            o.texture = self.defaults.texture.clone();
+                        }
+                        self.scene.objects.push(*o);
+                    }
+                    ObjectOrLight::Light(l) => self.scene.lights.push(l),
+                }
+                Ok(())
             }
             Element::Keyword(k) => Err(self.unknown_statement(k)),
             Element::Expr(e) => {
@@ -114,19 +124,10 @@ impl Evaluator<'_> {
             format!("`{}` cannot start a statement", k.name),
         )
         .at(k.span, "not a statement");
-        let starts = [
-            "camera",
-            "light_source",
-            "background",
-            "global_settings",
-            "sphere",
-            "plane",
-            "object",
-            "union",
-            "merge",
-            "intersection",
-            "difference",
-        ];
+        let starts = STATEMENTS
+            .iter()
+            .map(|(name, _)| *name)
+            .chain(object_entries().map(|e| e.keyword));
         if let Some(s) = super::suggest(k.name, starts) {
             d = d.help(format!("did you mean `{s}`?"));
         } else {

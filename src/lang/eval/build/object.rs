@@ -1,27 +1,22 @@
-//! Objects: the shapes, CSG and `object { ... }` copies, and the modifiers every object takes
-//! (transforms, texture parts, interior, flags).
+//! Objects: the registry of object keywords (shapes in `shape`, CSG in `csg`, and here
+//! `object { ... }` copies), and the modifiers every object takes (transforms, texture parts,
+//! interior, flags, a CSG's children).
 
 use std::sync::Arc;
-
-use glam::DVec3;
 
 use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::texture::layered_texture;
+use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
-use crate::geometry::{BoxShape, Cone, Disc, Plane, Shape, Sphere, Torus, Triangle};
+use crate::geometry::Shape;
 use crate::lang::ast::{Block, Element};
 use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::SourceRef;
-use crate::scene::{CsgOp, Geometry, Light, Object, Texture};
+use crate::scene::{Geometry, Light, Object, Texture};
 
+/// What every object takes besides the transforms, for its errors.
 pub(super) const OBJECT_MODIFIERS: &[&str] = &[
-    "translate",
-    "rotate",
-    "scale",
-    "matrix",
-    "transform",
     "pigment",
     "finish",
     "texture",
@@ -36,248 +31,92 @@ pub(super) const OBJECT_MODIFIERS: &[&str] = &[
     "bounded_by",
 ];
 
+/// Everything an object takes, for its errors.
+fn object_takes() -> Vec<&'static str> {
+    transform_names()
+        .chain(OBJECT_MODIFIERS.iter().copied())
+        .collect()
+}
+
+/// Reads an object block, modifiers and all.
+pub(super) type ObjectReader = fn(&mut Evaluator<'_>, &Block) -> EResult<ObjectOrLight>;
+
+/// One object keyword of the registry.
+pub(super) struct ObjectEntry {
+    pub keyword: &'static str,
+    pub read: ObjectReader,
+}
+
+impl ObjectEntry {
+    pub(super) const fn new(keyword: &'static str, read: ObjectReader) -> Self {
+        ObjectEntry { keyword, read }
+    }
+}
+
+/// Every object keyword: the shapes, CSG and `object { ... }`. Statements, CSG children and
+/// `bounded_by` all take an object by this list.
+pub(super) const OBJECTS: &[&[ObjectEntry]] = &[
+    super::shape::SHAPES,
+    super::csg::CSG,
+    &[ObjectEntry::new("object", |ev, b| ev.object_copy(b))],
+];
+
+/// Every entry of `OBJECTS`.
+pub(super) fn object_entries() -> impl Iterator<Item = &'static ObjectEntry> {
+    OBJECTS.iter().flat_map(|t| t.iter())
+}
+
 pub(super) fn is_object_keyword(k: &str) -> bool {
-    matches!(
-        k,
-        "sphere"
-            | "plane"
-            | "box"
-            | "cylinder"
-            | "cone"
-            | "torus"
-            | "disc"
-            | "triangle"
-            | "smooth_triangle"
-            | "mesh"
-            | "mesh2"
-            | "object"
-            | "union"
-            | "merge"
-            | "intersection"
-            | "difference"
-    )
+    object_entries().any(|e| e.keyword == k)
 }
 
 impl Evaluator<'_> {
+    /// An object block (its keyword one of `OBJECTS`'s).
     pub(super) fn object_or_light(&mut self, b: &Block) -> EResult<ObjectOrLight> {
         let k = b.keyword.name;
-        let src = SourceRef(b.span);
-        if k == "object" {
-            return self.in_block(b, |ev| {
-                // `object { sphere { ... } modifiers }`: an object written out in place.
-                if matches!(ev.peek()?, Some(Element::Block(inner)) if is_object_keyword(inner.keyword.name))
-                {
-                    let Some(Element::Block(inner)) = ev.next()? else {
-                        unreachable!("peeked a block");
-                    };
-                    return match ev.object_or_light(&inner)? {
-                        ObjectOrLight::Object(mut o) => {
-                            ev.object_modifiers(&mut o, "object")?;
-                            Ok(ObjectOrLight::Object(o))
-                        }
-                        ObjectOrLight::Light(l) => {
-                            Ok(ObjectOrLight::Light(ev.light_modifiers_from_object(l)?))
-                        }
-                    };
-                }
-                let e = ev.expect_expr("a declared object", "`object { MyObject }`")?;
-                match ev.eval(&e)? {
-                    Value::Object(o) => {
-                        // A copy costs what it holds: the limit counts its primitives, so a
-                        // loop that nests a declared object in itself ends.
-                        ev.count_objects(o.primitive_count().max(1), b.span)?;
-                        let mut o = (*o).clone();
+        match object_entries().find(|e| e.keyword == k) {
+            Some(entry) => (entry.read)(self, b),
+            None => unreachable!("object keyword {k}"),
+        }
+    }
+
+    /// `object { Name modifiers }` or `object { sphere { ... } modifiers }`.
+    fn object_copy(&mut self, b: &Block) -> EResult<ObjectOrLight> {
+        self.in_block(b, |ev| {
+            // `object { sphere { ... } modifiers }`: an object written out in place.
+            if matches!(ev.peek()?, Some(Element::Block(inner)) if is_object_keyword(inner.keyword.name))
+            {
+                let Some(Element::Block(inner)) = ev.next()? else {
+                    unreachable!("peeked a block");
+                };
+                return match ev.object_or_light(&inner)? {
+                    ObjectOrLight::Object(mut o) => {
                         ev.object_modifiers(&mut o, "object")?;
-                        Ok(ObjectOrLight::Object(Box::new(o)))
+                        Ok(ObjectOrLight::Object(o))
                     }
-                    Value::Light(l) => {
-                        let l = ev.light_modifiers_from_object(*l)?;
-                        Ok(ObjectOrLight::Light(l))
+                    ObjectOrLight::Light(l) => {
+                        Ok(ObjectOrLight::Light(ev.light_modifiers_from_object(l)?))
                     }
-                    other => Err(type_error("an object", &other, e.span())
-                        .help("`object { Name }` takes a name declared as an object, like `#declare Name = sphere { 0, 1 }`")),
-                }
-            });
-        }
-        self.count_object(b.span)?;
-        if k == "mesh" {
-            return Ok(ObjectOrLight::Object(Box::new(self.mesh_block(b)?)));
-        }
-        if k == "mesh2" {
-            return Ok(ObjectOrLight::Object(Box::new(self.mesh2_block(b)?)));
-        }
-        let obj = self.in_block(b, |ev| {
-            let mut obj = match k {
-                "sphere" => {
-                    let c = ev.expect_vector("the sphere's centre")?;
-                    ev.skip_comma()?;
-                    let r = ev.expect_float("the sphere's radius")?;
-                    Object::new(Geometry::Shape(Shape::Sphere(Sphere::new(c, r))), src)
-                }
-                "plane" => {
-                    let e = ev.expect_expr("the plane's normal", "y or <0, 1, 0>")?;
-                    let n = ev.vector(&e, "the plane's normal")?;
-                    ev.skip_comma()?;
-                    let d = ev.expect_float("the plane's distance from the origin")?;
-                    let plane = Plane::new(n, d).ok_or_else(|| {
-                        Diagnostic::error(
-                            "prism::eval::plane_normal",
-                            "a plane's normal cannot be <0, 0, 0>",
-                        )
-                        .at(e.span(), "zero normal")
-                        .help("give the direction the plane faces, like y")
-                    })?;
-                    Object::new(Geometry::Shape(Shape::Plane(plane)), src)
-                }
-                "box" => {
-                    let a = ev.expect_vector("the box's first corner")?;
-                    ev.skip_comma()?;
-                    let b = ev.expect_vector("the box's opposite corner")?;
-                    Object::new(Geometry::Shape(Shape::Box(BoxShape::new(a, b))), src)
-                }
-                "cylinder" | "cone" => {
-                    let (pa, ra, pb, rb) = if k == "cylinder" {
-                        let pa = ev.expect_vector("the cylinder's base point")?;
-                        ev.skip_comma()?;
-                        let pb = ev.expect_vector("the cylinder's cap point")?;
-                        ev.skip_comma()?;
-                        let r = ev.expect_float("the cylinder's radius")?;
-                        (pa, r, pb, r)
-                    } else {
-                        let pa = ev.expect_vector("the cone's base point")?;
-                        ev.skip_comma()?;
-                        let ra = ev.expect_float("the cone's base radius")?;
-                        ev.skip_comma()?;
-                        let pb = ev.expect_vector("the cone's cap point")?;
-                        ev.skip_comma()?;
-                        let rb = ev.expect_float("the cone's cap radius")?;
-                        (pa, ra, pb, rb)
-                    };
-                    let open = ev.take_flag("open")?;
-                    let cone = Cone::new(pa, ra, pb, rb, open).ok_or_else(|| {
-                        Diagnostic::error(
-                            "prism::eval::degenerate_shape",
-                            format!("a {k}'s two ends are the same point"),
-                        )
-                        .at(b.keyword.span, format!("this {k}"))
-                        .help("give the base and the cap different points")
-                    })?;
-                    Object::new(Geometry::Shape(Shape::Cone(cone)), src)
-                }
-                "torus" => {
-                    let major = ev.expect_float("the torus's major radius")?;
-                    ev.skip_comma()?;
-                    let minor = ev.expect_float("the torus's minor radius")?;
-                    Object::new(Geometry::Shape(Shape::Torus(Torus::new(major, minor))), src)
-                }
-                "disc" => {
-                    let c = ev.expect_vector("the disc's centre")?;
-                    ev.skip_comma()?;
-                    let e = ev.expect_expr("the disc's normal", "y")?;
-                    let n = ev.vector(&e, "the disc's normal")?;
-                    ev.skip_comma()?;
-                    let r = ev.expect_float("the disc's radius")?;
-                    let mut hole = 0.0;
-                    if let Some(Element::Comma(_)) = ev.peek()? {
-                        ev.advance();
-                        hole = ev.expect_float("the disc's hole radius")?;
-                    } else if let Some(Element::Expr(_)) = ev.peek()? {
-                        hole = ev.expect_float("the disc's hole radius")?;
-                    }
-                    let disc = Disc::new(c, n, r, hole).ok_or_else(|| {
-                        Diagnostic::error(
-                            "prism::eval::disc_normal",
-                            "a disc's normal cannot be <0, 0, 0>",
-                        )
-                        .at(e.span(), "zero normal")
-                        .help("give the direction the disc faces, like y")
-                    })?;
-                    Object::new(Geometry::Shape(Shape::Disc(disc)), src)
-                }
-                "triangle" | "smooth_triangle" => {
-                    let smooth = k == "smooth_triangle";
-                    let mut corners = [DVec3::ZERO; 3];
-                    let mut normals = [DVec3::ZERO; 3];
-                    for i in 0..3 {
-                        if i > 0 {
-                            ev.skip_comma()?;
-                        }
-                        corners[i] = ev.expect_vector("a corner")?;
-                        if smooth {
-                            ev.skip_comma()?;
-                            normals[i] = ev.expect_vector("the corner's normal")?;
-                        }
-                    }
-                    let tri = Triangle::new(
-                        corners[0],
-                        corners[1],
-                        corners[2],
-                        smooth.then_some(normals),
-                    )
-                    .filter(|t| {
-                        let ok = t.normals_consistent();
-                        if !ok {
-                            ev.warn(
-                                Diagnostic::warning(
-                                    "prism::eval::inconsistent_normals",
-                                    "a smooth_triangle whose normals point to both sides is left out, as POV-Ray leaves it",
-                                )
-                                .at(b.keyword.span, "inconsistent normals"),
-                            );
-                        }
-                        ok
-                    });
-                    match tri {
-                        Some(t) => Object::new(Geometry::Shape(Shape::Triangle(Box::new(t))), src),
-                        None => {
-                            // POV-Ray drops a degenerate triangle with a warning.
-                            ev.warn(
-                                Diagnostic::warning(
-                                    "prism::eval::degenerate_triangle",
-                                    "a triangle with no area is left out",
-                                )
-                                .at(b.keyword.span, "degenerate"),
-                            );
-                            Object::new(Geometry::Csg(CsgOp::Union, Vec::new()), src)
-                        }
-                    }
-                }
-                "union" | "merge" | "intersection" | "difference" => {
-                    let op = match k {
-                        "union" => CsgOp::Union,
-                        "merge" => CsgOp::Merge,
-                        "intersection" => CsgOp::Intersection,
-                        _ => CsgOp::Difference,
-                    };
-                    Object::new(Geometry::Csg(op, Vec::new()), src)
-                }
-                _ => unreachable!("object keyword {k}"),
-            };
-            ev.object_modifiers(&mut obj, k)?;
-            if let Geometry::Csg(op, children) = &mut obj.geometry {
-                if children.is_empty() && matches!(k, "triangle" | "smooth_triangle") {
-                    return Ok(obj);
-                }
-                if children.is_empty() {
-                    return Err(Diagnostic::error(
-                        "prism::eval::empty_csg",
-                        format!("`{k}` needs at least one object"),
-                    )
-                    .at(b.keyword.span, "empty")
-                    .help(format!(
-                        "put objects inside: `{k} {{ sphere {{ 0, 1 }} box {{ 0, 1 }} }}`"
-                    )));
-                }
-                if matches!(op, CsgOp::Intersection | CsgOp::Difference)
-                    && children.len() < 2
-                    && *op == CsgOp::Difference
-                {
-                    // A difference of one object is that object, as in POV-Ray.
-                }
+                };
             }
-            Ok(obj)
-        })?;
-        Ok(ObjectOrLight::Object(Box::new(obj)))
+            let e = ev.expect_expr("a declared object", "`object { MyObject }`")?;
+            match ev.eval(&e)? {
+                Value::Object(o) => {
+                    // A copy costs what it holds: the limit counts its primitives, so a
+                    // loop that nests a declared object in itself ends.
+                    ev.count_objects(o.primitive_count().max(1), b.span)?;
+                    let mut o = (*o).clone();
+                    ev.object_modifiers(&mut o, "object")?;
+                    Ok(ObjectOrLight::Object(Box::new(o)))
+                }
+                Value::Light(l) => {
+                    let l = ev.light_modifiers_from_object(*l)?;
+                    Ok(ObjectOrLight::Light(l))
+                }
+                other => Err(type_error("an object", &other, e.span())
+                    .help("`object { Name }` takes a name declared as an object, like `#declare Name = sphere { 0, 1 }`")),
+            }
+        })
     }
 
     pub(super) fn light_modifiers_from_object(&mut self, mut l: Light) -> EResult<Light> {
@@ -293,7 +132,7 @@ impl Evaluator<'_> {
                         return Err(self.unexpected(
                             &el,
                             "object",
-                            &["translate", "rotate", "scale", "matrix", "transform"],
+                            &transform_names().collect::<Vec<_>>(),
                         ));
                     }
                 },
@@ -301,7 +140,7 @@ impl Evaluator<'_> {
                     return Err(self.unexpected(
                         &el,
                         "object",
-                        &["translate", "rotate", "scale", "matrix", "transform"],
+                        &transform_names().collect::<Vec<_>>(),
                     ));
                 }
             }
@@ -399,7 +238,7 @@ impl Evaluator<'_> {
                             return Err(self.unexpected(
                                 &Element::Keyword(b.keyword),
                                 block,
-                                OBJECT_MODIFIERS,
+                                &object_takes(),
                             ));
                         }
                     }
@@ -431,14 +270,14 @@ impl Evaluator<'_> {
                         }
                     }
                     "open" | "sturm" | "smooth" => {
-                        return Err(self.unexpected(&el, block, OBJECT_MODIFIERS));
+                        return Err(self.unexpected(&el, block, &object_takes()));
                     }
                     _ => match self.transform_modifier(k)? {
                         Some(t) => obj.transform(&t),
-                        None => return Err(self.unexpected(&el, block, OBJECT_MODIFIERS)),
+                        None => return Err(self.unexpected(&el, block, &object_takes())),
                     },
                 },
-                _ => return Err(self.unexpected(&el, block, OBJECT_MODIFIERS)),
+                _ => return Err(self.unexpected(&el, block, &object_takes())),
             }
         }
         Ok(())

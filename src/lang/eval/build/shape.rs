@@ -1,0 +1,201 @@
+//! The primitive shapes: each one entry of the object registry, with the reader of its
+//! arguments. A new shape is an entry here and its geometry in `geometry/`.
+
+use glam::DVec3;
+
+use super::super::{EResult, Evaluator};
+use super::object::{ObjectEntry, ObjectOrLight};
+use crate::geometry::{BoxShape, Cone, Disc, Plane, Shape, Sphere, Torus, Triangle};
+use crate::lang::ast::{Block, Element};
+use crate::lang::diagnostic::Diagnostic;
+use crate::lang::source::SourceRef;
+use crate::scene::{CsgOp, Geometry, Object};
+
+/// The primitive shapes. `--stats` counts their tests by `Shape::NAMES` (a cylinder as a cone).
+pub(super) const SHAPES: &[ObjectEntry] = &[
+    ObjectEntry::new("sphere", |ev, b| ev.primitive(b, sphere)),
+    ObjectEntry::new("plane", |ev, b| ev.primitive(b, plane)),
+    ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
+    ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
+    ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
+    ObjectEntry::new("torus", |ev, b| ev.primitive(b, torus)),
+    ObjectEntry::new("disc", |ev, b| ev.primitive(b, disc)),
+    ObjectEntry::new("triangle", |ev, b| ev.primitive(b, triangle)),
+    ObjectEntry::new("smooth_triangle", |ev, b| ev.primitive(b, triangle)),
+    // A mesh reads its own block: its lists have a fast path of their own.
+    ObjectEntry::new("mesh", |ev, b| {
+        ev.count_object(b.span)?;
+        Ok(ObjectOrLight::Object(Box::new(ev.mesh_block(b)?)))
+    }),
+    ObjectEntry::new("mesh2", |ev, b| {
+        ev.count_object(b.span)?;
+        Ok(ObjectOrLight::Object(Box::new(ev.mesh2_block(b)?)))
+    }),
+];
+
+/// Reads a shape's arguments, before its modifiers.
+type Arguments = fn(&mut Evaluator<'_>, &Block) -> EResult<Geometry>;
+
+impl Evaluator<'_> {
+    /// A primitive: its arguments, then the modifiers every object takes.
+    fn primitive(&mut self, b: &Block, arguments: Arguments) -> EResult<ObjectOrLight> {
+        self.count_object(b.span)?;
+        let obj = self.in_block(b, |ev| {
+            let mut obj = Object::new(arguments(ev, b)?, SourceRef(b.span));
+            ev.object_modifiers(&mut obj, b.keyword.name)?;
+            Ok(obj)
+        })?;
+        Ok(ObjectOrLight::Object(Box::new(obj)))
+    }
+}
+
+fn sphere(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
+    let c = ev.expect_vector("the sphere's centre")?;
+    ev.skip_comma()?;
+    let r = ev.expect_float("the sphere's radius")?;
+    Ok(Geometry::Shape(Shape::Sphere(Sphere::new(c, r))))
+}
+
+fn plane(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
+    let e = ev.expect_expr("the plane's normal", "y or <0, 1, 0>")?;
+    let n = ev.vector(&e, "the plane's normal")?;
+    ev.skip_comma()?;
+    let d = ev.expect_float("the plane's distance from the origin")?;
+    let plane = Plane::new(n, d).ok_or_else(|| {
+        Diagnostic::error(
+            "prism::eval::plane_normal",
+            "a plane's normal cannot be <0, 0, 0>",
+        )
+        .at(e.span(), "zero normal")
+        .help("give the direction the plane faces, like y")
+    })?;
+    Ok(Geometry::Shape(Shape::Plane(plane)))
+}
+
+fn box_shape(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
+    let a = ev.expect_vector("the box's first corner")?;
+    ev.skip_comma()?;
+    let b = ev.expect_vector("the box's opposite corner")?;
+    Ok(Geometry::Shape(Shape::Box(BoxShape::new(a, b))))
+}
+
+fn cylinder(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let pa = ev.expect_vector("the cylinder's base point")?;
+    ev.skip_comma()?;
+    let pb = ev.expect_vector("the cylinder's cap point")?;
+    ev.skip_comma()?;
+    let r = ev.expect_float("the cylinder's radius")?;
+    cone_of(ev, b, (pa, r, pb, r))
+}
+
+fn cone(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let pa = ev.expect_vector("the cone's base point")?;
+    ev.skip_comma()?;
+    let ra = ev.expect_float("the cone's base radius")?;
+    ev.skip_comma()?;
+    let pb = ev.expect_vector("the cone's cap point")?;
+    ev.skip_comma()?;
+    let rb = ev.expect_float("the cone's cap radius")?;
+    cone_of(ev, b, (pa, ra, pb, rb))
+}
+
+/// A cone (or cylinder) from its ends and radii, and an `open` right after them.
+fn cone_of(
+    ev: &mut Evaluator<'_>,
+    b: &Block,
+    (pa, ra, pb, rb): (DVec3, f64, DVec3, f64),
+) -> EResult<Geometry> {
+    let k = b.keyword.name;
+    let open = ev.take_flag("open")?;
+    let cone = Cone::new(pa, ra, pb, rb, open).ok_or_else(|| {
+        Diagnostic::error(
+            "prism::eval::degenerate_shape",
+            format!("a {k}'s two ends are the same point"),
+        )
+        .at(b.keyword.span, format!("this {k}"))
+        .help("give the base and the cap different points")
+    })?;
+    Ok(Geometry::Shape(Shape::Cone(cone)))
+}
+
+fn torus(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
+    let major = ev.expect_float("the torus's major radius")?;
+    ev.skip_comma()?;
+    let minor = ev.expect_float("the torus's minor radius")?;
+    Ok(Geometry::Shape(Shape::Torus(Torus::new(major, minor))))
+}
+
+fn disc(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
+    let c = ev.expect_vector("the disc's centre")?;
+    ev.skip_comma()?;
+    let e = ev.expect_expr("the disc's normal", "y")?;
+    let n = ev.vector(&e, "the disc's normal")?;
+    ev.skip_comma()?;
+    let r = ev.expect_float("the disc's radius")?;
+    let mut hole = 0.0;
+    if let Some(Element::Comma(_)) = ev.peek()? {
+        ev.advance();
+        hole = ev.expect_float("the disc's hole radius")?;
+    } else if let Some(Element::Expr(_)) = ev.peek()? {
+        hole = ev.expect_float("the disc's hole radius")?;
+    }
+    let disc = Disc::new(c, n, r, hole).ok_or_else(|| {
+        Diagnostic::error(
+            "prism::eval::disc_normal",
+            "a disc's normal cannot be <0, 0, 0>",
+        )
+        .at(e.span(), "zero normal")
+        .help("give the direction the disc faces, like y")
+    })?;
+    Ok(Geometry::Shape(Shape::Disc(disc)))
+}
+
+/// `triangle` and `smooth_triangle`; one POV-Ray leaves out is an empty union.
+fn triangle(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let smooth = b.keyword.name == "smooth_triangle";
+    let mut corners = [DVec3::ZERO; 3];
+    let mut normals = [DVec3::ZERO; 3];
+    for i in 0..3 {
+        if i > 0 {
+            ev.skip_comma()?;
+        }
+        corners[i] = ev.expect_vector("a corner")?;
+        if smooth {
+            ev.skip_comma()?;
+            normals[i] = ev.expect_vector("the corner's normal")?;
+        }
+    }
+    let tri = Triangle::new(
+        corners[0],
+        corners[1],
+        corners[2],
+        smooth.then_some(normals),
+    )
+    .filter(|t| {
+        let ok = t.normals_consistent();
+        if !ok {
+            ev.warn(
+                Diagnostic::warning(
+                    "prism::eval::inconsistent_normals",
+                    "a smooth_triangle whose normals point to both sides is left out, as POV-Ray leaves it",
+                )
+                .at(b.keyword.span, "inconsistent normals"),
+            );
+        }
+        ok
+    });
+    Ok(match tri {
+        Some(t) => Geometry::Shape(Shape::Triangle(Box::new(t))),
+        None => {
+            // POV-Ray drops a degenerate triangle with a warning.
+            ev.warn(
+                Diagnostic::warning(
+                    "prism::eval::degenerate_triangle",
+                    "a triangle with no area is left out",
+                )
+                .at(b.keyword.span, "degenerate"),
+            );
+            Geometry::Csg(CsgOp::Union, Vec::new())
+        }
+    })
+}

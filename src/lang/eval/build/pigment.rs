@@ -9,6 +9,7 @@ use glam::DVec3;
 use super::super::expr::{colour_of, type_error};
 use super::super::value::Value;
 use super::super::{EResult, Evaluator, Resolved};
+use super::transform::transform_names;
 use crate::lang::ast::{Block, Element};
 use crate::lang::diagnostic::Diagnostic;
 use crate::lang::source::Span;
@@ -19,19 +20,8 @@ use crate::scene::pattern::{
 };
 use crate::scene::texture::{PigmentKind, Repeat};
 
-const PIGMENT_KEYWORDS: &[&str] = &[
-    "color",
-    "rgb",
-    "checker",
-    "hexagon",
-    "brick",
-    "gradient",
-    "radial",
-    "marble",
-    "wood",
-    "bozo",
-    "spotted",
-    "granite",
+/// What `pigment { ... }` takes besides its patterns and transforms.
+const PIGMENT_WORDS: &[&str] = &[
     "image_map",
     "color_map",
     "uv_mapping",
@@ -50,13 +40,19 @@ const PIGMENT_KEYWORDS: &[&str] = &[
     "brick_size",
     "mortar",
     "warp",
-    "translate",
-    "rotate",
-    "scale",
-    "matrix",
-    "transform",
-    "quick_color",
 ];
+
+/// Everything `pigment { ... }` takes, for its errors: a colour, the patterns Prism has, the
+/// modifiers, the transforms.
+fn pigment_takes() -> Vec<&'static str> {
+    ["color", "rgb"]
+        .into_iter()
+        .chain(supported_patterns())
+        .chain(PIGMENT_WORDS.iter().copied())
+        .chain(transform_names())
+        .chain(["quick_color"])
+        .collect()
+}
 
 /// Modifiers a pigment's pattern takes, gathered over the block and applied at its end (POV-Ray
 /// takes them in any order after the pattern).
@@ -100,56 +96,85 @@ impl Mods {
     }
 }
 
-/// The pattern keywords POV-Ray has and Prism does not.
-const UNSUPPORTED_PATTERNS: &[&str] = &[
-    "agate",
-    "bumps",
-    "dents",
-    "leopard",
-    "onion",
-    "wrinkles",
-    "ripples",
-    "waves",
-    "crackle",
-    "spiral1",
-    "spiral2",
-    "mandel",
-    "julia",
-    "boxed",
-    "cylindrical",
-    "spherical",
-    "planar",
-    "cells",
-    "facets",
-    "average",
-    "object",
-    "tiling",
-    "pavement",
-    "quilted",
-    "function",
-    "density_file",
-    "slope",
-    "aoi",
-    "magnet",
-    "image_pattern",
-    "pigment_pattern",
+/// What a pattern keyword makes.
+#[derive(Clone, Copy)]
+enum PatternKind {
+    /// A block pattern, followed by its list of colours or pigments.
+    Block(BlockPattern),
+    /// `gradient V`.
+    Gradient,
+    /// A value pattern, coloured by a colour map.
+    Value(ValuePattern),
+    /// A pattern POV-Ray has and Prism does not.
+    Unsupported,
+}
+
+/// Every pattern keyword of POV-Ray 3.7, and what Prism makes of it. Pigments, patterned
+/// textures, the unsupported report and the pigment's errors all go by this list.
+const PATTERNS: &[(&str, PatternKind)] = &[
+    ("checker", PatternKind::Block(BlockPattern::Checker)),
+    ("hexagon", PatternKind::Block(BlockPattern::Hexagon)),
+    (
+        "brick",
+        PatternKind::Block(BlockPattern::Brick {
+            size: DVec3::new(8.0, 3.0, 4.5),
+            mortar: 0.5,
+        }),
+    ),
+    ("gradient", PatternKind::Gradient),
+    ("radial", PatternKind::Value(ValuePattern::Radial)),
+    ("marble", PatternKind::Value(ValuePattern::Marble)),
+    ("wood", PatternKind::Value(ValuePattern::Wood)),
+    ("bozo", PatternKind::Value(ValuePattern::Bozo)),
+    ("spotted", PatternKind::Value(ValuePattern::Bozo)),
+    ("granite", PatternKind::Value(ValuePattern::Granite)),
+    ("agate", PatternKind::Unsupported),
+    ("bumps", PatternKind::Unsupported),
+    ("dents", PatternKind::Unsupported),
+    ("leopard", PatternKind::Unsupported),
+    ("onion", PatternKind::Unsupported),
+    ("wrinkles", PatternKind::Unsupported),
+    ("ripples", PatternKind::Unsupported),
+    ("waves", PatternKind::Unsupported),
+    ("crackle", PatternKind::Unsupported),
+    ("spiral1", PatternKind::Unsupported),
+    ("spiral2", PatternKind::Unsupported),
+    ("mandel", PatternKind::Unsupported),
+    ("julia", PatternKind::Unsupported),
+    ("boxed", PatternKind::Unsupported),
+    ("cylindrical", PatternKind::Unsupported),
+    ("spherical", PatternKind::Unsupported),
+    ("planar", PatternKind::Unsupported),
+    ("cells", PatternKind::Unsupported),
+    ("facets", PatternKind::Unsupported),
+    ("average", PatternKind::Unsupported),
+    ("object", PatternKind::Unsupported),
+    ("tiling", PatternKind::Unsupported),
+    ("pavement", PatternKind::Unsupported),
+    ("quilted", PatternKind::Unsupported),
+    ("function", PatternKind::Unsupported),
+    ("density_file", PatternKind::Unsupported),
+    ("slope", PatternKind::Unsupported),
+    ("magnet", PatternKind::Unsupported),
+    ("image_pattern", PatternKind::Unsupported),
+    ("pigment_pattern", PatternKind::Unsupported),
 ];
+
+fn pattern(word: &str) -> Option<PatternKind> {
+    PATTERNS.iter().find(|(w, _)| *w == word).map(|(_, p)| *p)
+}
 
 /// Whether `word` names a pattern (one Prism has, or one it knows it lacks).
 pub(super) fn is_pattern_keyword(word: &str) -> bool {
-    matches!(
-        word,
-        "checker"
-            | "hexagon"
-            | "brick"
-            | "gradient"
-            | "radial"
-            | "marble"
-            | "wood"
-            | "bozo"
-            | "spotted"
-            | "granite"
-    ) || UNSUPPORTED_PATTERNS.contains(&word)
+    pattern(word).is_some()
+}
+
+/// The patterns Prism has, in the registry's order.
+fn supported_patterns() -> impl Iterator<Item = &'static str> {
+    PATTERNS
+        .iter()
+        .filter(|(_, p)| !matches!(p, PatternKind::Unsupported))
+        .map(|(w, _)| *w)
 }
 
 impl Evaluator<'_> {
@@ -163,7 +188,7 @@ impl Evaluator<'_> {
                 let was_first = std::mem::replace(&mut first, false);
                 match &el {
                     Element::Expr(e) if ev.is_undeclared(e) => {
-                        return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS));
+                        return Err(ev.unexpected(&el, "pigment", &pigment_takes()));
                     }
                     Element::Expr(e) if was_first => match ev.eval(e)? {
                         Value::Pigment(pg) => p = (*pg).clone(),
@@ -183,55 +208,61 @@ impl Evaluator<'_> {
                                 &other,
                                 e.span(),
                                 "pigment",
-                                PIGMENT_KEYWORDS,
+                                &pigment_takes(),
                             ));
                         }
                     },
                     Element::Keyword(k) => match k.name {
                         "uv_mapping" => p.uv = true,
-                        "checker" | "hexagon" | "brick" => {
-                            let pattern = match k.name {
-                                "checker" => BlockPattern::Checker,
-                                "hexagon" => BlockPattern::Hexagon,
-                                _ => BlockPattern::Brick {
-                                    size: DVec3::new(8.0, 3.0, 4.5),
-                                    mortar: 0.5,
-                                },
-                            };
-                            let entries = ev.pattern_entries(pattern)?;
-                            p.kind = PigmentKind::Block {
-                                pattern,
-                                entries,
-                                turbulence: None,
-                            };
-                        }
-                        "gradient" => {
-                            let v = ev.expect_vector("the gradient's direction")?;
-                            if v.length() == 0.0 || !v.is_finite() {
-                                return Err(Diagnostic::error(
-                                    "prism::eval::gradient_zero",
-                                    "a gradient needs a direction",
+                        name if let Some(kind) = pattern(name) => match kind {
+                            PatternKind::Block(pattern) => {
+                                let entries = ev.pattern_entries(pattern)?;
+                                p.kind = PigmentKind::Block {
+                                    pattern,
+                                    entries,
+                                    turbulence: None,
+                                };
+                            }
+                            PatternKind::Gradient => {
+                                let v = ev.expect_vector("the gradient's direction")?;
+                                if v.length() == 0.0 || !v.is_finite() {
+                                    return Err(Diagnostic::error(
+                                        "prism::eval::gradient_zero",
+                                        "a gradient needs a direction",
+                                    )
+                                    .at(k.span, "this gradient's vector is zero")
+                                    .help("write `gradient x` or `gradient <1, 1, 0>`"));
+                                }
+                                p.kind = PigmentKind::Mapped(Mapped::new(ValuePattern::Gradient(
+                                    v.normalize(),
+                                )));
+                            }
+                            PatternKind::Value(pattern) => {
+                                if pattern.uses_noise() {
+                                    ev.warn_noise(k.name, k.span);
+                                }
+                                p.kind = PigmentKind::Mapped(Mapped::new(pattern));
+                            }
+                            PatternKind::Unsupported => {
+                                ev.report(Diagnostic::error(
+                                    "prism::unsupported::pattern",
+                                    format!(
+                                        "the `{name}` pattern is not supported by this build of Prism"
+                                    ),
                                 )
-                                .at(k.span, "this gradient's vector is zero")
-                                .help("write `gradient x` or `gradient <1, 1, 0>`"));
+                                .at(k.span, "not supported yet")
+                                .feature(name)
+                                .help(format!(
+                                    "supported: {} and image_map",
+                                    supported_patterns().collect::<Vec<_>>().join(", ")
+                                )));
+                                // The pattern's own modifiers would only add errors of their
+                                // own: the rest of the block is skipped, and the statement
+                                // reads on so that check names every feature.
+                                while ev.next()?.is_some() {}
+                                return Ok(p);
                             }
-                            p.kind = PigmentKind::Mapped(Mapped::new(ValuePattern::Gradient(
-                                v.normalize(),
-                            )));
-                        }
-                        "radial" | "marble" | "wood" | "bozo" | "spotted" | "granite" => {
-                            let pattern = match k.name {
-                                "radial" => ValuePattern::Radial,
-                                "marble" => ValuePattern::Marble,
-                                "wood" => ValuePattern::Wood,
-                                "granite" => ValuePattern::Granite,
-                                _ => ValuePattern::Bozo,
-                            };
-                            if pattern.uses_noise() {
-                                ev.warn_noise(k.name, k.span);
-                            }
-                            p.kind = PigmentKind::Mapped(Mapped::new(pattern));
-                        }
+                        },
                         "frequency" => mods.frequency = Some(ev.expect_float("the frequency")?),
                         "phase" => mods.phase = Some(ev.expect_float("the phase")?),
                         "ramp_wave" => mods.wave = Some(Wave::Ramp),
@@ -286,25 +317,9 @@ impl Evaluator<'_> {
                         "quick_color" | "quick_colour" => {
                             ev.expect_colour("the quick colour")?;
                         }
-                        name if UNSUPPORTED_PATTERNS.contains(&name) => {
-                            ev.report(Diagnostic::error(
-                                "prism::unsupported::pattern",
-                                format!(
-                                    "the `{name}` pattern is not supported by this build of Prism"
-                                ),
-                            )
-                            .at(k.span, "not supported yet")
-                            .feature(name)
-                            .help("supported: checker, hexagon, brick, gradient, radial, marble, wood, bozo, spotted, granite and image_map"));
-                            // The pattern's own modifiers would only add errors of their own:
-                            // the rest of the block is skipped, and the statement reads on so
-                            // that check names every feature.
-                            while ev.next()?.is_some() {}
-                            return Ok(p);
-                        }
                         _ => match ev.transform_modifier(k)? {
                             Some(t) => p.transform(&t),
-                            None => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
+                            None => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
                         },
                     },
                     Element::Block(bb) => match bb.keyword.name {
@@ -330,9 +345,9 @@ impl Evaluator<'_> {
                             .help("a pattern takes a color_map or a list of colours"));
                         }
                         "function" => ev.report(super::unsupported::unsupported(&bb.keyword)),
-                        _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
+                        _ => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
                     },
-                    _ => return Err(ev.unexpected(&el, "pigment", PIGMENT_KEYWORDS)),
+                    _ => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
                 }
             }
             apply_mods(&mut p, mods)?;

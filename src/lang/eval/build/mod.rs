@@ -165,3 +165,87 @@ impl Evaluator<'_> {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lang::keywords::reserved;
+
+    /// Every word a reader dispatches on, by the list it comes from.
+    fn registries() -> Vec<(&'static str, Vec<&'static str>)> {
+        let mut out = vec![
+            ("statements", STATEMENTS.iter().map(|(w, _)| *w).collect()),
+            ("objects", object_entries().map(|e| e.keyword).collect()),
+            ("patterns", pigment::pattern_words().collect()),
+            ("transforms", transform::transform_names().collect()),
+            ("unsupported", UNSUPPORTED.to_vec()),
+            ("object modifiers", object::OBJECT_MODIFIERS.to_vec()),
+            ("texture", texture::TEXTURE_WORDS.to_vec()),
+            ("pigment", pigment::PIGMENT_WORDS.to_vec()),
+        ];
+        for (block, words) in table::block_words() {
+            out.push((block, words.iter().map(|(w, _)| *w).collect()));
+        }
+        out
+    }
+
+    #[test]
+    fn every_registered_word_is_a_reserved_word() {
+        // A word that is not reserved lexes as a name and can never reach a keyword's reader.
+        for (list, words) in registries() {
+            for w in words {
+                assert_eq!(
+                    reserved(w),
+                    Some(w),
+                    "`{w}` in {list} is not a reserved word"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn no_registry_lists_a_word_twice() {
+        for (list, words) in registries() {
+            for (i, w) in words.iter().enumerate() {
+                assert!(!words[..i].contains(w), "`{w}` twice in {list}");
+            }
+        }
+    }
+
+    #[test]
+    fn no_word_is_both_taken_and_unsupported() {
+        let taken = object_entries()
+            .map(|e| e.keyword)
+            .chain(STATEMENTS.iter().map(|(w, _)| *w))
+            .chain(transform::transform_names())
+            .chain(pigment::supported_patterns())
+            .chain(pigment::PIGMENT_WORDS.iter().copied())
+            .chain(texture::TEXTURE_WORDS.iter().copied())
+            .chain(object::OBJECT_MODIFIERS.iter().copied());
+        for w in taken {
+            assert!(
+                !UNSUPPORTED.contains(&w),
+                "`{w}` is read and also unsupported"
+            );
+        }
+        for (block, words) in table::block_words() {
+            for (w, reported) in words {
+                assert!(
+                    reported || !UNSUPPORTED.contains(&w),
+                    "`{w}` is taken by {block} and also unsupported"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_counted_shape_is_an_object_keyword() {
+        // `--stats` names its counters by `Shape::NAMES`; each must be a word a scene writes.
+        for name in crate::geometry::Shape::NAMES {
+            assert!(
+                is_object_keyword(name),
+                "`{name}` is counted but not an object keyword"
+            );
+        }
+    }
+}

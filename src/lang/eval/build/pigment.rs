@@ -21,7 +21,7 @@ use crate::scene::pattern::{
 use crate::scene::texture::{PigmentKind, Repeat};
 
 /// What `pigment { ... }` takes besides its patterns and transforms.
-const PIGMENT_WORDS: &[&str] = &[
+pub(super) const PIGMENT_WORDS: &[&str] = &[
     "image_map",
     "color_map",
     "uv_mapping",
@@ -170,11 +170,17 @@ pub(super) fn is_pattern_keyword(word: &str) -> bool {
 }
 
 /// The patterns Prism has, in the registry's order.
-fn supported_patterns() -> impl Iterator<Item = &'static str> {
+pub(super) fn supported_patterns() -> impl Iterator<Item = &'static str> {
     PATTERNS
         .iter()
         .filter(|(_, p)| !matches!(p, PatternKind::Unsupported))
         .map(|(w, _)| *w)
+}
+
+/// Every pattern keyword, for the registry's tests.
+#[cfg(test)]
+pub(super) fn pattern_words() -> impl Iterator<Item = &'static str> {
+    PATTERNS.iter().map(|(w, _)| *w)
 }
 
 impl Evaluator<'_> {

@@ -59,3 +59,22 @@ impl<T> Table<T> {
         own.chain(transforms.into_iter().flatten()).collect()
     }
 }
+
+/// The words of every block table, by block: (word, reported), for the registry's tests.
+#[cfg(test)]
+pub(super) fn block_words() -> Vec<(&'static str, Vec<(&'static str, bool)>)> {
+    fn words<T>(t: &Table<T>) -> (&'static str, Vec<(&'static str, bool)>) {
+        (
+            t.block,
+            t.entries.iter().map(|e| (e.name, e.reported)).collect(),
+        )
+    }
+    vec![
+        words(&super::camera::CAMERA),
+        words(&super::light::LIGHT),
+        words(&super::finish::FINISH),
+        words(&super::finish::REFLECTION),
+        words(&super::interior::INTERIOR),
+        words(&super::global_settings::GLOBAL_SETTINGS),
+    ]
+}

@@ -2,10 +2,9 @@
 
 use glam::DVec3;
 
-use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
-use super::table::{Entry, Table};
+use super::table::{Declared, Entry, Table};
 use super::unsupported::unsupported;
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Block, Element, Keyword};
@@ -231,33 +230,24 @@ impl Evaluator<'_> {
     ) -> EResult<CameraSpec> {
         self.in_block(b, |ev| {
             let mut c = base.unwrap_or_default();
-            let mut first = true;
-            while let Some(el) = ev.next()? {
-                let was_first = std::mem::replace(&mut first, false);
-                match &el {
-                    Element::Expr(e) if ev.is_undeclared(e) => {
-                        return Err(ev.unexpected_in(&el, &CAMERA));
-                    }
-                    Element::Expr(e) if was_first => match ev.eval(e)? {
-                        Value::Camera(spec) => c = (*spec).clone(),
-                        other => return Err(type_error("a camera", &other, e.span())),
-                    },
+            let declared: Declared<CameraSpec> = ("a camera", |v| match v {
+                Value::Camera(spec) => Ok((*spec).clone()),
+                other => Err(other),
+            });
+            ev.read_by_table(&CAMERA, &mut c, declared, |ev, el, c| {
+                let t = match el {
                     Element::Block(bb) if bb.keyword.name == "transform" => {
-                        let t = ev.transform_block(bb)?;
-                        c.transform = Some(c.transform.map_or(t, |old| old.then(&t)));
+                        ev.transform_block(bb)?
                     }
-                    Element::Keyword(k) => match CAMERA.get(k.name) {
-                        Some(read) => read(ev, k, &mut c)?,
-                        None => match ev.transform_modifier(k)? {
-                            Some(t) => {
-                                c.transform = Some(c.transform.map_or(t, |old| old.then(&t)));
-                            }
-                            None => return Err(ev.unexpected_in(&el, &CAMERA)),
-                        },
+                    Element::Keyword(k) => match ev.transform_modifier(k)? {
+                        Some(t) => t,
+                        None => return Ok(false),
                     },
-                    _ => return Err(ev.unexpected_in(&el, &CAMERA)),
-                }
-            }
+                    _ => return Ok(false),
+                };
+                c.transform = Some(c.transform.map_or(t, |old| old.then(&t)));
+                Ok(true)
+            })?;
             Ok(c)
         })
     }

@@ -2,10 +2,10 @@
 
 use glam::DVec3;
 
-use super::super::expr::{colour_of, type_error};
+use super::super::expr::colour_of;
 use super::super::value::{Value, truthy};
 use super::super::{EResult, Evaluator};
-use super::table::{Entry, Table};
+use super::table::{Declared, Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
 use crate::lang::ast::{Block, Element};
 use crate::lang::diagnostic::Diagnostic;
@@ -121,30 +121,22 @@ impl Evaluator<'_> {
     ) -> EResult<Finish> {
         self.in_block(b, |ev| {
             let mut f = base;
-            let mut first = true;
-            while let Some(el) = ev.next()? {
-                let was_first = std::mem::replace(&mut first, false);
-                match &el {
-                    Element::Expr(e) if ev.is_undeclared(e) => {
-                        return Err(ev.unexpected_in(&el, &FINISH));
-                    }
-                    Element::Expr(e) if was_first => match ev.eval(e)? {
-                        Value::Finish(fin) => f = *fin,
-                        other => return Err(type_error("a finish", &other, e.span())),
-                    },
-                    Element::Keyword(k) => match FINISH.get(k.name) {
-                        Some(read) => read(ev, k, &mut f)?,
-                        None => return Err(ev.unexpected_in(&el, &FINISH)),
-                    },
+            let declared: Declared<Finish> = ("a finish", |v| match v {
+                Value::Finish(f) => Ok(*f),
+                other => Err(other),
+            });
+            ev.read_by_table(&FINISH, &mut f, declared, |ev, el, f| {
+                match el {
                     Element::Block(bb) if bb.keyword.name == "reflection" => {
                         f.reflection = ev.reflection_block(bb, f.reflection)?;
                     }
                     Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
                         ev.report(unsupported(&bb.keyword));
                     }
-                    _ => return Err(ev.unexpected_in(&el, &FINISH)),
+                    _ => return Ok(false),
                 }
-            }
+                Ok(true)
+            })?;
             Ok(f)
         })
     }

@@ -1,9 +1,8 @@
 //! `interior { ... }`: the index of refraction and the fading of light through the object.
 
-use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
-use super::table::{Entry, Table};
+use super::table::{Declared, Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
 use crate::lang::ast::{Block, Element, Keyword};
 use crate::lang::diagnostic::Diagnostic;
@@ -69,29 +68,17 @@ impl Evaluator<'_> {
     ) -> EResult<Interior> {
         self.in_block(b, |ev| {
             let mut i = base;
-            let mut first = true;
-            while let Some(el) = ev.next()? {
-                let was_first = std::mem::replace(&mut first, false);
-                match &el {
-                    Element::Expr(e) if ev.is_undeclared(e) => {
-                        return Err(ev.unexpected_in(&el, &INTERIOR));
-                    }
-                    Element::Expr(e) if was_first => match ev.eval(e)? {
-                        Value::Interior(int) => i = *int,
-                        other => return Err(type_error("an interior", &other, e.span())),
-                    },
-                    Element::Keyword(k) => match INTERIOR.get(k.name) {
-                        Some(read) => read(ev, k, &mut i)?,
-                        None => return Err(ev.unexpected_in(&el, &INTERIOR)),
-                    },
-                    Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
-                        ev.report(unsupported(&bb.keyword));
-                    }
-                    _ => {
-                        return Err(ev.unexpected_in(&el, &INTERIOR));
-                    }
+            let declared: Declared<Interior> = ("an interior", |v| match v {
+                Value::Interior(i) => Ok(*i),
+                other => Err(other),
+            });
+            ev.read_by_table(&INTERIOR, &mut i, declared, |ev, el, _| match el {
+                Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
+                    ev.report(unsupported(&bb.keyword));
+                    Ok(true)
                 }
-            }
+                _ => Ok(false),
+            })?;
             Ok(i)
         })
     }

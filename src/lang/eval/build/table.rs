@@ -2,8 +2,10 @@
 //! block's reader dispatches on and its "did you mean" and "takes:" lists come from, so that what
 //! a block reads and what its errors say it reads cannot drift apart.
 
+use super::super::expr::type_error;
+use super::super::value::Value;
 use super::super::{EResult, Evaluator};
-use crate::lang::ast::Keyword;
+use crate::lang::ast::{Element, Keyword};
 
 /// Reads a keyword's arguments into the value the block builds.
 pub(super) type Reader<T> = fn(&mut Evaluator<'_>, &Keyword, &mut T) -> EResult<()>;
@@ -57,6 +59,43 @@ impl<T> Table<T> {
         let own = self.entries.iter().filter(|e| !e.reported).map(|e| e.name);
         let transforms = self.transforms.then(super::transform::transform_names);
         own.chain(transforms.into_iter().flatten()).collect()
+    }
+}
+
+/// A value a block may start from: what to call it in errors, and how to take it from a value.
+pub(super) type Declared<T> = (&'static str, fn(Value) -> Result<T, Value>);
+
+impl Evaluator<'_> {
+    /// Reads a block's elements by its table, to the end of the block: a declared value may come
+    /// first (`finish { F ... }`); `other` reads what the table does not (blocks, transforms)
+    /// and returns false for what the block does not take.
+    pub(super) fn read_by_table<T>(
+        &mut self,
+        table: &Table<T>,
+        value: &mut T,
+        declared: Declared<T>,
+        mut other: impl FnMut(&mut Self, &Element, &mut T) -> EResult<bool>,
+    ) -> EResult<()> {
+        let mut first = true;
+        while let Some(el) = self.next()? {
+            let was_first = std::mem::replace(&mut first, false);
+            match &el {
+                Element::Expr(e) if self.is_undeclared(e) => {
+                    return Err(self.unexpected_in(&el, table));
+                }
+                Element::Expr(e) if was_first => match (declared.1)(self.eval(e)?) {
+                    Ok(v) => *value = v,
+                    Err(v) => return Err(type_error(declared.0, &v, e.span())),
+                },
+                Element::Keyword(k) if let Some(read) = table.get(k.name) => read(self, k, value)?,
+                _ => {
+                    if !other(self, &el, value)? {
+                        return Err(self.unexpected_in(&el, table));
+                    }
+                }
+            }
+        }
+        Ok(())
     }
 }
 

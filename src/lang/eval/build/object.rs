@@ -1,0 +1,301 @@
+//! Objects: the registry of object keywords (shapes in `shape`, CSG in `csg`, and here
+//! `object { ... }` copies), and the modifiers every object takes (transforms, texture parts,
+//! interior, flags, a CSG's children).
+
+use std::sync::Arc;
+
+use super::super::expr::type_error;
+use super::super::value::Value;
+use super::super::{EResult, Evaluator};
+use super::texture::layered_texture;
+use super::transform::transform_names;
+use super::unsupported::{UNSUPPORTED, unsupported};
+use crate::geometry::Shape;
+use crate::lang::ast::{Block, Element};
+use crate::lang::diagnostic::Diagnostic;
+use crate::scene::{Geometry, Light, Object, Texture};
+
+/// What every object takes besides the transforms, for its errors.
+pub(super) const OBJECT_MODIFIERS: &[&str] = &[
+    "pigment",
+    "finish",
+    "texture",
+    "interior",
+    "material",
+    "no_shadow",
+    "no_image",
+    "no_reflection",
+    "inverse",
+    "hollow",
+    "double_illuminate",
+    "bounded_by",
+];
+
+/// Everything an object takes, for its errors.
+fn object_takes() -> Vec<&'static str> {
+    transform_names()
+        .chain(OBJECT_MODIFIERS.iter().copied())
+        .collect()
+}
+
+/// Reads an object block, modifiers and all.
+pub(super) type ObjectReader = fn(&mut Evaluator<'_>, &Block) -> EResult<ObjectOrLight>;
+
+/// One object keyword of the registry.
+pub(super) struct ObjectEntry {
+    pub keyword: &'static str,
+    pub read: ObjectReader,
+}
+
+impl ObjectEntry {
+    pub(super) const fn new(keyword: &'static str, read: ObjectReader) -> Self {
+        ObjectEntry { keyword, read }
+    }
+}
+
+/// Every object keyword: the shapes, CSG and `object { ... }`. Statements, CSG children and
+/// `bounded_by` all take an object by this list.
+pub(super) const OBJECTS: &[&[ObjectEntry]] = &[
+    super::shape::SHAPES,
+    super::csg::CSG,
+    &[ObjectEntry::new("object", |ev, b| ev.object_copy(b))],
+];
+
+/// Every entry of `OBJECTS`.
+pub(super) fn object_entries() -> impl Iterator<Item = &'static ObjectEntry> {
+    OBJECTS.iter().flat_map(|t| t.iter())
+}
+
+pub(super) fn is_object_keyword(k: &str) -> bool {
+    object_entries().any(|e| e.keyword == k)
+}
+
+impl Evaluator<'_> {
+    /// An object block (its keyword one of `OBJECTS`'s).
+    pub(super) fn object_or_light(&mut self, b: &Block) -> EResult<ObjectOrLight> {
+        let k = b.keyword.name;
+        match object_entries().find(|e| e.keyword == k) {
+            Some(entry) => (entry.read)(self, b),
+            None => unreachable!("object keyword {k}"),
+        }
+    }
+
+    /// `object { Name modifiers }` or `object { sphere { ... } modifiers }`.
+    fn object_copy(&mut self, b: &Block) -> EResult<ObjectOrLight> {
+        self.in_block(b, |ev| {
+            // `object { sphere { ... } modifiers }`: an object written out in place.
+            if matches!(ev.peek()?, Some(Element::Block(inner)) if is_object_keyword(inner.keyword.name))
+            {
+                let Some(Element::Block(inner)) = ev.next()? else {
+                    unreachable!("peeked a block");
+                };
+                return match ev.object_or_light(&inner)? {
+                    ObjectOrLight::Object(mut o) => {
+                        ev.object_modifiers(&mut o, "object")?;
+                        Ok(ObjectOrLight::Object(o))
+                    }
+                    ObjectOrLight::Light(l) => {
+                        Ok(ObjectOrLight::Light(ev.light_modifiers_from_object(l)?))
+                    }
+                };
+            }
+            let e = ev.expect_expr("a declared object", "`object { MyObject }`")?;
+            match ev.eval(&e)? {
+                Value::Object(o) => {
+                    // A copy costs what it holds: the limit counts its primitives, so a
+                    // loop that nests a declared object in itself ends.
+                    ev.count_objects(o.primitive_count().max(1), b.span)?;
+                    let mut o = (*o).clone();
+                    ev.object_modifiers(&mut o, "object")?;
+                    Ok(ObjectOrLight::Object(Box::new(o)))
+                }
+                Value::Light(l) => {
+                    let l = ev.light_modifiers_from_object(*l)?;
+                    Ok(ObjectOrLight::Light(l))
+                }
+                other => Err(type_error("an object", &other, e.span())
+                    .help("`object { Name }` takes a name declared as an object, like `#declare Name = sphere { 0, 1 }`")),
+            }
+        })
+    }
+
+    pub(super) fn light_modifiers_from_object(&mut self, mut l: Light) -> EResult<Light> {
+        while let Some(el) = self.next()? {
+            match &el {
+                Element::Block(b) if b.keyword.name == "transform" => {
+                    let t = self.transform_block(b)?;
+                    l.transform(&t);
+                }
+                Element::Keyword(k) => match self.transform_modifier(k)? {
+                    Some(t) => l.transform(&t),
+                    None => {
+                        return Err(self.unexpected(
+                            &el,
+                            "object",
+                            &transform_names().collect::<Vec<_>>(),
+                        ));
+                    }
+                },
+                _ => {
+                    return Err(self.unexpected(
+                        &el,
+                        "object",
+                        &transform_names().collect::<Vec<_>>(),
+                    ));
+                }
+            }
+        }
+        Ok(l)
+    }
+
+    /// The modifiers of any object (and, in CSG, its child objects), to the end of the block.
+    pub(in crate::lang::eval) fn object_modifiers(
+        &mut self,
+        obj: &mut Object,
+        block: &str,
+    ) -> EResult<()> {
+        let mut texture_seen = false;
+        while let Some(el) = self.next()? {
+            match &el {
+                Element::Block(b) => {
+                    let k = b.keyword.name;
+                    match k {
+                        "transform" => {
+                            let t = self.transform_block(b)?;
+                            obj.transform(&t);
+                        }
+                        "pigment" => {
+                            let p = self.pigment_block(b)?;
+                            self.texture_mut(obj).pigment = p;
+                        }
+                        "finish" => {
+                            let base = obj
+                                .texture
+                                .as_ref()
+                                .map_or(self.defaults.finish, |t| t.finish);
+                            let f = self.finish_block(b, base)?;
+                            self.texture_mut(obj).finish = f;
+                        }
+                        "texture" => {
+                            if std::mem::replace(&mut texture_seen, true) {
+                                // POV-Ray layers a second texture over the first; Prism's
+                                // shading has one texture per surface.
+                                self.warn(layered_texture(b.keyword.span));
+                            }
+                            let t = self.texture_block(b, None)?;
+                            obj.texture = Some(Arc::new(t));
+                        }
+                        "interior" => {
+                            let base = obj.interior.unwrap_or_default();
+                            obj.interior = Some(self.interior_block(b, base)?);
+                        }
+                        "material" => self.material_block(b, obj)?,
+                        "bounded_by" => {
+                            // A bounding hint for POV-Ray's own intersection tests; Prism
+                            // builds its own bounds. The contents are read and dropped.
+                            self.in_block(b, |ev| {
+                                while let Some(el) = ev.next()? {
+                                    if let Element::Block(inner) = &el
+                                        && is_object_keyword(inner.keyword.name)
+                                    {
+                                        ev.object_or_light(inner)?;
+                                    }
+                                }
+                                Ok(())
+                            })?;
+                        }
+                        _ if is_object_keyword(k) => {
+                            let Geometry::Csg(_, children) = &mut obj.geometry else {
+                                return Err(Diagnostic::error(
+                                    "prism::eval::nested_object",
+                                    format!("a `{k}` cannot stand inside a `{block}`"),
+                                )
+                                .at(b.keyword.span, "an object inside an object")
+                                .help(
+                                    "combine objects with union { ... }, difference { ... }, ...",
+                                ));
+                            };
+                            match self.object_or_light(b)? {
+                                ObjectOrLight::Object(o) => children.push(*o),
+                                // A light in a union moves with it, as in POV-Ray.
+                                ObjectOrLight::Light(l) => obj.lights.push(l),
+                            }
+                        }
+                        "light_source" if matches!(obj.geometry, Geometry::Csg(..)) => {
+                            let l = self.light_block(b, None)?;
+                            obj.lights.push(l);
+                        }
+                        "light_source" => {
+                            return Err(Diagnostic::error(
+                                "prism::eval::light_in_shape",
+                                format!("a light_source cannot stand inside a `{block}`"),
+                            )
+                            .at(b.span, "here")
+                            .help("put the light and the shape in a union to move them together"));
+                        }
+                        _ if UNSUPPORTED.contains(&k) => self.report(unsupported(&b.keyword)),
+                        _ => {
+                            return Err(self.unexpected(
+                                &Element::Keyword(b.keyword),
+                                block,
+                                &object_takes(),
+                            ));
+                        }
+                    }
+                }
+                Element::Keyword(k) => match k.name {
+                    "no_shadow" => obj.flags.no_shadow = true,
+                    "no_image" => obj.flags.no_image = true,
+                    "no_reflection" => obj.flags.no_reflection = true,
+                    "inverse" => obj.flags.inverse = !obj.flags.inverse,
+                    "hollow" => {
+                        obj.flags.hollow =
+                            self.optional_float(1.0).map(super::super::value::truthy)?;
+                    }
+                    "double_illuminate" => {
+                        obj.flags.double_illuminate = true;
+                        self.warn(
+                            Diagnostic::warning(
+                                "prism::compat::double_illuminate",
+                                "`double_illuminate` has no effect in Prism",
+                            )
+                            .at(k.span, "ignored")
+                            .help("Prism lights a surface only on the side that faces the light; POV-Ray also lights the shadow side"),
+                        );
+                    }
+                    "sturm" if matches!(block, "torus") => {}
+                    "open" if matches!(obj.geometry, Geometry::Shape(Shape::Cone(_))) => {
+                        if let Geometry::Shape(Shape::Cone(c)) = &mut obj.geometry {
+                            c.open = true;
+                        }
+                    }
+                    "open" | "sturm" | "smooth" => {
+                        return Err(self.unexpected(&el, block, &object_takes()));
+                    }
+                    _ => match self.transform_modifier(k)? {
+                        Some(t) => obj.transform(&t),
+                        None => return Err(self.unexpected(&el, block, &object_takes())),
+                    },
+                },
+                _ => return Err(self.unexpected(&el, block, &object_takes())),
+            }
+        }
+        Ok(())
+    }
+
+    /// The object's own texture, made from the defaults if it has none yet.
+    pub(super) fn texture_mut<'o>(&self, obj: &'o mut Object) -> &'o mut Texture {
+        let defaults = &self.defaults;
+        Arc::make_mut(obj.texture.get_or_insert_with(|| {
+            Arc::new(Texture {
+                pigment: defaults.pigment.clone().unwrap_or_default(),
+                finish: defaults.finish,
+            })
+        }))
+    }
+}
+
+pub(super) enum ObjectOrLight {
+    Object(Box<Object>),
+    Light(Light),
+}

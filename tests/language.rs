@@ -167,6 +167,39 @@ fn povray_2_directives_without_their_hash() {
 }
 
 #[test]
+fn a_hash_before_a_word_that_is_no_directive_is_nothing() {
+    // As POV-Ray 3.7 reads them (language/image_size.pov ends a line with `#`).
+    let l = load_text(
+        "#declare S = sphere { 0, 1 }\n\
+         object { #S translate x }\n\
+         sphere { 0, 1 # pigment { rgb 1 } }\n\
+         camera { location <0, 0, -3> look_at <0, 0, 0>#\n}\n\
+         #\ndebug \"line break\"",
+        &root(),
+    )
+    .unwrap_or_else(|f| panic!("{:?}", f.diagnostics));
+    assert_eq!(l.scene.objects.len(), 2);
+    assert_eq!(l.debug_output, "line break");
+    assert_eq!(
+        error_code("#delcare A = 1;"),
+        "prism::parse::unknown_directive"
+    );
+}
+
+#[test]
+fn what_povray_allows_in_passing() {
+    // A comma before a vector's `>` (animations/float4/float4.pov).
+    assert_eq!(vector("<1, 2, 3,>"), "1.0000 2.0000 3.0000");
+    // A light's colour as a float (textures/patterns/fractals1.pov), `charset utf8`.
+    let l = load_text(
+        "light_source { <10, 50, -30>, 0.5 }\nglobal_settings { charset utf8 mm_per_unit 40 }",
+        &root(),
+    )
+    .unwrap_or_else(|f| panic!("{:?}", f.diagnostics));
+    assert_eq!(l.scene.lights[0].colour, glam::DVec3::splat(0.5));
+}
+
+#[test]
 fn a_union_of_light_sources_only() {
     // POV-Ray lets a union hold only lights, to move them together (interior/iortest.pov).
     let l = load_text(

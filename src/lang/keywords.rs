@@ -520,6 +520,39 @@ pub const RESERVED: &[&str] = &[
 ];
 
 /// The reserved word `word`, as the list's own `&'static str`, if it is one.
+/// The words that follow `#` as POV-Ray 3.7's directives (Prism runs some; the rest it names
+/// as unsupported). A `#` before any other reserved word is read as nothing, as POV-Ray reads it.
+pub const DIRECTIVE_WORDS: &[&str] = &[
+    "break",
+    "case",
+    "debug",
+    "declare",
+    "default",
+    "else",
+    "elseif",
+    "end",
+    "error",
+    "fclose",
+    "fopen",
+    "for",
+    "if",
+    "ifdef",
+    "ifndef",
+    "include",
+    "local",
+    "macro",
+    "range",
+    "read",
+    "render",
+    "statistics",
+    "switch",
+    "undef",
+    "version",
+    "warning",
+    "while",
+    "write",
+];
+
 pub fn reserved(word: &str) -> Option<&'static str> {
     RESERVED.binary_search(&word).ok().map(|i| RESERVED[i])
 }
@@ -534,5 +567,12 @@ mod tests {
         assert_eq!(reserved("sphere"), Some("sphere"));
         assert_eq!(reserved("Sphere"), None);
         assert_eq!(reserved("spheres"), None);
+    }
+
+    #[test]
+    fn every_directive_word_is_reserved() {
+        for w in DIRECTIVE_WORDS {
+            assert_eq!(reserved(w), Some(*w), "{w}");
+        }
     }
 }

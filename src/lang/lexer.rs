@@ -90,8 +90,14 @@ pub fn lex_at(text: &str, file: u32, base: usize) -> Vec<Token> {
             Rule::word => word(p.as_str()),
             Rule::directive => {
                 let w = p.into_inner().next().map_or("", |q| q.as_str());
-                Tok::Directive(w.into())
+                match keywords::reserved(w) {
+                    // `# pigment`: POV-Ray reads the `#` as nothing.
+                    Some(r) if !keywords::DIRECTIVE_WORDS.contains(&r) => Tok::Reserved(r),
+                    _ => Tok::Directive(w.into()),
+                }
             }
+            // POV-Ray drops a `#` that no word follows (`look_at <0, 2, 0>#`).
+            Rule::operator if p.as_str() == "#" => continue,
             Rule::operator => Tok::Op(operator(p.as_str())),
             Rule::list_block => {
                 for q in p.into_inner() {

@@ -409,8 +409,21 @@ impl Evaluator<'_> {
         }
         let n = self.streams.len();
         self.conds.retain(|c| c.source < n);
-        if self.scopes.depth() > scope_depth {
-            self.scopes.truncate(scope_depth);
+        // Reading goes on in the sources kept, so their tables stay: an error in a macro's
+        // directive resumes inside that macro, with its parameters.
+        let owned =
+            self.streams
+                .iter()
+                .rev()
+                .find_map(|s| match s.kind {
+                    SourceKind::Macro { scope_depth, .. }
+                    | SourceKind::Include { scope_depth, .. } => Some(scope_depth + 1),
+                    _ => None,
+                })
+                .unwrap_or(1);
+        let keep = scope_depth.max(owned);
+        if self.scopes.depth() > keep {
+            self.scopes.truncate(keep);
         }
     }
 
@@ -551,7 +564,7 @@ impl Evaluator<'_> {
     }
 
     /// Skips raw tokens until `open` brackets are closed (nested ones count), directives unrun.
-    fn skip_raw_closing(&mut self, mut open: usize) {
+    pub(super) fn skip_raw_closing(&mut self, mut open: usize) {
         while open > 0 {
             let Some(t) = self.raw_next() else { return };
             match &t.tok {

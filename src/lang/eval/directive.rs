@@ -127,6 +127,16 @@ impl Evaluator<'_> {
             "fclose" => self.fclose(head),
             "read" => self.read_directive(head),
             "write" => self.write_directive(head),
+            w if self.scopes.is_defined(w) => {
+                // POV-Ray reads a `#` before a word that is no directive as nothing: `#S` is
+                // the name `S` (the lexer drops it before a keyword).
+                let t = Token {
+                    tok: Tok::Ident(word.clone()),
+                    span: head,
+                };
+                self.push_source(Rc::from([t]), 0, 1, super::cursor::SourceKind::Splice);
+                Ok(())
+            }
             _ => {
                 // POV-Ray's message streams take a string (`#render "text"`): read with it.
                 if matches!(self.raw_peek().map(|t| &t.tok), Some(Tok::Str(_))) {
@@ -708,13 +718,33 @@ impl Evaluator<'_> {
         Ok(Value::Array(Rc::new(Array { dims, items })))
     }
 
-    /// `{ item, item, ... }` of one level of an array, each evaluated as it is read.
+    /// `{ item, item, ... }` of one level of an array, each evaluated as it is read. After an
+    /// error the rest of the level is skipped, so the statement ends at its `}`.
     fn array_items(&mut self, dims: &[usize], level: usize, out: &mut Vec<Value>) -> EResult<()> {
         let open = self.expect_op("{", "to start the array's elements")?;
+        let levels = self.blocks.len();
+        let mut closed = false;
+        let r = self.array_level(dims, level, out, open, &mut closed);
+        if r.is_err() && !closed {
+            self.skip_levels_to(levels);
+            self.skip_raw_closing(1);
+        }
+        r
+    }
+
+    fn array_level(
+        &mut self,
+        dims: &[usize],
+        level: usize,
+        out: &mut Vec<Value>,
+        open: Span,
+        closed: &mut bool,
+    ) -> EResult<()> {
         let mut count = 0usize;
         loop {
             if self.next_token_is("}")? {
                 let t = self.raw_next().expect("peeked");
+                *closed = true;
                 if count != dims[level] {
                     return Err(Diagnostic::error(
                         "prism::eval::array_init",

@@ -604,12 +604,17 @@ impl Evaluator<'_> {
             }
             flat = flat * n + i as usize;
         }
-        arr.items[flat].clone().ok_or_else(|| {
+        let item = arr.items[flat].clone().ok_or_else(|| {
             Diagnostic::error(
                 "prism::eval::array_unset",
                 format!("this element of `{}` was never set", name.text),
             )
             .at(span, "unset element")
-        })
+        })?;
+        // An element declared with an unsupported feature (`#declare A[1] = text { .. }`).
+        if let Value::Unsupported(u) = &item {
+            return Err(self.use_of_unsupported(name, u, span));
+        }
+        Ok(item)
     }
 }

@@ -168,6 +168,19 @@ impl Evaluator<'_> {
     /// `#fopen Name "file" read|write|append`.
     pub(super) fn fopen(&mut self, head: Span) -> EResult<()> {
         let name = self.directive_name("#fopen")?;
+        let r = self.open_as(&name, head);
+        if r.is_err() {
+            // Its `#read`s and `#write`s do not each report the file again.
+            let failed = super::value::UnsupportedDecl {
+                features: Vec::new(),
+                at: name.span,
+            };
+            let _ = self.assign_read(&name, Value::Unsupported(Rc::new(failed)));
+        }
+        r
+    }
+
+    fn open_as(&mut self, name: &Name, head: Span) -> EResult<()> {
         let e = self.parse_expr()?;
         let file = self.string(&e, "the file name")?;
         let file_span = e.span();
@@ -222,7 +235,7 @@ impl Evaluator<'_> {
             state: RefCell::new(state),
         });
         self.open_files.push(f.clone());
-        self.assign_read(&name, Value::File(f))
+        self.assign_read(name, Value::File(f))
     }
 
     /// `#fclose Name`.
@@ -231,6 +244,10 @@ impl Evaluator<'_> {
         match self.scopes.get(&name.text) {
             // A file that closed at its end, or never opened: nothing to do, as in POV-Ray.
             None => Ok(()),
+            Some(Value::Unsupported(u)) if u.features.is_empty() => {
+                self.scopes.undef(&name.text);
+                Ok(())
+            }
             Some(Value::File(f)) => {
                 self.close_file(&f, head)?;
                 self.scopes.undef(&name.text);
@@ -372,6 +389,11 @@ impl Evaluator<'_> {
     fn file_value(&mut self, name: &Name) -> EResult<Rc<DataFile>> {
         match self.scopes.get(&name.text) {
             Some(Value::File(f)) => Ok(f),
+            Some(Value::Unsupported(u)) if u.features.is_empty() => Err(Diagnostic::error(
+                super::expr::FAILED_DECLARATION,
+                format!("`{}` did not open", name.text),
+            )
+            .at(name.span, "this file")),
             Some(v) => Err(not_a_file(name, &v)),
             None => Err(Diagnostic::error(
                 "prism::io::not_open",

@@ -835,13 +835,21 @@ impl Evaluator<'_> {
         loop {
             comps.push(self.parse_binary(false, depth + 1)?);
             self.expand_macros()?;
-            let Some(t) = self.token_peek()? else {
+            let Some(mut t) = self.token_peek()? else {
                 return Err(
                     Diagnostic::error("prism::parse::syntax", "unexpected end of file")
                         .at(open, "this `<` is never closed")
                         .help("close the vector with `>`"),
                 );
             };
+            if t.is_op(",") {
+                self.raw_advance();
+                // POV-Ray allows a comma before the `>`: `<1, 2, 3,>`.
+                match self.token_peek()? {
+                    Some(n) if n.is_op(">") => t = n,
+                    _ => continue,
+                }
+            }
             if t.is_op(">") {
                 self.raw_advance();
                 let span = open.to(t.span);
@@ -860,9 +868,6 @@ impl Evaluator<'_> {
                     return Ok(comps.pop().expect("one component"));
                 }
                 return Ok(literal(comps, span));
-            }
-            if t.is_op(",") {
-                self.raw_advance();
             }
         }
     }

@@ -45,12 +45,22 @@ pub(super) const GLOBAL_SETTINGS: Table<()> = Table {
             ev.scene.settings.adc_bailout = ev.expect_float("the bailout weight")?;
             Ok(())
         }),
-        Entry::takes("charset", ignored),
+        Entry::takes("charset", |ev, k, _| {
+            // Its argument is a keyword: `charset utf8`.
+            if let Some(Element::Keyword(w)) = ev.peek()?
+                && matches!(w.name, "ascii" | "utf8" | "sys")
+            {
+                ev.advance();
+            }
+            ignored(ev, k, &mut ())
+        }),
         Entry::takes("hf_gray_16", ignored),
         Entry::takes("irid_wavelength", ignored),
         Entry::takes("max_intersections", ignored),
         Entry::takes("number_of_waves", ignored),
         Entry::takes("noise_generator", ignored),
+        // The scale of `subsurface` (itself unsupported): nothing else uses it.
+        Entry::takes("mm_per_unit", ignored),
     ],
 };
 

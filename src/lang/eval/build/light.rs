@@ -201,9 +201,10 @@ impl Evaluator<'_> {
                 match &el {
                     Element::Comma(_) => {}
                     Element::Expr(e) => {
-                        // The colour: `color rgb 1`, or a declared colour.
+                        // The colour: `color rgb 1`, a declared colour, or a float (grey, as
+                        // POV-Ray promotes it: `light_source { <10, 50, -30>, 1 }`).
                         match ev.eval(e)? {
-                            v @ (Value::Colour(_) | Value::Vector(_)) => {
+                            v @ (Value::Colour(_) | Value::Vector(_) | Value::Float(_)) => {
                                 l.light.colour = colour_of(v, e.span())?.rgb;
                             }
                             other => {

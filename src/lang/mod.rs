@@ -9,3 +9,4 @@ pub mod lexer;
 pub mod library;
 pub mod lists;
 pub mod source;
+pub mod token_cache;

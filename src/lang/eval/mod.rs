@@ -542,7 +542,7 @@ impl<'s> Evaluator<'s> {
             ),
         };
         let id = self.sources.add(&path, name.to_string(), text.clone());
-        Ok(crate::lang::lexer::lex(&text, id).into())
+        Ok(crate::lang::token_cache::lex_file(&path, &text, id).into())
     }
 
     pub(crate) fn source_text(&self, span: Span) -> &str {

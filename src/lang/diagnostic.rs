@@ -5,9 +5,9 @@
 use std::fmt;
 use std::sync::Arc;
 
-use miette::{LabeledSpan, NamedSource, SourceSpan};
+use miette::{LabeledSpan, MietteError, MietteSpanContents, SourceCode, SourceSpan, SpanContents};
 
-use super::source::{SourceMap, Span};
+use super::source::{SourceFile, SourceMap, Span};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Severity {
@@ -225,7 +225,7 @@ pub struct Report {
     code: &'static str,
     message: String,
     help: Option<String>,
-    source: Option<NamedSource<Arc<str>>>,
+    source: Option<Excerpt>,
     labels: Vec<LabeledSpan>,
     related: Vec<Report>,
 }
@@ -242,7 +242,7 @@ impl Report {
                     diag.full_label()
                 };
                 (
-                    Some(NamedSource::new(file.name.clone(), file.text.clone())),
+                    Some(Excerpt::around(file, span)),
                     vec![LabeledSpan::new_with_span(
                         Some(label),
                         SourceSpan::new((span.start as usize).into(), span.len()),
@@ -282,6 +282,138 @@ impl Report {
     }
 }
 
+/// Lines this many before and after a span are all a report may show of its file.
+const EXCERPT_LINES: usize = 8;
+/// Bytes of a line before or after a span past which the line is cut, and what is kept of it.
+const LONG_LINE: usize = 1000;
+const KEPT: usize = 120;
+
+fn floor_char_boundary(s: &str, mut i: usize) -> usize {
+    while !s.is_char_boundary(i) {
+        i -= 1;
+    }
+    i
+}
+
+/// The lines of a file around the span a report points at: what miette reads to draw it.
+/// miette finds a span's line by counting lines from the start of the text it is given, so
+/// given the whole file a report cost as much as the text before the span (a report at the end
+/// of a 14 MB mesh include read all of it); given these lines it costs only them.
+#[derive(Debug)]
+struct Excerpt {
+    name: String,
+    text: Arc<str>,
+    /// The excerpt's byte range in the file; `start` begins line `first_line` (0-based).
+    start: usize,
+    end: usize,
+    first_line: usize,
+    /// The bytes of the first line left out before `start` (miette counts columns in bytes).
+    skipped: usize,
+}
+
+impl Excerpt {
+    fn around(file: &SourceFile, span: Span) -> Excerpt {
+        let bytes = file.text.as_bytes();
+        if file.has_lone_cr() {
+            // miette counts a lone `\r` as a line break and the source map does not: the
+            // excerpt's first line would be numbered wrong.
+            return Excerpt {
+                name: file.name.clone(),
+                text: file.text.clone(),
+                start: 0,
+                end: bytes.len(),
+                first_line: 0,
+                skipped: 0,
+            };
+        }
+        let from = (span.start as usize).min(bytes.len());
+        let to = (span.end as usize).clamp(from, bytes.len());
+        // Back to the start of the line EXCERPT_LINES before the span's, on to the end of the
+        // line EXCERPT_LINES after its last, with its newline.
+        let mut start = from;
+        let mut newlines = 0;
+        while start > 0 {
+            if bytes[start - 1] == b'\n' {
+                newlines += 1;
+                if newlines > EXCERPT_LINES {
+                    break;
+                }
+            }
+            start -= 1;
+        }
+        // A span far along a long line (thousands of openings on one line, a mesh list) is
+        // shown from a little before it: miette cannot draw a label starting past column
+        // 65,535 (it panics), and the line could be megabytes long.
+        let line_start = bytes[..from]
+            .iter()
+            .rposition(|&b| b == b'\n')
+            .map_or(0, |i| i + 1);
+        let mut skipped = 0;
+        if from - line_start > LONG_LINE {
+            let cut = floor_char_boundary(&file.text, from - KEPT);
+            skipped = cut - line_start;
+            start = cut;
+        }
+        let mut end = to;
+        let mut newlines = 0;
+        while end < bytes.len() {
+            end += 1;
+            if bytes[end - 1] == b'\n' {
+                newlines += 1;
+                if newlines > EXCERPT_LINES {
+                    break;
+                }
+            }
+            if newlines == 0 && end - to > LONG_LINE {
+                end = floor_char_boundary(&file.text, to + KEPT);
+                break;
+            }
+        }
+        Excerpt {
+            name: file.name.clone(),
+            text: file.text.clone(),
+            start,
+            end,
+            first_line: file.line_col(start as u32).0 - 1,
+            skipped,
+        }
+    }
+}
+
+impl SourceCode for Excerpt {
+    fn read_span<'a>(
+        &'a self,
+        span: &SourceSpan,
+        context_lines_before: usize,
+        context_lines_after: usize,
+    ) -> Result<Box<dyn SpanContents<'a> + 'a>, MietteError> {
+        let inside = span.offset() >= self.start && span.offset() + span.len() <= self.end;
+        let (bytes, base, first_line, skipped) = if inside {
+            let b = &self.text.as_bytes()[self.start..self.end];
+            (b, self.start, self.first_line, self.skipped)
+        } else {
+            (self.text.as_bytes(), 0, 0, 0)
+        };
+        let local = SourceSpan::new((span.offset() - base).into(), span.len());
+        let c = bytes.read_span(&local, context_lines_before, context_lines_after)?;
+        Ok(Box::new(MietteSpanContents::new_named(
+            self.name.clone(),
+            c.data(),
+            SourceSpan::new((c.span().offset() + base).into(), c.span().len()),
+            c.line() + first_line,
+            // miette gives a column only without lines before; on the excerpt's first line it
+            // counts from the cut.
+            if c.line() == 0 && context_lines_before == 0 {
+                c.column() + skipped
+            } else {
+                c.column()
+            },
+            // miette's count of the lines from the start of the text to the excerpt's end.
+            c.line_count() + first_line,
+        )))
+    }
+}
+
 impl fmt::Display for Report {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.message)
@@ -314,7 +446,7 @@ impl miette::Diagnostic for Report {
     }
 
     fn source_code(&self) -> Option<&dyn miette::SourceCode> {
-        self.source.as_ref().map(|s| s as &dyn miette::SourceCode)
+        self.source.as_ref().map(|s| s as &dyn SourceCode)
     }
 
     fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
@@ -332,6 +464,77 @@ impl miette::Diagnostic for Report {
             Some(Box::new(
                 self.related.iter().map(|r| r as &dyn miette::Diagnostic),
             ))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    #[test]
+    fn a_span_far_along_a_long_line_is_shown_from_near_it_at_its_true_column() {
+        let text = format!(
+            "a\n{}sphere {{ 0, }}{}\n",
+            "é(".repeat(30_000),
+            "x".repeat(5000)
+        );
+        let mut sources = SourceMap::new();
+        let id = sources.add(
+            Path::new("long.pov"),
+            "long.pov".into(),
+            text.clone().into(),
+        );
+        let at = text.find("sphere").unwrap();
+        let span = Span::new(id, at, at + 6);
+        let excerpt = Excerpt::around(sources.file(id), span);
+        let s = SourceSpan::new(at.into(), 6);
+        let whole = text.as_bytes().read_span(&s, 0, 0).unwrap();
+        let part = excerpt.read_span(&s, 0, 0).unwrap();
+        assert_eq!((part.line(), part.column()), (whole.line(), whole.column()));
+        assert_eq!(part.column(), 90_000);
+        let drawn = excerpt.read_span(&s, 1, 1).unwrap();
+        assert!(
+            drawn.data().len() < 2 * (KEPT + 6) + 4,
+            "{}",
+            drawn.data().len()
+        );
+    }
+
+    #[test]
+    fn an_excerpt_reads_a_span_as_the_whole_file_would() {
+        // Lines ending in `\n`, some in `\r\n`; then some in a lone `\r` too.
+        for lone in ["\n", "\r"] {
+            let text: String = (1..=200)
+                .map(|i| {
+                    let end = match i % 7 {
+                        0 => "\r\n",
+                        3 => lone,
+                        _ => "\n",
+                    };
+                    format!("line {i} {{ x }}{end}")
+                })
+                .collect();
+            let mut sources = SourceMap::new();
+            let id = sources.add(Path::new("big.pov"), "big.pov".into(), text.into());
+            let file = sources.file(id);
+            let whole = file.text.as_bytes();
+            let len = whole.len() as u32;
+            for (start, end) in [(0, 4), (5, 5), (1000, 1200), (2500, 2510), (len - 3, len)] {
+                let span = Span::new(id, start as usize, end as usize);
+                let excerpt = Excerpt::around(file, span);
+                let s = SourceSpan::new((start as usize).into(), (end - start) as usize);
+                for context in [0, 1, 3, EXCERPT_LINES] {
+                    let a = excerpt.read_span(&s, context, context).unwrap();
+                    let b = whole.read_span(&s, context, context).unwrap();
+                    assert_eq!(a.data(), b.data(), "{start}..{end}, {context} lines");
+                    assert_eq!(a.span(), b.span());
+                    assert_eq!((a.line(), a.column()), (b.line(), b.column()));
+                    assert_eq!(a.line_count(), b.line_count());
+                    assert_eq!(a.name(), Some("big.pov"));
+                }
+            }
         }
     }
 }

@@ -52,6 +52,8 @@ pub struct SourceFile {
     pub name: String,
     pub text: Arc<str>,
     line_starts: Vec<u32>,
+    /// Whether a `\r` not followed by `\n` is in the text (a break miette counts as a line).
+    lone_cr: bool,
 }
 
 impl SourceFile {
@@ -68,6 +70,10 @@ impl SourceFile {
             .get(start..end)
             .map_or(end - start, |s| s.chars().count());
         (line + 1, col + 1)
+    }
+
+    pub fn has_lone_cr(&self) -> bool {
+        self.lone_cr
     }
 }
 
@@ -90,11 +96,15 @@ impl SourceMap {
                 .filter(|&(_, b)| b == b'\n')
                 .map(|(i, _)| i as u32 + 1),
         );
+        let b = text.as_bytes();
+        let lone_cr = text.contains('\r')
+            && (0..b.len()).any(|i| b[i] == b'\r' && b.get(i + 1) != Some(&b'\n'));
         self.files.push(SourceFile {
             path: path.to_path_buf(),
             name,
             text,
             line_starts,
+            lone_cr,
         });
         (self.files.len() - 1) as u32
     }

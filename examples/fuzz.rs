@@ -20,9 +20,8 @@
 //!
 //! Defaults: 100,000 inputs, seed 1, 2 jobs, 10 s before an input counts as hung, 4,000,000 KiB
 //! of address space a child (`ulimit -v`), seed files up to 1,000,000 bytes. `--unbalanced N`
-//! (default 12) is how many unclosed openings, and how deep nested directives and comments, the
-//! nesting mutation makes: deeper ones hit the parser's known exponential time (see
-//! `fuzz::Corpus::unbalanced_max`) and would be most of a run's hangs; raise it once that is fixed.
+//! (default 5,000) is how many unclosed openings, and how deep nested directives and comments, the
+//! nesting mutation makes (see `fuzz::Corpus::unbalanced_max`).
 //!
 //! `--reduce` shrinks a failing input while it fails the same way (for a hang each try that
 //! still hangs costs `--timeout`, so give a small one). `--selftest` makes a worker panic, hang,
@@ -96,7 +95,7 @@ fn main() -> ExitCode {
         batch: 500,
         keep: 100,
         max_bytes: 1_000_000,
-        unbalanced: 12,
+        unbalanced: 5000,
         reduce: None,
         dir: None,
         selftest: false,

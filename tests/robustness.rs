@@ -173,3 +173,68 @@ fn mutated_scenes_never_panic() {
     // The mutations are not all fatal: some scenes still load and render.
     assert!(loaded_ok > 100, "only {loaded_ok} mutated scenes loaded");
 }
+
+/// Every report a load of `text` gives, drawn: its diagnostics and the size of their drawing.
+fn reports(text: &str) -> (usize, usize) {
+    let dir = root().join("tests/povray");
+    let input = Input::Text {
+        name: "nest.pov",
+        text,
+        dir: &dir,
+    };
+    let (diagnostics, sources) = match prism::load(input, &LoadOptions::default()) {
+        Ok(l) => (l.warnings, l.sources),
+        Err(f) => (f.diagnostics, f.sources),
+    };
+    let handler =
+        miette::GraphicalReportHandler::new_themed(miette::GraphicalTheme::unicode_nocolor());
+    let mut drawn = String::new();
+    for d in &diagnostics {
+        let _ = handler.render_report(&mut drawn, &prism::Report::new(d, &sources));
+    }
+    (diagnostics.len(), drawn.len())
+}
+
+/// Openings nested 1,000 and 5,000 deep on one line, closed or not, with an error inside: what
+/// is reported grows no faster than the input (4,379 `#if`s left open once gave 4,379 errors,
+/// each drawing the 35 KB line they stood on).
+#[test]
+fn deep_nesting_reports_grow_linearly() {
+    let cases: &[(&str, &str, &str)] = &[
+        ("#if (1)", "sphere { 0, }", "#end"),
+        ("#if (1)", "sphere { 0, }", ""),
+        ("#if (0) #else", "sphere { 0, }", "#end"),
+        ("#ifdef (X)", "", ""),
+        ("#while (0)", "x", "#end"),
+        ("#while (0)", "x", ""),
+        ("#macro M()", "x", ""),
+        ("#switch (1) #case (1)", "sphere { 0, }", ""),
+        ("/*", "x", ""),
+        ("#declare X = (", "1", ""),
+        ("#declare X = (", "1", ")"),
+        ("#declare X = <", "1", ""),
+        ("#declare X = <1,", "1", ">"),
+        ("union {", "sphere { 0, }", "}"),
+        ("union {", "sphere { 0, 1 }", ""),
+        ("#macro U() union { #end U()", "sphere { 0, }", ""),
+    ];
+    for &(open, inner, close) in cases {
+        let nest = |n: usize| {
+            format!(
+                "{}{inner} {}",
+                format!("{open} ").repeat(n),
+                format!("{close} ").repeat(n)
+            )
+        };
+        let (small_count, small_size) = reports(&nest(1000));
+        let (count, size) = reports(&nest(5000));
+        assert!(
+            count <= 21 && small_count <= 21,
+            "{open:?}: {small_count} and {count} reports"
+        );
+        assert!(
+            size <= 6 * small_size.max(nest(1000).len()),
+            "{open:?}: reports of {small_size} bytes for 1,000 deep, {size} for 5,000"
+        );
+    }
+}

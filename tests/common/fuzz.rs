@@ -228,9 +228,10 @@ pub struct Corpus {
     /// POV-Ray's reserved words, for a word to become.
     pub keywords: Vec<String>,
     /// Most openings (`#if`, `/*`, `(`...) the nesting mutation puts in without closing them, and
-    /// the deepest it nests directives and comments. Kept small by default: Prism's parser takes
-    /// time exponential in the depth of nested directives around a syntax error, and of unclosed
-    /// comments (known hangs, found by this fuzzer), which would otherwise take most of a run.
+    /// the deepest it nests directives and comments. The old tree parser took time exponential
+    /// in that depth around a syntax error; the token front end reads such nesting in linear
+    /// time and reports it in linear size (`tests/robustness.rs`,
+    /// `deep_nesting_reports_grow_linearly`), so it goes as deep as the other openings.
     pub unbalanced_max: usize,
 }
 
@@ -291,7 +292,7 @@ impl Corpus {
                 .iter()
                 .map(|w| w.to_string())
                 .collect(),
-            unbalanced_max: 12,
+            unbalanced_max: 5000,
         }
     }
 

@@ -369,6 +369,7 @@ impl<'s> Evaluator<'s> {
     /// An unsupported feature is reported once, where it is first met; later uses only count.
     /// Those reports do not count towards `max_errors` (there are only so many features), so a
     /// scene's every unsupported feature is named.
+    /// Other errors past `max_errors` are not recorded.
     fn report(&mut self, mut d: Diagnostic) {
         if let Some(f) = &d.feature {
             if let Some(first) = self
@@ -380,6 +381,11 @@ impl<'s> Evaluator<'s> {
                 return;
             }
         } else if d.is_error() {
+            // Past the limit an error is dropped: a file that ends with thousands of `#if`s open
+            // would otherwise report each, and every report draws the line they stand on.
+            if self.error_count >= self.options.max_errors {
+                return;
+            }
             self.error_count += 1;
         } else if !self.warned.insert((d.code, d.span)) {
             // The same warning at the same place (a loop, a macro called again) once.

@@ -553,9 +553,16 @@ impl Evaluator<'_> {
         let Some(op) = self.operator_next(full)? else {
             return Ok(first);
         };
-        let mut operands = vec![first];
-        let mut ops = Vec::new();
-        let mut next = Some(op);
+        // `a op b`, the usual case (a loop's `I < N`, `I + 1`), needs no precedence climbing.
+        self.raw_advance();
+        let second = self.parse_operand(depth)?;
+        let Some(next_op) = self.operator_next(full)? else {
+            let span = first.span().to(second.span());
+            return Ok(Expr::Binary(op, Box::new(first), Box::new(second), span));
+        };
+        let mut operands = vec![first, second];
+        let mut ops = vec![op];
+        let mut next = Some(next_op);
         while let Some(op) = next {
             self.raw_advance();
             ops.push(op);

@@ -11,6 +11,7 @@
 
 use std::cell::RefCell;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 use std::rc::Rc;
 
 use super::value::Value;
@@ -19,7 +20,31 @@ pub type Slot = Rc<RefCell<Value>>;
 
 #[derive(Default)]
 struct Table {
-    vars: HashMap<Rc<str>, Slot>,
+    vars: HashMap<Rc<str>, Slot, BuildHasherDefault<NameHasher>>,
+}
+
+/// FNV-1a over a name's bytes. Every name a scene reads is looked up, most of them short, and
+/// std's SipHash took a fifth of a `#while` loop's time; its defence against chosen colliding
+/// keys buys nothing here (a scene that wants to be slow can loop to the iteration limit).
+#[derive(Clone, Copy)]
+struct NameHasher(u64);
+
+impl Default for NameHasher {
+    fn default() -> Self {
+        NameHasher(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Hasher for NameHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 pub struct Scopes {

@@ -238,3 +238,26 @@ fn deep_nesting_reports_grow_linearly() {
         );
     }
 }
+
+/// A loop whose body opens a value and never closes it runs its next pass inside that value,
+/// one level deeper on the stack each time: found by the fuzzer as a stack overflow (input
+/// 23,105 of seed 4). Directives nested in directives' values stop at the depth limit.
+#[test]
+fn a_loop_inside_an_unclosed_value_stops_at_the_depth_limit() {
+    let text =
+        "#declare I = 0;\n#while (I < 1000000)\n  #declare I = I + 1;\n  #declare X = abs(\n#end\n";
+    let dir = root().join("tests/povray");
+    let input = Input::Text {
+        name: "loop.pov",
+        text,
+        dir: &dir,
+    };
+    let f = prism::load(input, &LoadOptions::default()).expect_err("an unclosed value");
+    assert!(
+        f.diagnostics
+            .iter()
+            .any(|d| d.code == "prism::limit::depth"),
+        "{:?}",
+        f.diagnostics.iter().map(|d| &d.message).collect::<Vec<_>>()
+    );
+}

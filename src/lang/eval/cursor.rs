@@ -234,7 +234,24 @@ impl Evaluator<'_> {
             match self.raw_peek() {
                 Some(t) if matches!(t.tok, Tok::Directive(_)) => {
                     let t = self.raw_next().expect("peeked");
-                    self.directive(t)?;
+                    // A directive inside a directive's value runs inside its reading: a loop
+                    // whose body opens `#declare X = f(` and never closes it nests one deeper
+                    // each pass, on the stack.
+                    if self.directive_depth >= self.options.limits.max_depth {
+                        return Err(Diagnostic::error(
+                            "prism::limit::depth",
+                            format!(
+                                "directives nest more than {} deep inside other directives' values",
+                                self.options.limits.max_depth
+                            ),
+                        )
+                        .at(t.span, "this directive is one too many")
+                        .help("a value is probably never closed (a missing `)`, `>` or `}`)"));
+                    }
+                    self.directive_depth += 1;
+                    let r = self.directive(t);
+                    self.directive_depth -= 1;
+                    r?;
                 }
                 Some(t) => return Ok(Some(t.clone())),
                 None => return Ok(None),

@@ -261,6 +261,8 @@ pub(crate) struct Evaluator<'s> {
     defaults: Defaults,
     iterations: u64,
     macro_depth: usize,
+    /// Directives being run inside the reading of another (`<1, #if (A) 2 #end>`).
+    directive_depth: usize,
     include_depth: usize,
     objects_created: usize,
     debug_output: String,
@@ -303,6 +305,7 @@ impl<'s> Evaluator<'s> {
             defaults: Defaults::default(),
             iterations: 0,
             macro_depth: 0,
+            directive_depth: 0,
             include_depth: 0,
             objects_created: 0,
             debug_output: String::new(),

@@ -268,6 +268,8 @@ pub(crate) struct Evaluator<'s> {
     defaults: Defaults,
     iterations: u64,
     macro_depth: usize,
+    /// Directives being run inside the reading of another (`<1, #if (A) 2 #end>`).
+    directive_depth: usize,
     include_depth: usize,
     objects_created: usize,
     debug_output: String,
@@ -317,6 +319,7 @@ impl<'s> Evaluator<'s> {
             defaults: Defaults::default(),
             iterations: 0,
             macro_depth: 0,
+            directive_depth: 0,
             include_depth: 0,
             objects_created: 0,
             debug_output: String::new(),
@@ -383,6 +386,7 @@ impl<'s> Evaluator<'s> {
     /// An unsupported feature is reported once, where it is first met; later uses only count.
     /// Those reports do not count towards `max_errors` (there are only so many features), so a
     /// scene's every unsupported feature is named.
+    /// Other errors past `max_errors` are not recorded.
     fn report(&mut self, mut d: Diagnostic) {
         if d.code == expr::FAILED_DECLARATION {
             // Follows from the declaration's own error, reported already.
@@ -398,6 +402,11 @@ impl<'s> Evaluator<'s> {
                 return;
             }
         } else if d.is_error() {
+            // Past the limit an error is dropped: a file that ends with thousands of `#if`s open
+            // would otherwise report each, and every report draws the line they stand on.
+            if self.error_count >= self.options.max_errors {
+                return;
+            }
             self.error_count += 1;
         } else if !self.warned.insert((d.code, d.span)) {
             // The same warning at the same place (a loop, a macro called again) once.
@@ -560,7 +569,7 @@ impl<'s> Evaluator<'s> {
             ),
         };
         let id = self.sources.add(&path, name.to_string(), text.clone());
-        Ok(crate::lang::lexer::lex(&text, id).into())
+        Ok(crate::lang::token_cache::lex_file(&path, &text, id).into())
     }
 
     pub(crate) fn source_text(&self, span: Span) -> &str {

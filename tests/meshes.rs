@@ -370,10 +370,11 @@ fn an_error_in_a_mesh2_list_points_at_its_token() {
     let d = &f.diagnostics[0];
     let span = d.span.expect("a span");
     assert_eq!(&text[span.start as usize..span.end as usize], "Nope");
-    let text = "mesh2 {\n  vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,> }\n  face_indices { 1, <0,1,2> }\n}";
+    // Two commas in a row (POV-Ray: "Expected '>', ',' found instead"); `<0,1,>` is allowed.
+    let text = "mesh2 {\n  vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,,2> }\n  face_indices { 1, <0,1,2> }\n}";
     let Err(f) = load_text(text, &root()) else {
         panic!("a syntax error loaded")
     };
     let span = f.diagnostics[0].span.expect("a span");
-    assert_eq!(&text[span.start as usize..span.start as usize + 1], ">");
+    assert_eq!(span.start as usize, text.find(",,").unwrap() + 1);
 }

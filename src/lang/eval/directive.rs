@@ -541,6 +541,7 @@ impl Evaluator<'_> {
         let errors_before = self.error_count;
         let levels = self.blocks.len();
         let sources = self.streams.len();
+        let conds = self.conds.len();
         let v = self.decl_value(head);
         if v.is_err() {
             // The macros the value was expanding stop where it failed.
@@ -582,8 +583,10 @@ impl Evaluator<'_> {
         self.diagnostics.extend(kept);
         self.error_count = errors_before;
         if v.is_err() {
-            // The rest of the value's blocks.
+            // The rest of the value's blocks, with the `#end`s of the loops and conditionals
+            // opened in them.
             self.skip_levels_to(levels);
+            self.conds.truncate(conds);
         }
         self.optional_semicolon();
         let list = features
@@ -609,6 +612,12 @@ impl Evaluator<'_> {
         )
     }
 
+    /// Whether `texture {` comes next, in the current source.
+    fn next_is_texture_block(&mut self) -> bool {
+        self.raw_peek().is_some_and(|t| t.is_reserved("texture"))
+            && self.raw_peek2().is_some_and(|t| t.is_op("{"))
+    }
+
     fn decl_value(&mut self, head: Span) -> EResult<Value> {
         let Some(t) = self.token_peek()? else {
             return Err(Diagnostic::error(
@@ -625,21 +634,35 @@ impl Evaluator<'_> {
             self.raw_advance();
             return self.function_value(t.span);
         }
+        let levels = self.blocks.len();
         match self.next()? {
             Some(Element::Block(b)) => {
-                let mut v = self.block_value(&b)?;
+                let mut v = self.block_value(&b);
+                if b.keyword.name != "texture" {
+                    return v;
+                }
                 // `#declare T = texture { A } texture { B }`: a layered texture.
-                while b.keyword.name == "texture"
-                    && self.raw_peek().is_some_and(|t| t.is_reserved("texture"))
-                    && self.raw_peek2().is_some_and(|t| t.is_op("{"))
-                {
+                loop {
+                    if v.is_err() {
+                        // The rest of the layer that failed, and the layers after it, unread.
+                        self.skip_levels_to(levels);
+                    }
+                    if !self.next_is_texture_block() {
+                        break;
+                    }
+                    if v.is_err() {
+                        self.raw_advance();
+                        self.raw_advance();
+                        self.skip_raw_closing(1);
+                        continue;
+                    }
                     let Some(Element::Block(layer)) = self.read_element()? else {
                         unreachable!("a keyword and `{{` are a block");
                     };
                     self.warn(super::build::layered_texture(layer.keyword.span));
-                    v = self.block_value(&layer)?;
+                    v = self.block_value(&layer);
                 }
-                Ok(v)
+                v
             }
             Some(Element::Expr(e)) => self.eval(&e),
             Some(el) => Err(Diagnostic::error(
@@ -986,6 +1009,10 @@ impl Evaluator<'_> {
                         let t = ev.texture_block(b, None)?;
                         ev.defaults.finish = t.finish;
                         ev.defaults.pigment = Some(t.pigment.clone());
+                    }
+                    // `#default { normal { .. } }`: named, and read on.
+                    Element::Block(b) if super::build::UNSUPPORTED.contains(&b.keyword.name) => {
+                        ev.report(super::build::unsupported(&b.keyword));
                     }
                     other => {
                         return Err(Diagnostic::error(

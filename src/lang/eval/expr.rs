@@ -57,6 +57,8 @@ impl Evaluator<'_> {
             Expr::Builtin(name, args, span) => self.builtin(name, args, *span),
             Expr::Call(name, args, span) => match self.scopes.get(&name.text) {
                 Some(Value::Function(f)) => self.call_function(&name.text, &f, args, *span),
+                // A `spline` or `function` declaration Prism could not make, called.
+                Some(Value::Unsupported(u)) => Err(self.use_of_unsupported(name, &u, *span)),
                 Some(other) => Err(Diagnostic::error(
                     "prism::eval::not_a_macro",
                     format!("`{}` is {}, not a macro", name.text, other.kind()),
@@ -392,6 +394,20 @@ fn binary(
     sb: crate::lang::source::Span,
     span: crate::lang::source::Span,
 ) -> EResult<Value> {
+    // POV-Ray 3.7 compares strings (`#if (S != "")`) as C's strcmp orders them.
+    if let (Value::Str(x), Value::Str(y)) = (a, b) {
+        let order = super::cfmt::strcmp(x, y).cmp(&0);
+        let holds = match op {
+            BinaryOp::Eq => order.is_eq(),
+            BinaryOp::Ne => order.is_ne(),
+            BinaryOp::Lt => order.is_lt(),
+            BinaryOp::Le => order.is_le(),
+            BinaryOp::Gt => order.is_gt(),
+            BinaryOp::Ge => order.is_ge(),
+            _ => return Err(operand_error(op, a, sa)),
+        };
+        return Ok(Value::Float(if holds { 1.0 } else { 0.0 }));
+    }
     let Some(na) = a.as_numeric() else {
         return Err(operand_error(op, a, sa));
     };

@@ -280,6 +280,9 @@ pub(crate) struct Evaluator<'s> {
     images: std::collections::HashMap<(PathBuf, String), Arc<crate::scene::image::Image>>,
     /// Whether the scene has been warned that its noise is Prism's own.
     noise_warned: bool,
+    /// How many uses of unsupported features were reported (repeats too): a block whose parts
+    /// were all unsupported is not reported again as empty.
+    unsupported_uses: usize,
 }
 
 impl<'s> Evaluator<'s> {
@@ -327,6 +330,7 @@ impl<'s> Evaluator<'s> {
             function_args: Vec::new(),
             images: Default::default(),
             noise_warned: false,
+            unsupported_uses: 0,
         }
     }
 
@@ -391,6 +395,9 @@ impl<'s> Evaluator<'s> {
         if d.code == expr::FAILED_DECLARATION {
             // Follows from the declaration's own error, reported already.
             return;
+        }
+        if d.feature.is_some() && d.is_error() {
+            self.unsupported_uses += 1;
         }
         if let Some(f) = &d.feature {
             if let Some(first) = self

@@ -51,7 +51,17 @@ pub(super) const CAMERA: Table<CameraSpec> = Table {
             Ok(())
         }),
         Entry::takes("angle", |ev, _, c| {
-            c.angle = Some(ev.expect_float("the field of view in degrees")?);
+            let angle = ev.expect_float("the field of view in degrees")?;
+            // `angle H, V`: the spherical camera's vertical angle too.
+            if let Some(Element::Comma(_)) = ev.peek()? {
+                ev.advance();
+                ev.expect_float("the vertical angle in degrees")?;
+            }
+            // Another projection's angle (a fisheye's 360) means nothing to the perspective
+            // camera Prism renders instead; that projection is reported already.
+            if !c.other_projection {
+                c.angle = Some(angle);
+            }
             Ok(())
         }),
         // Reported, and the camera read on, so that check names every feature.
@@ -60,8 +70,10 @@ pub(super) const CAMERA: Table<CameraSpec> = Table {
         Entry::reported("omnimax", other_projection),
         Entry::reported("panoramic", other_projection),
         Entry::reported("spherical", other_projection),
-        Entry::reported("cylinder", |ev, k, _| {
+        Entry::reported("cylinder", |ev, k, c| {
             ev.report(unsupported(k).feature("cylinder camera"));
+            c.other_projection = true;
+            c.angle = None;
             ev.expect_float("the cylinder camera's type")?;
             Ok(())
         }),
@@ -83,12 +95,23 @@ pub(super) const CAMERA: Table<CameraSpec> = Table {
             ev.expect_vector("the focal point")?;
             Ok(())
         }),
+        Entry::reported("confidence", focal_blur_setting),
+        Entry::reported("variance", focal_blur_setting),
     ],
 };
 
 /// A projection Prism does not have.
-fn other_projection(ev: &mut Evaluator<'_>, k: &Keyword, _: &mut CameraSpec) -> EResult<()> {
+fn other_projection(ev: &mut Evaluator<'_>, k: &Keyword, c: &mut CameraSpec) -> EResult<()> {
     ev.report(unsupported(k).feature(format!("{} camera", k.name)));
+    c.other_projection = true;
+    c.angle = None;
+    Ok(())
+}
+
+/// `confidence` and `variance`: how focal blur samples.
+fn focal_blur_setting(ev: &mut Evaluator<'_>, k: &Keyword, _: &mut CameraSpec) -> EResult<()> {
+    ev.report(unsupported(k).feature("focal blur"));
+    ev.expect_float("a value")?;
     Ok(())
 }
 
@@ -105,6 +128,8 @@ pub struct CameraSpec {
     pub look_at: Option<DVec3>,
     pub angle: Option<f64>,
     pub transform: Option<Transform>,
+    /// A projection Prism does not have was named (and reported).
+    pub other_projection: bool,
 }
 
 impl Default for CameraSpec {
@@ -120,6 +145,7 @@ impl Default for CameraSpec {
             look_at: None,
             angle: None,
             transform: None,
+            other_projection: false,
         }
     }
 }

@@ -23,12 +23,15 @@ impl Evaluator<'_> {
         self.count_object(b.span)?;
         let k = b.keyword.name;
         let obj = self.in_block(b, |ev| {
+            let unsupported_before = ev.unsupported_uses;
             let mut obj = Object::new(Geometry::Csg(op, Vec::new()), SourceRef(b.span));
             ev.object_modifiers(&mut obj, k)?;
-            // A union of light sources only is allowed, as in POV-Ray (its lights move with it).
+            // A union of light sources only is allowed, as in POV-Ray (its lights move with it);
+            // one whose parts were all unsupported features has been reported already.
             if let Geometry::Csg(_, children) = &obj.geometry
                 && children.is_empty()
                 && obj.lights.is_empty()
+                && ev.unsupported_uses == unsupported_before
             {
                 return Err(Diagnostic::error(
                     "prism::eval::empty_csg",

@@ -21,8 +21,23 @@ pub(super) const FINISH: Table<Finish> = Table {
             f.ambient = colour_of(ev.eval(&e)?, e.span())?.rgb;
             Ok(())
         }),
-        Entry::takes("diffuse", |ev, _, f| {
+        Entry::takes("diffuse", |ev, k, f| {
             f.diffuse = ev.expect_float("the diffuse amount")?;
+            // POV-Ray 3.7's `diffuse Front, Back`: light through the surface from behind.
+            if let Some(Element::Comma(_)) = ev.peek()? {
+                ev.advance();
+                let e = ev.expect_expr("the backside diffuse amount", "0.2")?;
+                ev.float(&e, "the backside diffuse amount")?;
+                ev.report(
+                    Diagnostic::error(
+                        "prism::unsupported::feature",
+                        "`diffuse`'s backside amount is a POV-Ray feature Prism does not support",
+                    )
+                    .at(k.span.to(e.span()), "not supported")
+                    .feature("diffuse backside")
+                    .help("see docs/porting.md for what Prism supports"),
+                );
+            }
             Ok(())
         }),
         Entry::takes("brilliance", |ev, _, f| {

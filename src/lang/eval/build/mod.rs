@@ -27,11 +27,11 @@ use crate::lang::ast::{Block, Element, Keyword};
 use crate::lang::diagnostic::Diagnostic;
 use crate::scene::Interior;
 use object::{ObjectOrLight, is_object_keyword, object_entries};
-use unsupported::{UNSUPPORTED, unsupported};
 
 pub(super) use args::describe;
 pub use camera::CameraSpec;
 pub(super) use texture::layered_texture;
+pub(super) use unsupported::{UNSUPPORTED, unsupported};
 
 /// Runs a statement block.
 type Statement = fn(&mut Evaluator<'_>, &Block) -> EResult<()>;

@@ -99,6 +99,12 @@ impl Evaluator<'_> {
                     }
                 };
             }
+            // `object { height_field { ... } }`: named as the unsupported feature it is.
+            if let Some(Element::Block(inner)) = ev.peek()?
+                && UNSUPPORTED.contains(&inner.keyword.name)
+            {
+                return Err(unsupported(&inner.keyword));
+            }
             let e = ev.expect_expr("a declared object", "`object { MyObject }`")?;
             match ev.eval(&e)? {
                 Value::Object(o) => {

@@ -37,6 +37,7 @@ pub(super) const PIGMENT_WORDS: &[&str] = &[
     "octaves",
     "omega",
     "lambda",
+    "noise_generator",
     "brick_size",
     "mortar",
     "warp",
@@ -187,6 +188,7 @@ impl Evaluator<'_> {
     /// A `pigment { ... }`.
     pub(in crate::lang::eval) fn pigment_block(&mut self, b: &Block) -> EResult<Pigment> {
         self.in_block(b, |ev| {
+            let unsupported_before = ev.unsupported_uses;
             let mut p = Pigment::default();
             let mut mods = Mods::default();
             let mut first = true;
@@ -299,6 +301,12 @@ impl Evaluator<'_> {
                             let n = ev.expect_float("the octaves")?;
                             mods.octaves = Some(n.clamp(1.0, 10.0) as u32);
                         }
+                        "noise_generator" => {
+                            // Which of POV-Ray's noises: Prism has its own (one), so all three
+                            // are it, as the noise warning says.
+                            ev.expect_float("the noise generator (1, 2 or 3)")?;
+                            ev.warn_noise("noise_generator", k.span);
+                        }
                         "omega" => mods.omega = Some(ev.expect_float("omega")?),
                         "lambda" => mods.lambda = Some(ev.expect_float("lambda")?),
                         "brick_size" => {
@@ -355,6 +363,11 @@ impl Evaluator<'_> {
                     },
                     _ => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
                 }
+            }
+            if ev.unsupported_uses > unsupported_before {
+                // Its pattern was a feature Prism lacks (`function { }`), reported already:
+                // its map has nothing to follow.
+                return Ok(p);
             }
             apply_mods(&mut p, mods)?;
             Ok(p)

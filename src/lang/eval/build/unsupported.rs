@@ -4,7 +4,7 @@ use crate::lang::ast::Keyword;
 use crate::lang::diagnostic::Diagnostic;
 
 /// POV-Ray features Prism does not support: a clear error instead of a syntax error.
-pub(super) const UNSUPPORTED: &[&str] = &[
+pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "isosurface",
     "media",
     "radiosity",
@@ -50,7 +50,7 @@ pub(super) const UNSUPPORTED: &[&str] = &[
     "lemon",
 ];
 
-pub(super) fn unsupported(k: &Keyword) -> Diagnostic {
+pub(in crate::lang::eval) fn unsupported(k: &Keyword) -> Diagnostic {
     Diagnostic::error(
         "prism::unsupported::feature",
         format!("`{}` is a POV-Ray feature Prism does not support", k.name),

@@ -8,6 +8,7 @@
 
 pub mod accel;
 pub mod bench;
+pub mod diag;
 pub mod geometry;
 pub mod lang;
 pub mod math;
@@ -17,7 +18,7 @@ pub mod parity;
 pub mod render;
 pub mod scene;
 
-pub use lang::diagnostic::{Diagnostic, Report};
+pub use diag::{Diagnostic, Report};
 pub use lang::eval::{Input, Limits, LoadFailure, LoadOptions, Loaded, load};
 pub use output::write_image;
 pub use render::{AaMethod, Antialias, Film, Prepared, RenderOptions, Stats, prepare, render};

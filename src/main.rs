@@ -7,8 +7,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use clap::{Args, Parser, Subcommand};
-use prism::lang::diagnostic::Severity;
-use prism::lang::source::SourceMap;
+use prism::diag::Severity;
+use prism::diag::SourceMap;
 use prism::{Diagnostic, Input, Limits, LoadOptions, RenderOptions, Report};
 
 #[derive(Parser)]
@@ -206,7 +206,7 @@ fn summary(diags: &[Diagnostic]) -> String {
         plural(errors, "error"),
         plural(warnings, "warning")
     );
-    let features = prism::lang::diagnostic::unsupported_features(diags);
+    let features = prism::diag::unsupported_features(diags);
     if !features.is_empty() {
         let names: Vec<String> = features
             .iter()

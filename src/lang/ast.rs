@@ -8,7 +8,7 @@ use std::rc::Rc;
 
 use super::eval::value::Value;
 use super::lexer::Token;
-use super::source::Span;
+use crate::diag::Span;
 
 /// Elements read ahead of time: a function's body, a mesh list's numbers.
 pub type Body = Rc<[Element]>;

@@ -7,7 +7,7 @@ use std::rc::Rc;
 use pest::Parser as _;
 
 use super::keywords;
-use super::source::Span;
+use crate::diag::Span;
 
 #[derive(pest_derive::Parser)]
 #[grammar = "../grammar/tokens.pest"]

@@ -5,7 +5,7 @@ use std::rc::Rc;
 
 use super::ast::*;
 use super::lexer::parse_number;
-use super::source::Span;
+use crate::diag::Span;
 
 /// `scan_list`'s fast path: `None` unless `text` is a sequence of unsigned numbers, commas
 /// and literal vectors of one to five signed numbers, each vector followed by a comma or the

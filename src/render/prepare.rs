@@ -57,7 +57,7 @@ pub struct Prepared {
 #[derive(Debug, Clone, PartialEq)]
 pub struct PrepareError {
     pub message: String,
-    pub source: crate::lang::source::SourceRef,
+    pub source: crate::diag::SourceRef,
 }
 
 struct Builder {

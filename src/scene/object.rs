@@ -8,9 +8,9 @@ use glam::DVec3;
 use super::light::Light;
 use super::material::Interior;
 use super::texture::Texture;
+use crate::diag::SourceRef;
 use crate::geometry::Shape;
 use crate::geometry::transform::Transform;
-use crate::lang::source::SourceRef;
 use crate::math::Aabb;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -114,7 +114,7 @@ pub fn read_rgb(path: &Path) -> Result<image::RgbImage, String> {
 pub struct PrismResult {
     /// Errors and warnings, as plain text.
     pub diagnostics: Vec<prism::Diagnostic>,
-    pub sources: prism::lang::source::SourceMap,
+    pub sources: prism::diag::SourceMap,
     /// The image, or why there is none.
     pub image: Result<image::RgbImage, String>,
 }

@@ -936,7 +936,7 @@ pub fn check(name: &str, bytes: &[u8], dir: &Path, options: &LoadOptions) -> Out
             let _ = handler.render_report(&mut drawn, &report);
             drawn.clear();
         }
-        let _ = prism::lang::diagnostic::unsupported_features(&diagnostics);
+        let _ = prism::diag::unsupported_features(&diagnostics);
         let internal = diagnostics
             .iter()
             .find(|d| d.code == "prism::internal")

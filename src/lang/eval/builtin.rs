@@ -7,10 +7,10 @@ use super::cfmt;
 use super::random::RandomStream;
 use super::value::{Value, VecN};
 use super::{EResult, Evaluator};
+use crate::diag::Diagnostic;
+use crate::diag::Span;
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Arg, Expr};
-use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::Span;
 
 /// The signature of each function, for "takes 2 arguments" reports.
 fn arity(name: &str) -> (usize, usize) {

@@ -11,10 +11,10 @@ use std::rc::Rc;
 
 use super::value::Value;
 use super::{EResult, Evaluator};
+use crate::diag::Diagnostic;
+use crate::diag::Span;
 use crate::lang::ast::Element;
-use crate::lang::diagnostic::Diagnostic;
 use crate::lang::lexer::{Tok, Token};
-use crate::lang::source::Span;
 
 /// Where tokens come from.
 pub(crate) struct Source {

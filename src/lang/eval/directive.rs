@@ -12,10 +12,10 @@ use super::cursor::{Cond, OpenCond, SourceKind, describe_token, unclosed};
 use super::read::MacroArg;
 use super::value::{Array, Value, truthy};
 use super::{EResult, Evaluator};
+use crate::diag::Diagnostic;
+use crate::diag::Span;
 use crate::lang::ast::*;
-use crate::lang::diagnostic::Diagnostic;
 use crate::lang::lexer::{Tok, Token};
-use crate::lang::source::Span;
 
 /// The most elements an array may hold (each takes 48 bytes).
 const MAX_ARRAY: usize = 4_000_000;
@@ -1175,7 +1175,7 @@ impl Evaluator<'_> {
             format!("`{}` is not declared", name.text),
         )
         .at(name.span, "unknown name");
-        if let Some(s) = super::suggest(&name.text, self.scopes.names()) {
+        if let Some(s) = crate::diag::suggest(&name.text, self.scopes.names()) {
             d = d.help(format!("did you mean `{s}`?"));
         } else {
             d = d.help("declare it first with `#declare Name = ...;`, or check the spelling (names are case-sensitive)");
@@ -1254,7 +1254,7 @@ fn unknown_directive(name: &str, span: Span) -> Diagnostic {
         format!("unknown directive `#{}`", name),
     )
     .at(span, "no such directive");
-    if let Some(s) = super::suggest(name, DIRECTIVES.iter().copied()) {
+    if let Some(s) = crate::diag::suggest(name, DIRECTIVES.iter().copied()) {
         d = d.help(format!("did you mean `#{s}`?"));
     }
     d

@@ -7,8 +7,8 @@ use glam::DVec3;
 
 use super::value::{Value, VecN, truthy};
 use super::{EResult, Evaluator};
+use crate::diag::Diagnostic;
 use crate::lang::ast::*;
-use crate::lang::diagnostic::Diagnostic;
 use crate::scene::Rgbft;
 use crate::scene::colour::{grey, srgb_decode};
 
@@ -226,7 +226,7 @@ impl Evaluator<'_> {
         name: &str,
         f: &FunctionDef,
         args: &[Arg],
-        span: crate::lang::source::Span,
+        span: crate::diag::Span,
     ) -> EResult<Value> {
         let unsupported = |why: &str, feature: &str| {
             Diagnostic::error(
@@ -345,7 +345,7 @@ impl Evaluator<'_> {
 }
 
 /// A value where a colour is wanted: colours as they are, vectors as rgb(ft), floats as grey.
-pub(super) fn colour_of(v: Value, span: crate::lang::source::Span) -> EResult<Rgbft> {
+pub(super) fn colour_of(v: Value, span: crate::diag::Span) -> EResult<Rgbft> {
     match v {
         Value::Colour(c) => Ok(c),
         Value::Vector(n) => {
@@ -359,11 +359,7 @@ pub(super) fn colour_of(v: Value, span: crate::lang::source::Span) -> EResult<Rg
     }
 }
 
-pub(super) fn type_error(
-    expected: &str,
-    found: &Value,
-    span: crate::lang::source::Span,
-) -> Diagnostic {
+pub(super) fn type_error(expected: &str, found: &Value, span: crate::diag::Span) -> Diagnostic {
     let code = match expected {
         "a float" => "prism::eval::expected_float",
         "a vector" => "prism::eval::expected_vector",
@@ -388,9 +384,9 @@ fn binary(
     op: BinaryOp,
     a: &Value,
     b: &Value,
-    sa: crate::lang::source::Span,
-    sb: crate::lang::source::Span,
-    span: crate::lang::source::Span,
+    sa: crate::diag::Span,
+    sb: crate::diag::Span,
+    span: crate::diag::Span,
 ) -> EResult<Value> {
     let Some(na) = a.as_numeric() else {
         return Err(operand_error(op, a, sa));
@@ -446,7 +442,7 @@ fn binary(
     })
 }
 
-fn operand_error(op: BinaryOp, v: &Value, span: crate::lang::source::Span) -> Diagnostic {
+fn operand_error(op: BinaryOp, v: &Value, span: crate::diag::Span) -> Diagnostic {
     let mut d = Diagnostic::error(
         "prism::eval::operand",
         format!("`{}` cannot be applied to {}", op.symbol(), v.kind()),
@@ -458,7 +454,7 @@ fn operand_error(op: BinaryOp, v: &Value, span: crate::lang::source::Span) -> Di
     d
 }
 
-fn member(v: &Value, name: &Name, span: crate::lang::source::Span) -> EResult<Value> {
+fn member(v: &Value, name: &Name, span: crate::diag::Span) -> EResult<Value> {
     let Some(n) = v.as_numeric() else {
         return Err(Diagnostic::error(
             "prism::eval::member",
@@ -490,7 +486,7 @@ fn member(v: &Value, name: &Name, span: crate::lang::source::Span) -> EResult<Va
                 format!("unknown component `.{other}`"),
             )
             .at(name.span, "no such component");
-            if let Some(s) = super::suggest(other, known) {
+            if let Some(s) = crate::diag::suggest(other, known) {
                 d = d.help(format!("did you mean `.{s}`?"));
             }
             return Err(d);
@@ -521,7 +517,7 @@ impl Evaluator<'_> {
         &self,
         name: &Name,
         u: &super::value::UnsupportedDecl,
-        span: crate::lang::source::Span,
+        span: crate::diag::Span,
     ) -> Diagnostic {
         if u.features.is_empty() {
             return Diagnostic::error(
@@ -561,7 +557,7 @@ impl Evaluator<'_> {
         name: &Name,
         v: Value,
         indices: &[Expr],
-        span: crate::lang::source::Span,
+        span: crate::diag::Span,
     ) -> EResult<Value> {
         if let Value::Unsupported(u) = &v {
             return Err(self.use_of_unsupported(name, u, span));

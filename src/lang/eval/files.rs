@@ -23,10 +23,10 @@ use super::cfmt::format_g;
 use super::cursor::describe_token;
 use super::value::{Value, VecN};
 use super::{EResult, Evaluator};
+use crate::diag::Diagnostic;
+use crate::diag::Span;
 use crate::lang::ast::{LValue, Name};
-use crate::lang::diagnostic::Diagnostic;
 use crate::lang::lexer::{Tok, Token};
-use crate::lang::source::Span;
 
 /// An open file, as the value of its name.
 #[derive(Debug)]

@@ -10,11 +10,11 @@ use super::build::describe;
 use super::expr::type_error;
 use super::value::Value;
 use super::{EResult, Evaluator, Resolved};
+use crate::diag::Diagnostic;
+use crate::diag::{SourceRef, Span};
 use crate::geometry::Shape;
 use crate::geometry::mesh::{Mesh, MeshTriangle, NONE, TriAttr};
 use crate::lang::ast::{Block, Element};
-use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::{SourceRef, Span};
 use crate::scene::{Geometry, Object, Texture};
 
 /// The most vertices, normals, uvs or faces one mesh may list.

@@ -10,10 +10,10 @@ use std::rc::Rc;
 use super::cursor::{SourceKind, describe_token};
 use super::value::Value;
 use super::{EResult, Evaluator};
+use crate::diag::Diagnostic;
+use crate::diag::Span;
 use crate::lang::ast::*;
-use crate::lang::diagnostic::Diagnostic;
 use crate::lang::lexer::{Tok, Token};
-use crate::lang::source::Span;
 
 /// Most operators in one expression.
 const MAX_OPERATORS: usize = 100_000;
@@ -355,8 +355,10 @@ impl Evaluator<'_> {
                         format!("`{name}` is not a keyword that opens a block"),
                     )
                     .at(span, "unknown block keyword");
-                    d = match super::suggest(name, crate::lang::keywords::RESERVED.iter().copied())
-                    {
+                    d = match crate::diag::suggest(
+                        name,
+                        crate::lang::keywords::RESERVED.iter().copied(),
+                    ) {
                         Some(s) => d.help(format!("did you mean `{s}`?")),
                         None => d.help(
                             "a block starts with a keyword such as sphere, box, pigment or texture",

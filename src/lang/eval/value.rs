@@ -115,7 +115,7 @@ pub struct UnsupportedDecl {
     /// The features, as `Diagnostic::feature` names them; none for a declaration that failed.
     pub features: Vec<String>,
     /// The declared name, where it was declared.
-    pub at: crate::lang::source::Span,
+    pub at: crate::diag::Span,
 }
 
 /// A declared material: the texture and interior it gives an object.

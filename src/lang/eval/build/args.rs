@@ -9,9 +9,9 @@ use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::table::Table;
 use super::unsupported::{UNSUPPORTED, unsupported};
+use crate::diag::Diagnostic;
+use crate::diag::Span;
 use crate::lang::ast::{Element, Expr};
-use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::Span;
 use crate::scene::Rgbft;
 
 impl Evaluator<'_> {
@@ -99,7 +99,7 @@ impl Evaluator<'_> {
                     format!("`{}` is not valid in `{block}`", k.name),
                 )
                 .at(k.span, format!("not valid in {block}"));
-                if let Some(s) = super::super::suggest(k.name, valid.iter().copied()) {
+                if let Some(s) = crate::diag::suggest(k.name, valid.iter().copied()) {
                     d = d.help(format!("did you mean `{s}`?"));
                 } else {
                     d = d.help(format!("`{block}` takes: {}", valid.join(", ")));
@@ -114,7 +114,7 @@ impl Evaluator<'_> {
                     )
                     .at(name.span, "neither a keyword nor a declared name");
                     let candidates = valid.iter().copied().chain(self.scopes.names());
-                    if let Some(s) = super::super::suggest(&name.text, candidates) {
+                    if let Some(s) = crate::diag::suggest(&name.text, candidates) {
                         d = d.help(format!("did you mean `{s}`?"));
                     } else {
                         d = d.help(format!("`{block}` takes: {}", valid.join(", ")));

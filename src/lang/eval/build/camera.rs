@@ -6,10 +6,10 @@ use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::table::{Declared, Entry, Table};
 use super::unsupported::unsupported;
+use crate::diag::Diagnostic;
+use crate::diag::Span;
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Block, Element, Keyword};
-use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::Span;
 use crate::scene::Camera;
 use crate::scene::camera::Projection;
 

@@ -3,9 +3,9 @@
 
 use super::super::{EResult, Evaluator};
 use super::object::{ObjectEntry, ObjectOrLight};
+use crate::diag::Diagnostic;
+use crate::diag::SourceRef;
 use crate::lang::ast::Block;
-use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::SourceRef;
 use crate::scene::{CsgOp, Geometry, Object};
 
 /// The CSG operations.

@@ -7,8 +7,8 @@ use super::super::value::{Value, truthy};
 use super::super::{EResult, Evaluator};
 use super::table::{Declared, Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
+use crate::diag::Diagnostic;
 use crate::lang::ast::{Block, Element};
-use crate::lang::diagnostic::Diagnostic;
 use crate::scene::{Finish, Reflection};
 
 /// The finish's keywords.

@@ -3,8 +3,8 @@
 use super::super::{EResult, Evaluator};
 use super::table::{Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
+use crate::diag::Diagnostic;
 use crate::lang::ast::{Block, Element, Keyword};
-use crate::lang::diagnostic::Diagnostic;
 
 /// The settings' keywords; what they set is the scene's, so the table's value is `()`.
 pub(super) const GLOBAL_SETTINGS: Table<()> = Table {

@@ -4,8 +4,8 @@ use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::table::{Declared, Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
+use crate::diag::Diagnostic;
 use crate::lang::ast::{Block, Element, Keyword};
-use crate::lang::diagnostic::Diagnostic;
 use crate::scene::Interior;
 
 /// The interior's keywords.

@@ -7,9 +7,9 @@ use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::table::{Entry, Table};
 use super::unsupported::unsupported;
+use crate::diag::Diagnostic;
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Block, Element, Keyword};
-use crate::lang::diagnostic::Diagnostic;
 use crate::scene::Light;
 use crate::scene::light::{AreaLight, LightKind, MAX_AREA_SAMPLES, Spot};
 

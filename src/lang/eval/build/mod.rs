@@ -23,8 +23,8 @@ mod unsupported;
 
 use super::value::Value;
 use super::{EResult, Evaluator};
+use crate::diag::Diagnostic;
 use crate::lang::ast::{Block, Element, Keyword};
-use crate::lang::diagnostic::Diagnostic;
 use crate::scene::Interior;
 use object::{ObjectOrLight, is_object_keyword, object_entries};
 use unsupported::{UNSUPPORTED, unsupported};
@@ -128,7 +128,7 @@ impl Evaluator<'_> {
             .iter()
             .map(|(name, _)| *name)
             .chain(object_entries().map(|e| e.keyword));
-        if let Some(s) = super::suggest(k.name, starts) {
+        if let Some(s) = crate::diag::suggest(k.name, starts) {
             d = d.help(format!("did you mean `{s}`?"));
         } else {
             d = d.help("a statement is an object (sphere, plane, union, ...), a camera, a light_source, a background, global_settings or a directive");

@@ -10,9 +10,9 @@ use super::super::{EResult, Evaluator};
 use super::texture::layered_texture;
 use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
+use crate::diag::Diagnostic;
 use crate::geometry::Shape;
 use crate::lang::ast::{Block, Element};
-use crate::lang::diagnostic::Diagnostic;
 use crate::scene::{Geometry, Light, Object, Texture};
 
 /// What every object takes besides the transforms, for its errors.

@@ -10,9 +10,9 @@ use super::super::expr::{colour_of, type_error};
 use super::super::value::Value;
 use super::super::{EResult, Evaluator, Resolved};
 use super::transform::transform_names;
+use crate::diag::Diagnostic;
+use crate::diag::Span;
 use crate::lang::ast::{Block, Element};
-use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::Span;
 use crate::scene::Pigment;
 use crate::scene::image::{Decode, Image, ImageFormat, ImageMap, Interpolation, MapType};
 use crate::scene::pattern::{

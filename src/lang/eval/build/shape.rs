@@ -5,10 +5,10 @@ use glam::DVec3;
 
 use super::super::{EResult, Evaluator};
 use super::object::{ObjectEntry, ObjectOrLight};
+use crate::diag::Diagnostic;
+use crate::diag::SourceRef;
 use crate::geometry::{BoxShape, Cone, Disc, Plane, Shape, Sphere, Torus, Triangle};
 use crate::lang::ast::{Block, Element};
-use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::SourceRef;
 use crate::scene::{CsgOp, Geometry, Object};
 
 /// The primitive shapes. `--stats` counts their tests by `Shape::NAMES` (a cylinder as a cone).

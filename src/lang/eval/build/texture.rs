@@ -6,9 +6,9 @@ use super::super::{EResult, Evaluator};
 use super::pigment;
 use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
+use crate::diag::Diagnostic;
+use crate::diag::Span;
 use crate::lang::ast::{Block, Element};
-use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::Span;
 use crate::scene::Texture;
 
 /// What `texture { ... }` takes besides the transforms: its two blocks and `uv_mapping`.

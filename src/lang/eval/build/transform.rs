@@ -6,9 +6,9 @@ use glam::DVec3;
 use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
+use crate::diag::Diagnostic;
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Block, Element, Expr, Keyword};
-use crate::lang::diagnostic::Diagnostic;
 
 /// Reads a transform keyword's argument.
 type TransformReader = fn(&mut Evaluator<'_>, &Keyword) -> EResult<Transform>;

@@ -1,7 +1,7 @@
 //! The POV-Ray features Prism does not support, and the error that names one.
 
+use crate::diag::Diagnostic;
 use crate::lang::ast::Keyword;
-use crate::lang::diagnostic::Diagnostic;
 
 /// POV-Ray features Prism does not support: a clear error instead of a syntax error.
 pub(super) const UNSUPPORTED: &[&str] = &[

@@ -7,6 +7,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use clap::{Args, Parser, Subcommand};
+use prism::diag::Code;
 use prism::diag::Severity;
 use prism::diag::SourceMap;
 use prism::{Diagnostic, Input, Limits, LoadOptions, RenderOptions, Report};
@@ -239,7 +240,7 @@ fn check(a: &SceneArgs) -> ExitCode {
     }
 }
 
-fn fail(code: &'static str, message: String, help: &str) -> ExitCode {
+fn fail(code: Code, message: String, help: &str) -> ExitCode {
     let d = Diagnostic::error(code, message).help(help);
     print_diagnostics(&[d], &SourceMap::new());
     ExitCode::from(1)
@@ -273,7 +274,7 @@ fn render(a: &RenderArgs) -> ExitCode {
     let have = available_memory();
     if need > have / 10 * 8 {
         return fail(
-            "prism::render::too_large",
+            Code::RenderTooLarge,
             format!(
                 "a {}×{} image needs about {} MiB, more than this machine has free ({} MiB)",
                 a.width,
@@ -307,8 +308,7 @@ fn render(a: &RenderArgs) -> ExitCode {
     let prepared = match prism::prepare(&loaded.scene, &aa) {
         Ok(p) => p,
         Err(e) => {
-            let d =
-                Diagnostic::error("prism::render::unsupported", e.message).at(e.source.0, "here");
+            let d = Diagnostic::error(Code::RenderUnsupported, e.message).at(e.source.0, "here");
             print_diagnostics(&[d], &loaded.sources);
             return ExitCode::from(1);
         }
@@ -352,7 +352,7 @@ fn render(a: &RenderArgs) -> ExitCode {
         Ok(p) => p,
         Err(e) => {
             return fail(
-                "prism::render::threads",
+                Code::RenderThreads,
                 format!("cannot start worker threads: {e}"),
                 "try fewer --threads",
             );
@@ -371,7 +371,7 @@ fn render(a: &RenderArgs) -> ExitCode {
     };
     let rendered = Instant::now();
     if let Err(e) = prism::write_image(&film, loaded.scene.settings.output_gamma(), &out) {
-        return fail("prism::io::write", e.message, &e.help);
+        return fail(Code::IoWrite, e.message, &e.help);
     }
     if !a.quiet {
         let secs = |a: Instant, b: Instant| (b - a).as_secs_f64();
@@ -466,7 +466,7 @@ fn bench_rays(a: &BenchArgs) -> ExitCode {
         Ok(p) => p,
         Err(e) => {
             return fail(
-                "prism::render::threads",
+                Code::RenderThreads,
                 format!("cannot start worker threads: {e}"),
                 "try fewer --threads",
             );
@@ -479,7 +479,7 @@ fn bench_rays(a: &BenchArgs) -> ExitCode {
             Err(e) => {
                 let at = e.line.map_or(String::new(), |l| format!(" (line {l})"));
                 return fail(
-                    "prism::io::obj",
+                    Code::IoObj,
                     format!("`{}`{at}: {}", a.mesh.display(), e.message),
                     "the file must be a Wavefront OBJ with v and f lines",
                 );
@@ -534,7 +534,7 @@ fn bench_rays(a: &BenchArgs) -> ExitCode {
                     Ok(s) => sets.push(s),
                     Err(e) => {
                         return fail(
-                            "prism::io::rays",
+                            Code::IoRays,
                             e,
                             "ray files hold an i64 count, then six f32 per ray",
                         );

@@ -98,7 +98,7 @@ fn every_error_has_a_code_a_span_a_label_and_a_help() {
             },
         ) {
             for d in f.diagnostics.iter().filter(|d| d.is_error()) {
-                assert!(d.code.starts_with("prism::"), "{name}: {}", d.code);
+                assert!(d.code.as_str().starts_with("prism::"), "{name}: {}", d.code);
                 assert!(d.span.is_some(), "{name}: {} has no span", d.code);
                 assert!(!d.label.is_empty(), "{name}: {} has no label", d.code);
                 if d.code != "prism::directive::error_directive" {

@@ -31,7 +31,7 @@ fn vector(expr: &str) -> String {
 fn error_code(text: &str) -> &'static str {
     match load_text(text, &root()) {
         Ok(_) => panic!("scene loaded but should not:\n{text}"),
-        Err(f) => f.diagnostics[0].code,
+        Err(f) => f.diagnostics[0].code.as_str(),
     }
 }
 
@@ -941,7 +941,7 @@ fn light_modifiers_take_effect_in_any_order() {
             .unwrap()
             .warnings
             .iter()
-            .map(|w| w.code)
+            .map(|w| w.code.as_str())
             .collect()
     };
     assert_eq!(

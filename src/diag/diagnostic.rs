@@ -7,6 +7,7 @@ use std::sync::Arc;
 
 use miette::{LabeledSpan, NamedSource, SourceSpan};
 
+use super::code::Code;
 use super::source::{SourceMap, Span};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -51,7 +52,7 @@ impl std::ops::DerefMut for Diagnostic {
 pub struct DiagnosticData {
     pub severity: Severity,
     /// Stable and documented: `prism::parse::syntax`, `prism::eval::expected_vector`, ...
-    pub code: &'static str,
+    pub code: Code,
     pub message: String,
     pub span: Option<Span>,
     pub label: String,
@@ -67,7 +68,7 @@ pub struct DiagnosticData {
 }
 
 impl Diagnostic {
-    pub fn error(code: &'static str, message: impl Into<String>) -> Diagnostic {
+    pub fn error(code: Code, message: impl Into<String>) -> Diagnostic {
         Diagnostic(Box::new(DiagnosticData {
             severity: Severity::Error,
             code,
@@ -81,7 +82,7 @@ impl Diagnostic {
         }))
     }
 
-    pub fn warning(code: &'static str, message: impl Into<String>) -> Diagnostic {
+    pub fn warning(code: Code, message: impl Into<String>) -> Diagnostic {
         let mut d = Diagnostic::error(code, message);
         d.severity = Severity::Warning;
         d
@@ -255,7 +256,7 @@ impl Report {
             .trace
             .iter()
             .map(|step| {
-                let mut note = Diagnostic::warning("prism::trace", step.describe(sources));
+                let mut note = Diagnostic::warning(Code::Trace, step.describe(sources));
                 if let Some(span) = step.span() {
                     note = note.at(
                         span,
@@ -272,7 +273,7 @@ impl Report {
             .collect();
         Report {
             severity: diag.severity,
-            code: diag.code,
+            code: diag.code.as_str(),
             message: diag.message.clone(),
             help: diag.help.clone(),
             source,

@@ -944,7 +944,7 @@ pub fn check(name: &str, bytes: &[u8], dir: &Path, options: &LoadOptions) -> Out
         // A syntax error in an include ends that include, not the scene's evaluation.
         let unparsed = diagnostics
             .iter()
-            .any(|d| PARSE_ERRORS.contains(&d.code) && d.span.is_none_or(|s| s.file == 0));
+            .any(|d| PARSE_ERRORS.contains(&d.code.as_str()) && d.span.is_none_or(|s| s.file == 0));
         (loaded, unparsed, internal)
     });
     let panic = take_panic();

@@ -7,8 +7,8 @@ use super::cfmt;
 use super::random::RandomStream;
 use super::value::{Value, VecN};
 use super::{EResult, Evaluator};
-use crate::diag::Diagnostic;
 use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Arg, Expr};
 
@@ -55,7 +55,7 @@ impl Evaluator<'_> {
                 format!("{lo} or {hi}")
             };
             return Err(Diagnostic::error(
-                "prism::eval::function_arguments",
+                Code::EvalFunctionArguments,
                 format!("`{name}` takes {want} argument(s), found {}", args.len()),
             )
             .at(span, "this call"));
@@ -68,7 +68,7 @@ impl Evaluator<'_> {
                 }
                 let Arg::Expr(Expr::Ident(n, indices, _)) = &args[0] else {
                     return Err(Diagnostic::error(
-                        "prism::eval::function_arguments",
+                        Code::EvalFunctionArguments,
                         "`defined` takes a name",
                     )
                     .at(args[0].span(), "not a name"));
@@ -81,14 +81,14 @@ impl Evaluator<'_> {
             "sum" | "prod" => {
                 let Arg::Expr(Expr::Ident(var, idx, _)) = &args[0] else {
                     return Err(Diagnostic::error(
-                        "prism::eval::function_arguments",
+                        Code::EvalFunctionArguments,
                         format!("`{name}` takes a name first: {name}(I, start, end, expression)"),
                     )
                     .at(args[0].span(), "not a name"));
                 };
                 if !idx.is_empty() {
                     return Err(Diagnostic::error(
-                        "prism::eval::function_arguments",
+                        Code::EvalFunctionArguments,
                         format!("`{name}`'s counter is a plain name"),
                     )
                     .at(args[0].span(), "indexed"));
@@ -127,7 +127,7 @@ impl Evaluator<'_> {
                 return match self.arg_value(&args[0])? {
                     Value::Seed(stream) => Ok(Value::Float(stream.next_unit())),
                     other => Err(Diagnostic::error(
-                        "prism::eval::expected_seed",
+                        Code::EvalExpectedSeed,
                         format!("`rand` takes a random stream, found {}", other.kind()),
                     )
                     .at(args[0].span(), "not a stream from `seed`")
@@ -188,7 +188,7 @@ impl Evaluator<'_> {
                 let (a, b) = (self.farg(args, 0)?, self.farg(args, 1)?);
                 if b == 0.0 {
                     return Err(Diagnostic::error(
-                        "prism::eval::division_by_zero",
+                        Code::EvalDivisionByZero,
                         format!("`{name}` by zero"),
                     )
                     .at(args[1].span(), "this is zero")
@@ -242,7 +242,7 @@ impl Evaluator<'_> {
                 let v = self.varg(args, 0)?;
                 if v.length_squared() == 0.0 {
                     return Err(Diagnostic::error(
-                        "prism::eval::domain",
+                        Code::EvalDomain,
                         "`vnormalize` of a zero-length vector",
                     )
                     .at(args[0].span(), "this vector is <0, 0, 0>"));
@@ -262,7 +262,7 @@ impl Evaluator<'_> {
                 let deg = self.farg(args, 2)?;
                 if axis.length_squared() == 0.0 {
                     return Err(Diagnostic::error(
-                        "prism::eval::domain",
+                        Code::EvalDomain,
                         "`vaxis_rotate` about a zero-length axis",
                     )
                     .at(args[1].span(), "this axis is <0, 0, 0>"));
@@ -308,7 +308,7 @@ impl Evaluator<'_> {
                 let n = s.chars().count() as i64;
                 if start < 1 || len < 0 || start + len - 1 > n {
                     return Err(Diagnostic::error(
-                        "prism::eval::domain",
+                        Code::EvalDomain,
                         format!(
                             "`substr` from {start} for {len} is outside a string of {n} characters"
                         ),
@@ -367,7 +367,7 @@ impl Evaluator<'_> {
                     }
                     Value::Array(a) => {
                         return Err(Diagnostic::error(
-                            "prism::eval::domain",
+                            Code::EvalDomain,
                             format!("this array has dimensions 1 to {}", a.dims.len()),
                         )
                         .at(args[1].span(), "no such dimension"));
@@ -400,7 +400,7 @@ impl Evaluator<'_> {
             }
             other => {
                 return Err(Diagnostic::error(
-                    "prism::unsupported::function",
+                    Code::UnsupportedFunction,
                     format!("`{other}` is a POV-Ray function Prism does not support"),
                 )
                 .at(span, "not supported")
@@ -447,7 +447,7 @@ const MAX_STRING: usize = 1 << 24;
 
 fn long_string(span: Span) -> Diagnostic {
     Diagnostic::error(
-        "prism::limit::string",
+        Code::LimitString,
         format!("a string longer than {} MiB", MAX_STRING >> 20),
     )
     .at(span, "this call")
@@ -463,12 +463,9 @@ fn bool_f(b: bool) -> f64 {
 }
 
 fn domain(name: &str, x: f64, arg: &Arg, wants: &str) -> Diagnostic {
-    Diagnostic::error(
-        "prism::eval::domain",
-        format!("`{name}` of {x} is undefined"),
-    )
-    .at(arg.span(), format!("this is {x}"))
-    .help(format!("`{name}` takes {wants}"))
+    Diagnostic::error(Code::EvalDomain, format!("`{name}` of {x} is undefined"))
+        .at(arg.span(), format!("this is {x}"))
+        .help(format!("`{name}` takes {wants}"))
 }
 
 /// C's `(int)x` as a float: toward zero, and never -0 (POV-Ray's `int(-0.2)` prints `0`).

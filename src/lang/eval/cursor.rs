@@ -11,8 +11,8 @@ use std::rc::Rc;
 
 use super::value::Value;
 use super::{EResult, Evaluator};
-use crate::diag::Diagnostic;
 use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::Element;
 use crate::lang::lexer::{Tok, Token};
 
@@ -192,7 +192,7 @@ impl Evaluator<'_> {
         while self.conds.last().is_some_and(|c| c.source >= index) {
             let c = self.conds.pop().expect("checked");
             let d = Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 "this directive has no `#end` before its file or macro ends",
             )
             .at(c.head, "never closed")
@@ -289,13 +289,13 @@ impl Evaluator<'_> {
                 Ok(t.span)
             }
             Some(t) => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!("expected `{op}` {what}, found {}", describe_token(&t)),
             )
             .at(t.span, format!("`{op}` expected here"))
             .help(format!("write `{op}` {what}"))),
             None => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!("expected `{op}` {what}, found the end of the file"),
             )
             .at(self.end_of_input(), "the file ends here")
@@ -472,7 +472,7 @@ impl Evaluator<'_> {
             Some(l) if l.key == open && !l.entered => l.entered = true,
             _ => {
                 return Err(
-                    Diagnostic::error("prism::internal", "a block was read out of order")
+                    Diagnostic::error(Code::Internal, "a block was read out of order")
                         .at(open, "this block"),
                 );
             }
@@ -500,7 +500,7 @@ impl Evaluator<'_> {
                 Ok(())
             }
             Some(t) => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!("expected `{}`, found {}", level.close, describe_token(&t)),
             )
             .at(t.span, "more than the block takes")
@@ -509,7 +509,7 @@ impl Evaluator<'_> {
                 level.close
             ))),
             None => Err(
-                Diagnostic::error("prism::parse::syntax", "unexpected end of file")
+                Diagnostic::error(Code::ParseSyntax, "unexpected end of file")
                     .at(
                         level.open,
                         format!("this `{}` is never closed", opener(level.close)),
@@ -521,7 +521,7 @@ impl Evaluator<'_> {
 
     fn left_over(&self, el: &Element) -> Diagnostic {
         Diagnostic::error(
-            "prism::eval::unexpected",
+            Code::EvalUnexpected,
             format!(
                 "{} is left over at the end of the block",
                 super::build::describe(el)
@@ -573,7 +573,7 @@ fn opener(close: &str) -> &'static str {
 
 pub(super) fn unclosed(head: Span) -> Diagnostic {
     Diagnostic::error(
-        "prism::parse::syntax",
+        Code::ParseSyntax,
         "this directive has no `#end` before its file or macro ends",
     )
     .at(head, "never closed")

@@ -12,8 +12,8 @@ use super::cursor::{Cond, OpenCond, SourceKind, describe_token, unclosed};
 use super::read::MacroArg;
 use super::value::{Array, Value, truthy};
 use super::{EResult, Evaluator};
-use crate::diag::Diagnostic;
 use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::*;
 use crate::lang::lexer::{Tok, Token};
 
@@ -38,7 +38,7 @@ impl Evaluator<'_> {
         if !self.source_text(head).starts_with('#') {
             self.warn(
                 Diagnostic::warning(
-                    "prism::compat::directive_without_hash",
+                    Code::CompatDirectiveWithoutHash,
                     format!("`{word}` without `#` is POV-Ray 2's syntax"),
                 )
                 .at(head, format!("read as `#{word}`"))
@@ -107,16 +107,13 @@ impl Evaluator<'_> {
                     }
                     "warning" => {
                         self.warn(
-                            Diagnostic::warning(
-                                "prism::directive::warning",
-                                s.trim_end().to_string(),
-                            )
-                            .at(head, "#warning"),
+                            Diagnostic::warning(Code::DirectiveWarning, s.trim_end().to_string())
+                                .at(head, "#warning"),
                         );
                         Ok(())
                     }
                     _ => Err(Diagnostic::error(
-                        "prism::directive::error_directive",
+                        Code::DirectiveErrorDirective,
                         s.trim_end().to_string(),
                     )
                     .at(head, "the scene stopped here with #error")),
@@ -163,7 +160,7 @@ impl Evaluator<'_> {
                 reserved: true,
             }),
             Some(t) => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!(
                     "expected a name after `{what}`, found {}",
                     describe_token(&t)
@@ -172,7 +169,7 @@ impl Evaluator<'_> {
             .at(t.span, "a name is expected here")
             .help(format!("write `{what} Name`"))),
             None => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!("expected a name after `{what}`, found the end of the file"),
             )
             .at(self.end_of_input(), "the file ends here")),
@@ -289,7 +286,7 @@ impl Evaluator<'_> {
                     Some(Value::Float(f)) => f,
                     Some(other) => {
                         return Err(Diagnostic::error(
-                            "prism::eval::type",
+                            Code::EvalType,
                             format!("the `#for` variable `{var}` became {}", other.kind()),
                         )
                         .at(c.head, "this loop")
@@ -297,7 +294,7 @@ impl Evaluator<'_> {
                     }
                     None => {
                         return Err(Diagnostic::error(
-                            "prism::eval::undeclared",
+                            Code::EvalUndeclared,
                             format!("the `#for` variable `{var}` was undefined inside its loop"),
                         )
                         .at(c.head, "this loop"));
@@ -347,7 +344,7 @@ impl Evaluator<'_> {
             let v = self.float(&s, "the loop's step")?;
             if v == 0.0 {
                 return Err(Diagnostic::error(
-                    "prism::directive::zero_step",
+                    Code::DirectiveZeroStep,
                     "a `#for` loop's step cannot be 0",
                 )
                 .at(s.span(), "this step")
@@ -491,7 +488,7 @@ impl Evaluator<'_> {
             return Ok(());
         }
         Err(Diagnostic::error(
-            "prism::directive::break_outside",
+            Code::DirectiveBreakOutside,
             "`#break` outside a `#switch`, `#while` or `#for`",
         )
         .at(head, "nothing to break out of")
@@ -518,7 +515,7 @@ impl Evaluator<'_> {
             let end = self.end_of_input();
             let span = self.raw_peek().map_or(end, |t| t.span);
             return Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!("expected `=` after `{what} {}`", target.name.text),
             )
             .at(span, "`=` expected here")
@@ -583,7 +580,7 @@ impl Evaluator<'_> {
             .join(", ");
         self.warn(
             Diagnostic::warning(
-                "prism::compat::unsupported_declaration",
+                Code::CompatUnsupportedDeclaration,
                 format!(
                     "`{}` uses {list}, which Prism does not support: it is an error only where it is used",
                     target.name.text
@@ -602,7 +599,7 @@ impl Evaluator<'_> {
     fn decl_value(&mut self, head: Span) -> EResult<Value> {
         let Some(t) = self.token_peek()? else {
             return Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 "expected a value after `=`, found the end of the file",
             )
             .at(head, "this declaration"));
@@ -633,7 +630,7 @@ impl Evaluator<'_> {
             }
             Some(Element::Expr(e)) => self.eval(&e),
             Some(el) => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!(
                     "expected a value after `=`, found {}",
                     super::build::describe(&el)
@@ -644,7 +641,7 @@ impl Evaluator<'_> {
             None => {
                 let span = self.end_span();
                 Err(Diagnostic::error(
-                    "prism::parse::syntax",
+                    Code::ParseSyntax,
                     "expected a value after `=`",
                 )
                 .at(span, "a value is expected here")
@@ -670,7 +667,7 @@ impl Evaluator<'_> {
             self.expect_op("]", "to close the array's size")?;
             if !(1.0..=MAX_ARRAY as f64).contains(&n) {
                 return Err(Diagnostic::error(
-                    "prism::eval::array_size",
+                    Code::EvalArraySize,
                     format!("an array size must be at least 1, found {n}"),
                 )
                 .at(d.span(), "this size"));
@@ -680,7 +677,7 @@ impl Evaluator<'_> {
         if dims.is_empty() {
             let at = self.end_span();
             return Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 "expected the array's size in brackets",
             )
             .at(at, "`[size]` expected here")
@@ -692,7 +689,7 @@ impl Evaluator<'_> {
             .filter(|&t| t <= MAX_ARRAY);
         let Some(total) = total else {
             return Err(
-                Diagnostic::error("prism::eval::array_size", "this array is too large")
+                Diagnostic::error(Code::EvalArraySize, "this array is too large")
                     .at(span, "this array")
                     .help(format!("arrays hold at most {MAX_ARRAY} elements")),
             );
@@ -717,7 +714,7 @@ impl Evaluator<'_> {
                 let t = self.raw_next().expect("peeked");
                 if count != dims[level] {
                     return Err(Diagnostic::error(
-                        "prism::eval::array_init",
+                        Code::EvalArrayInit,
                         format!(
                             "this array level has {count} elements, but its size is {}",
                             dims[level]
@@ -738,7 +735,7 @@ impl Evaluator<'_> {
                 if !self.next_token_is("{")? {
                     let span = self.end_span();
                     return Err(Diagnostic::error(
-                        "prism::eval::array_init",
+                        Code::EvalArrayInit,
                         "this array needs a nested `{ ... }` here",
                     )
                     .at(span, "a value where a row is expected"));
@@ -748,7 +745,7 @@ impl Evaluator<'_> {
                 if self.next_token_is("{")? {
                     let t = self.token_peek()?.expect("peeked");
                     return Err(Diagnostic::error(
-                        "prism::eval::array_init",
+                        Code::EvalArrayInit,
                         "too many levels of braces for this array",
                     )
                     .at(t.span, "here"));
@@ -758,7 +755,7 @@ impl Evaluator<'_> {
                     Some(Element::Expr(e)) => self.eval(&e)?,
                     Some(el) => {
                         return Err(Diagnostic::error(
-                            "prism::parse::syntax",
+                            Code::ParseSyntax,
                             format!(
                                 "expected an array element, found {}",
                                 super::build::describe(&el)
@@ -769,25 +766,24 @@ impl Evaluator<'_> {
                     None => {
                         let span = self.end_span();
                         return Err(Diagnostic::error(
-                            "prism::parse::syntax",
+                            Code::ParseSyntax,
                             "expected an array element",
                         )
                         .at(span, "a value is expected here"));
                     }
                 };
                 if out.len() >= MAX_ARRAY {
-                    return Err(Diagnostic::error(
-                        "prism::eval::array_size",
-                        "this array is too large",
-                    )
-                    .at(open, "this array"));
+                    return Err(
+                        Diagnostic::error(Code::EvalArraySize, "this array is too large")
+                            .at(open, "this array"),
+                    );
                 }
                 out.push(v);
             }
             count += 1;
             if count > dims[level] {
                 return Err(Diagnostic::error(
-                    "prism::eval::array_init",
+                    Code::EvalArrayInit,
                     format!(
                         "this array level has more than its {} elements",
                         dims[level]
@@ -845,12 +841,11 @@ impl Evaluator<'_> {
                 Some(t) if t.is_op("}") => depth -= 1,
                 Some(_) => {}
                 None => {
-                    return Err(Diagnostic::error(
-                        "prism::parse::syntax",
-                        "unexpected end of file",
-                    )
-                    .at(open, "this `{` is never closed")
-                    .help("add the missing `}`"));
+                    return Err(
+                        Diagnostic::error(Code::ParseSyntax, "unexpected end of file")
+                            .at(open, "this `{` is never closed")
+                            .help("add the missing `}`"),
+                    );
                 }
             }
         }
@@ -908,7 +903,7 @@ impl Evaluator<'_> {
         let name = self.string(&e, "the include file's name")?;
         if self.include_depth >= self.options.limits.max_depth {
             return Err(Diagnostic::error(
-                "prism::limit::depth",
+                Code::LimitDepth,
                 format!(
                     "include files nest more than {} deep",
                     self.options.limits.max_depth
@@ -959,7 +954,7 @@ impl Evaluator<'_> {
                     }
                     other => {
                         return Err(Diagnostic::error(
-                            "prism::eval::unexpected",
+                            Code::EvalUnexpected,
                             "`#default` takes `texture`, `pigment` or `finish` blocks",
                         )
                         .at(other.span(), "not one of those"));
@@ -978,7 +973,7 @@ impl Evaluator<'_> {
         let name = &target.name;
         if name.reserved {
             return Err(Diagnostic::error(
-                "prism::eval::reserved_name",
+                Code::EvalReservedName,
                 format!("`{}` is a reserved word and cannot be declared", name.text),
             )
             .at(name.span, "reserved word")
@@ -1003,7 +998,7 @@ impl Evaluator<'_> {
         let mut current = slot.borrow_mut();
         let Value::Array(arr) = &mut *current else {
             return Err(Diagnostic::error(
-                "prism::eval::not_an_array",
+                Code::EvalNotAnArray,
                 format!("`{}` is {}, not an array", name.text, current.kind()),
             )
             .at(name.span, "indexed here"));
@@ -1049,7 +1044,7 @@ impl Evaluator<'_> {
         self.iterations += 1;
         if self.iterations > self.options.limits.max_iterations {
             return Err(Diagnostic::error(
-                "prism::limit::iterations",
+                Code::LimitIterations,
                 format!(
                     "the scene's loops ran more than {} iterations",
                     self.options.limits.max_iterations
@@ -1084,7 +1079,7 @@ impl Evaluator<'_> {
     ) -> EResult<(usize, Vec<super::cursor::ElementRef>)> {
         if self.macro_depth >= self.options.limits.max_depth {
             return Err(Diagnostic::error(
-                "prism::limit::depth",
+                Code::LimitDepth,
                 format!(
                     "macro calls nest more than {} deep",
                     self.options.limits.max_depth
@@ -1095,7 +1090,7 @@ impl Evaluator<'_> {
         }
         if args.len() > def.params.len() {
             return Err(Diagnostic::error(
-                "prism::eval::macro_arguments",
+                Code::EvalMacroArguments,
                 format!(
                     "macro `{}` takes {} argument{}, found {}",
                     def.name.text,
@@ -1109,7 +1104,7 @@ impl Evaluator<'_> {
         }
         if let Some(missing) = def.params[args.len()..].iter().find(|p| !p.optional) {
             return Err(Diagnostic::error(
-                "prism::eval::macro_arguments",
+                Code::EvalMacroArguments,
                 format!(
                     "macro `{}` needs its `{}` argument",
                     def.name.text, missing.name.text
@@ -1171,7 +1166,7 @@ impl Evaluator<'_> {
 
     pub(super) fn undeclared(&self, name: &Name) -> Diagnostic {
         let mut d = Diagnostic::error(
-            "prism::eval::undeclared",
+            Code::EvalUndeclared,
             format!("`{}` is not declared", name.text),
         )
         .at(name.span, "unknown name");
@@ -1214,7 +1209,7 @@ fn flat_index<T: std::fmt::Debug>(
 ) -> EResult<usize> {
     if indices.len() != dims.len() {
         return Err(Diagnostic::error(
-            "prism::eval::array_index",
+            Code::EvalArrayIndex,
             format!(
                 "this array has {} dimension{}, indexed with {}",
                 dims.len(),
@@ -1228,7 +1223,7 @@ fn flat_index<T: std::fmt::Debug>(
     for (&i, &n) in indices.iter().zip(dims) {
         if i < 0 || i as usize >= n {
             return Err(Diagnostic::error(
-                "prism::eval::array_index",
+                Code::EvalArrayIndex,
                 format!("index {i} is outside the array (0 to {})", n - 1),
             )
             .at(span, "indexed here")
@@ -1242,7 +1237,7 @@ fn flat_index<T: std::fmt::Debug>(
 fn unknown_directive(name: &str, span: Span) -> Diagnostic {
     if UNSUPPORTED_DIRECTIVES.contains(&name) {
         return Diagnostic::error(
-            "prism::unsupported::directive",
+            Code::UnsupportedDirective,
             format!("`#{}` is a POV-Ray directive Prism does not support", name),
         )
         .at(span, "not supported")
@@ -1250,7 +1245,7 @@ fn unknown_directive(name: &str, span: Span) -> Diagnostic {
         .help("see docs/porting.md for what Prism supports");
     }
     let mut d = Diagnostic::error(
-        "prism::parse::unknown_directive",
+        Code::ParseUnknownDirective,
         format!("unknown directive `#{}`", name),
     )
     .at(span, "no such directive");
@@ -1263,7 +1258,7 @@ fn unknown_directive(name: &str, span: Span) -> Diagnostic {
 /// `#else`, `#end`, ... with nothing open that it could close or continue.
 fn stray(word: &str, span: Span) -> Diagnostic {
     Diagnostic::error(
-        "prism::parse::syntax",
+        Code::ParseSyntax,
         format!("`#{word}` without an open directive"),
     )
     .at(span, "nothing to end or continue here")

@@ -7,14 +7,14 @@ use glam::DVec3;
 
 use super::value::{Value, VecN, truthy};
 use super::{EResult, Evaluator};
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::*;
 use crate::scene::Rgbft;
 use crate::scene::colour::{grey, srgb_decode};
 
 /// The error where a name whose declaration failed is used: never shown (the declaration's own
 /// error says what went wrong), but it stops what uses the name.
-pub(super) const FAILED_DECLARATION: &str = "prism::eval::failed_declaration";
+pub(super) const FAILED_DECLARATION: Code = Code::EvalFailedDeclaration;
 
 impl Evaluator<'_> {
     pub(super) fn eval(&mut self, e: &Expr) -> EResult<Value> {
@@ -28,7 +28,7 @@ impl Evaluator<'_> {
             Expr::Vector(comps, span) => {
                 if comps.len() > 5 {
                     return Err(Diagnostic::error(
-                        "prism::eval::vector_too_long",
+                        Code::EvalVectorTooLong,
                         format!("a vector has at most 5 components, found {}", comps.len()),
                     )
                     .at(*span, "this vector")
@@ -58,7 +58,7 @@ impl Evaluator<'_> {
             Expr::Call(name, args, span) => match self.scopes.get(&name.text) {
                 Some(Value::Function(f)) => self.call_function(&name.text, &f, args, *span),
                 Some(other) => Err(Diagnostic::error(
-                    "prism::eval::not_a_macro",
+                    Code::EvalNotAMacro,
                     format!("`{}` is {}, not a macro", name.text, other.kind()),
                 )
                 .at(name.span, "called here")),
@@ -161,7 +161,7 @@ impl Evaluator<'_> {
                     let want = 3 + kind.filter as u8 + kind.transmit as u8;
                     if !matches!(v, Value::Float(_)) && n.len < want {
                         return Err(Diagnostic::error(
-                            "prism::eval::colour_components",
+                            Code::EvalColourComponents,
                             format!("this colour needs {want} components, found {}", n.len),
                         )
                         .at(*span, "too few components")
@@ -230,7 +230,7 @@ impl Evaluator<'_> {
     ) -> EResult<Value> {
         let unsupported = |why: &str, feature: &str| {
             Diagnostic::error(
-                "prism::unsupported::function",
+                Code::UnsupportedFunction,
                 format!("function `{name}` {why}, which Prism does not support"),
             )
             .at(span, "called here")
@@ -259,7 +259,7 @@ impl Evaluator<'_> {
         };
         if args.len() > names.len() || (!f.params.is_empty() && args.len() < names.len()) {
             return Err(Diagnostic::error(
-                "prism::eval::function_arguments",
+                Code::EvalFunctionArguments,
                 format!(
                     "function `{name}` takes {} argument(s), found {}",
                     names.len(),
@@ -270,7 +270,7 @@ impl Evaluator<'_> {
         }
         if self.function_args.len() >= self.options.limits.max_depth {
             return Err(Diagnostic::error(
-                "prism::limit::depth",
+                Code::LimitDepth,
                 format!(
                     "function calls nest more than {} deep",
                     self.options.limits.max_depth
@@ -320,7 +320,7 @@ impl Evaluator<'_> {
             Value::Float(f) => Ok(DVec3::splat(f)),
             Value::Vector(v) if v.len <= 3 => Ok(v.vec3()),
             Value::Vector(v) => Err(Diagnostic::error(
-                "prism::eval::expected_vector",
+                Code::EvalExpectedVector,
                 format!("expected a 3-D vector, found a {}-D vector", v.len),
             )
             .at(e.span(), "too many components")
@@ -361,11 +361,11 @@ pub(super) fn colour_of(v: Value, span: crate::diag::Span) -> EResult<Rgbft> {
 
 pub(super) fn type_error(expected: &str, found: &Value, span: crate::diag::Span) -> Diagnostic {
     let code = match expected {
-        "a float" => "prism::eval::expected_float",
-        "a vector" => "prism::eval::expected_vector",
-        "a colour" => "prism::eval::expected_colour",
-        "a string" => "prism::eval::expected_string",
-        _ => "prism::eval::type",
+        "a float" => Code::EvalExpectedFloat,
+        "a vector" => Code::EvalExpectedVector,
+        "a colour" => Code::EvalExpectedColour,
+        "a string" => Code::EvalExpectedString,
+        _ => Code::EvalType,
     };
     Diagnostic::error(code, format!("expected {expected}, found {}", found.kind()))
         .at(span, format!("this is {}", found.kind()))
@@ -396,7 +396,7 @@ fn binary(
     };
     if op == BinaryOp::Div && nb.values().contains(&0.0) {
         return Err(
-            Diagnostic::error("prism::eval::division_by_zero", "division by zero")
+            Diagnostic::error(Code::EvalDivisionByZero, "division by zero")
                 .at(sb, "this is zero")
                 .help("POV-Ray answers a huge number here; Prism stops instead, so the mistake is seen"),
         );
@@ -444,7 +444,7 @@ fn binary(
 
 fn operand_error(op: BinaryOp, v: &Value, span: crate::diag::Span) -> Diagnostic {
     let mut d = Diagnostic::error(
-        "prism::eval::operand",
+        Code::EvalOperand,
         format!("`{}` cannot be applied to {}", op.symbol(), v.kind()),
     )
     .at(span, format!("this is {}", v.kind()));
@@ -457,14 +457,14 @@ fn operand_error(op: BinaryOp, v: &Value, span: crate::diag::Span) -> Diagnostic
 fn member(v: &Value, name: &Name, span: crate::diag::Span) -> EResult<Value> {
     let Some(n) = v.as_numeric() else {
         return Err(Diagnostic::error(
-            "prism::eval::member",
+            Code::EvalMember,
             format!("`.{}` cannot be taken of {}", name.text, v.kind()),
         )
         .at(span, "here"));
     };
     if matches!(v, Value::Float(_)) {
         return Err(Diagnostic::error(
-            "prism::eval::member",
+            Code::EvalMember,
             format!("`.{}` cannot be taken of a float", name.text),
         )
         .at(span, "a float has no components")
@@ -481,11 +481,9 @@ fn member(v: &Value, name: &Name, span: crate::diag::Span) -> EResult<Value> {
             let known = [
                 "x", "y", "z", "t", "u", "v", "red", "green", "blue", "filter", "transmit", "gray",
             ];
-            let mut d = Diagnostic::error(
-                "prism::eval::member",
-                format!("unknown component `.{other}`"),
-            )
-            .at(name.span, "no such component");
+            let mut d =
+                Diagnostic::error(Code::EvalMember, format!("unknown component `.{other}`"))
+                    .at(name.span, "no such component");
             if let Some(s) = crate::diag::suggest(other, known) {
                 d = d.help(format!("did you mean `.{s}`?"));
             }
@@ -499,7 +497,7 @@ fn member(v: &Value, name: &Name, span: crate::diag::Span) -> EResult<Value> {
     };
     if idx >= len {
         return Err(Diagnostic::error(
-            "prism::eval::member",
+            Code::EvalMember,
             format!(
                 "`.{}` needs at least {} components; this has {len}",
                 name.text,
@@ -537,7 +535,7 @@ impl Evaluator<'_> {
             (f.name.clone(), f.line_col(u.at.start).0)
         };
         Diagnostic::error(
-            "prism::unsupported::feature",
+            Code::UnsupportedFeature,
             format!(
                 "`{}` is used here, but its declaration uses {list}, which Prism does not support",
                 name.text
@@ -567,7 +565,7 @@ impl Evaluator<'_> {
         }
         let Value::Array(arr) = &v else {
             return Err(Diagnostic::error(
-                "prism::eval::not_an_array",
+                Code::EvalNotAnArray,
                 format!("`{}` is {}, not an array", name.text, v.kind()),
             )
             .at(name.span, "indexed here"));
@@ -578,7 +576,7 @@ impl Evaluator<'_> {
             .collect::<EResult<Vec<_>>>()?;
         if idx.len() != arr.dims.len() {
             return Err(Diagnostic::error(
-                "prism::eval::array_index",
+                Code::EvalArrayIndex,
                 format!(
                     "`{}` has {} dimension(s), indexed with {}",
                     name.text,
@@ -592,7 +590,7 @@ impl Evaluator<'_> {
         for (&i, &n) in idx.iter().zip(&arr.dims) {
             if i < 0 || i as usize >= n {
                 return Err(Diagnostic::error(
-                    "prism::eval::array_index",
+                    Code::EvalArrayIndex,
                     format!("index {i} is outside `{}` (0 to {})", name.text, n - 1),
                 )
                 .at(span, "indexed here")
@@ -602,7 +600,7 @@ impl Evaluator<'_> {
         }
         arr.items[flat].clone().ok_or_else(|| {
             Diagnostic::error(
-                "prism::eval::array_unset",
+                Code::EvalArrayUnset,
                 format!("this element of `{}` was never set", name.text),
             )
             .at(span, "unset element")

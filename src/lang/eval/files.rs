@@ -23,8 +23,8 @@ use super::cfmt::format_g;
 use super::cursor::describe_token;
 use super::value::{Value, VecN};
 use super::{EResult, Evaluator};
-use crate::diag::Diagnostic;
 use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{LValue, Name};
 use crate::lang::lexer::{Tok, Token};
 
@@ -99,7 +99,7 @@ impl DataFile {
             }
             if !(2..=5).contains(&parts.len()) {
                 return Err(Diagnostic::error(
-                    "prism::io::read_item",
+                    Code::IoReadItem,
                     format!(
                         "a vector in a data file has 2 to 5 components, not {}",
                         parts.len()
@@ -157,7 +157,7 @@ fn bad_item(t: Option<&Token>, near: Span, wanted: &str) -> Diagnostic {
         None => ("the end of the file".to_string(), near),
     };
     Diagnostic::error(
-        "prism::io::read_item",
+        Code::IoReadItem,
         format!("expected {wanted} in the data file, found {found}"),
     )
     .at(span, "here")
@@ -178,7 +178,7 @@ impl Evaluator<'_> {
             }) => m,
             Some(t) => {
                 return Err(Diagnostic::error(
-                    "prism::parse::syntax",
+                    Code::ParseSyntax,
                     format!(
                         "expected `read`, `write` or `append` after the file name, found {}",
                         describe_token(&t)
@@ -189,7 +189,7 @@ impl Evaluator<'_> {
             }
             None => {
                 return Err(Diagnostic::error(
-                    "prism::parse::syntax",
+                    Code::ParseSyntax,
                     "expected `read`, `write` or `append` after the file name, found the end of the file",
                 )
                 .at(self.end_of_input(), "the file ends here"));
@@ -247,7 +247,7 @@ impl Evaluator<'_> {
         let file = self.file_value(&name)?;
         if !file.is_reading() {
             return Err(Diagnostic::error(
-                "prism::io::mode",
+                Code::IoMode,
                 format!("`{}` is open for writing, not reading", name.text),
             )
             .at(name.span, "this file")
@@ -261,7 +261,7 @@ impl Evaluator<'_> {
         self.expect_op(")", "to close `#read`")?;
         if targets.is_empty() {
             return Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 "`#read` names no variable to read into",
             )
             .at(head, "this #read")
@@ -310,7 +310,7 @@ impl Evaluator<'_> {
                 }
                 other => {
                     return Err(Diagnostic::error(
-                        "prism::eval::type_mismatch",
+                        Code::EvalTypeMismatch,
                         format!(
                             "`#write` writes strings, floats and vectors, not {}",
                             other.kind()
@@ -326,7 +326,7 @@ impl Evaluator<'_> {
             State::Writing { text, .. } => {
                 if text.len() + out.len() > MAX_WRITTEN {
                     return Err(Diagnostic::error(
-                        "prism::limit::file_size",
+                        Code::LimitFileSize,
                         format!(
                             "the scene writes more than {} MB to `{}`",
                             MAX_WRITTEN >> 20,
@@ -339,7 +339,7 @@ impl Evaluator<'_> {
                 Ok(())
             }
             _ => Err(Diagnostic::error(
-                "prism::io::mode",
+                Code::IoMode,
                 format!("`{}` is open for reading, not writing", name.text),
             )
             .at(name.span, "this file")
@@ -374,7 +374,7 @@ impl Evaluator<'_> {
             Some(Value::File(f)) => Ok(f),
             Some(v) => Err(not_a_file(name, &v)),
             None => Err(Diagnostic::error(
-                "prism::io::not_open",
+                Code::IoNotOpen,
                 format!("`{}` is not an open file", name.text),
             )
             .at(name.span, "this name")
@@ -412,7 +412,7 @@ impl Evaluator<'_> {
         })
         .map_err(|e| io_error(&path, &e, span))?;
         let file_name = path.file_name().ok_or_else(|| {
-            Diagnostic::error("prism::io::write", format!("`{name}` does not name a file"))
+            Diagnostic::error(Code::IoWrite, format!("`{name}` does not name a file"))
                 .at(span, "this name")
         })?;
         let target = canon_dir.join(file_name);
@@ -420,7 +420,7 @@ impl Evaluator<'_> {
             Ok(target)
         } else {
             Err(Diagnostic::error(
-                "prism::io::refused_path",
+                Code::IoRefusedPath,
                 format!("the scene may not write `{name}`"),
             )
             .at(span, "refused")
@@ -437,7 +437,7 @@ const MAX_WRITTEN: usize = 256 << 20;
 
 fn not_a_file(name: &Name, v: &Value) -> Diagnostic {
     Diagnostic::error(
-        "prism::eval::type_mismatch",
+        Code::EvalTypeMismatch,
         format!("`{}` is {}, not a file", name.text, v.kind()),
     )
     .at(name.span, "this name")
@@ -446,7 +446,7 @@ fn not_a_file(name: &Name, v: &Value) -> Diagnostic {
 
 fn io_error(path: &Path, e: &std::io::Error, span: Span) -> Diagnostic {
     Diagnostic::error(
-        "prism::io::write",
+        Code::IoWrite,
         format!("cannot write `{}`: {e}", path.display()),
     )
     .at(span, "this file")

@@ -10,7 +10,7 @@ use super::build::describe;
 use super::expr::type_error;
 use super::value::Value;
 use super::{EResult, Evaluator, Resolved};
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::diag::{SourceRef, Span};
 use crate::geometry::Shape;
 use crate::geometry::mesh::{Mesh, MeshTriangle, NONE, TriAttr};
@@ -43,7 +43,7 @@ impl Item<'_> {
 
 fn too_many(name: &str, count: usize, span: Span) -> Diagnostic {
     Diagnostic::error(
-        "prism::eval::mesh2_count",
+        Code::EvalMesh2Count,
         format!("`{name}` says {count} items but lists more"),
     )
     .at(span, "one too many")
@@ -64,7 +64,7 @@ impl Slots {
         }
         if self.textures.len() >= u16::MAX as usize - 1 {
             return Err(Diagnostic::error(
-                "prism::eval::mesh_textures",
+                Code::EvalMeshTextures,
                 "a mesh may use at most 65534 textures",
             ));
         }
@@ -93,7 +93,7 @@ impl Evaluator<'_> {
                         let tri = ev.mesh_triangle(t, &mut normals, &mut uvs, &mut slots)?;
                         tris.push(tri);
                         if tris.len() > MAX_ITEMS {
-                            return Err(Diagnostic::error("prism::limit::mesh", "this mesh has too many triangles")
+                            return Err(Diagnostic::error(Code::LimitMesh, "this mesh has too many triangles")
                                 .at(t.span, "one too many")
                                 .help(format!("a mesh holds at most {MAX_ITEMS} triangles")));
                         }
@@ -125,7 +125,7 @@ impl Evaluator<'_> {
                         let path = match ev.resolve_file(&name, span)? {
                             Resolved::File(p) => p,
                             Resolved::Library(_) => {
-                                return Err(Diagnostic::error("prism::io::obj", format!("cannot find `{name}`"))
+                                return Err(Diagnostic::error(Code::IoObj, format!("cannot find `{name}`"))
                                     .at(span, "this file")
                                     .help("OBJ files are read from the scene's folder and the include paths"));
                             }
@@ -133,7 +133,7 @@ impl Evaluator<'_> {
                         let mesh = crate::obj::load(&path, smooth).map_err(|e| {
                             let at = e.line.map_or(String::new(), |l| format!(" line {l}"));
                             Diagnostic::error(
-                                "prism::io::obj",
+                                Code::IoObj,
                                 format!("cannot read `{name}`{at}: {}", e.message),
                             )
                             .at(span, "this OBJ file")
@@ -151,7 +151,7 @@ impl Evaluator<'_> {
                 Some((mut mesh, span)) => {
                     if !tris.is_empty() {
                         return Err(Diagnostic::error(
-                            "prism::eval::mesh_mixed",
+                            Code::EvalMeshMixed,
                             "a mesh reads either an OBJ file or triangles, not both",
                         )
                         .at(span, "the OBJ file")
@@ -164,7 +164,7 @@ impl Evaluator<'_> {
                 }
                 None => {
                     if tris.is_empty() {
-                        return Err(Diagnostic::error("prism::eval::empty_mesh", "a mesh needs triangles")
+                        return Err(Diagnostic::error(Code::EvalEmptyMesh, "a mesh needs triangles")
                             .at(b.keyword.span, "empty")
                             .help("list `triangle { a, b, c }` blocks, or read a file with `obj \"file.obj\"`"));
                     }
@@ -193,13 +193,13 @@ impl Evaluator<'_> {
         match self.next()? {
             Some(Element::Expr(e)) => Ok(e),
             Some(other) => Err(Diagnostic::error(
-                "prism::eval::expected_value",
+                Code::EvalExpectedValue,
                 format!("expected {what}"),
             )
             .at(other.span(), format!("{what} is expected here"))
             .help(format!("write {what} like {example}"))),
             None => Err(Diagnostic::error(
-                "prism::eval::expected_value",
+                Code::EvalExpectedValue,
                 format!("expected {what}, found the end of the block"),
             )
             .at(self.end_span(), format!("{what} is missing"))
@@ -285,7 +285,7 @@ impl Evaluator<'_> {
 
     fn unexpected_in_mesh(&self, el: &Element, block: &str, valid: &[&str]) -> Diagnostic {
         let d = Diagnostic::error(
-            "prism::eval::unexpected",
+            Code::EvalUnexpected,
             format!("unexpected {} in a mesh's `{block}`", describe(el)),
         )
         .at(el.span(), "not expected here");
@@ -356,16 +356,15 @@ impl Evaluator<'_> {
                 }
             }
             let Some((vertices, _)) = vertices else {
-                return Err(Diagnostic::error(
-                    "prism::eval::mesh2",
-                    "a mesh2 needs its vertex_vectors",
-                )
-                .at(b.keyword.span, "no vertices")
-                .help("list them first: vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }"));
+                return Err(
+                    Diagnostic::error(Code::EvalMesh2, "a mesh2 needs its vertex_vectors")
+                        .at(b.keyword.span, "no vertices")
+                        .help("list them first: vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }"),
+                );
             };
             let Some((faces, faces_span)) = faces else {
                 return Err(Diagnostic::error(
-                    "prism::eval::mesh2",
+                    Code::EvalMesh2,
                     "a mesh2 needs its face_indices",
                 )
                 .at(b.keyword.span, "no faces")
@@ -382,7 +381,7 @@ impl Evaluator<'_> {
                     (Some((list, _)), _) => Ok(list.get(i).map(|(n, _)| *n)),
                     (None, Some((n, span))) if n.len() == vertices.len() => Ok(Some(faces[i].0)),
                     (None, Some((_, span))) => Err(Diagnostic::error(
-                        "prism::eval::mesh2",
+                        Code::EvalMesh2,
                         "normal_vectors without normal_indices need one normal per vertex",
                     )
                     .at(*span, "a different count from vertex_vectors")
@@ -396,7 +395,7 @@ impl Evaluator<'_> {
                     (None, Some((u, _))) if u.len() == vertices.len() => Ok(Some(faces[i].0)),
                     (None, Some((u, _))) if u.len() == 1 => Ok(Some([0, 0, 0])),
                     (None, Some((_, span))) => Err(Diagnostic::error(
-                        "prism::eval::mesh2",
+                        Code::EvalMesh2,
                         "uv_vectors without uv_indices need one uv per vertex",
                     )
                     .at(*span, "a different count from vertex_vectors")
@@ -409,7 +408,7 @@ impl Evaluator<'_> {
                 for &k in f {
                     if k as usize >= vertices.len() {
                         return Err(Diagnostic::error(
-                            "prism::eval::mesh2_index",
+                            Code::EvalMesh2Index,
                             format!("vertex index {k} is beyond the {} vertices", vertices.len()),
                         )
                         .at(*span, "this face")
@@ -425,7 +424,7 @@ impl Evaluator<'_> {
                                 .and_then(|(l, _)| l.get(i).map(|x| x.1))
                                 .unwrap_or(*span);
                             return Err(Diagnostic::error(
-                                "prism::eval::mesh2_index",
+                                Code::EvalMesh2Index,
                                 format!(
                                     "normal index {k} is beyond the {} normals",
                                     normals_list.len()
@@ -441,7 +440,7 @@ impl Evaluator<'_> {
                     for &k in &ui {
                         if k as usize >= uv_list.len() {
                             return Err(Diagnostic::error(
-                                "prism::eval::mesh2_index",
+                                Code::EvalMesh2Index,
                                 format!("uv index {k} is beyond the {} uv vectors", uv_list.len()),
                             )
                             .at(*span, "this face")
@@ -451,7 +450,7 @@ impl Evaluator<'_> {
                 }
                 if tex[0] as usize > textures.len() {
                     return Err(Diagnostic::error(
-                        "prism::eval::mesh2_index",
+                        Code::EvalMesh2Index,
                         format!(
                             "texture index {} is beyond the texture_list",
                             tex[0] as usize - 1
@@ -471,7 +470,7 @@ impl Evaluator<'_> {
             }
             if tris.is_empty() {
                 return Err(
-                    Diagnostic::error("prism::eval::empty_mesh", "a mesh2 needs faces")
+                    Diagnostic::error(Code::EvalEmptyMesh, "a mesh2 needs faces")
                         .at(faces_span, "no faces"),
                 );
             }
@@ -497,7 +496,7 @@ impl Evaluator<'_> {
             let count = ev.float(&count_e, "the count")?;
             if !(count >= 0.0 && count <= MAX_ITEMS as f64) {
                 return Err(Diagnostic::error(
-                    "prism::eval::mesh2_count",
+                    Code::EvalMesh2Count,
                     format!("`{name}` cannot hold {count} items"),
                 )
                 .at(count_e.span(), "this count")
@@ -525,7 +524,7 @@ impl Evaluator<'_> {
                     }
                     other => {
                         return Err(Diagnostic::error(
-                            "prism::eval::unexpected",
+                            Code::EvalUnexpected,
                             format!("unexpected {} in `{name}`", describe(other)),
                         )
                         .at(other.span(), "not an item")
@@ -537,7 +536,7 @@ impl Evaluator<'_> {
             }
             if out.len() != count {
                 return Err(Diagnostic::error(
-                    "prism::eval::mesh2_count",
+                    Code::EvalMesh2Count,
                     format!("`{name}` says {count} items but lists {}", out.len()),
                 )
                 .at(count_e.span(), "this count")
@@ -557,7 +556,7 @@ impl Evaluator<'_> {
             Item::Literal(v, span) => {
                 if v.len > 3 {
                     return Err(Diagnostic::error(
-                        "prism::eval::expected_vector",
+                        Code::EvalExpectedVector,
                         format!("expected a 3-D vector, found a {}-D vector", v.len),
                     )
                     .at(span, "too many components")
@@ -574,7 +573,7 @@ impl Evaluator<'_> {
         let ok = |x: f64| x >= 0.0 && x < u32::MAX as f64 && x.fract() == 0.0;
         if !(ok(v.x) && ok(v.y) && ok(v.z)) {
             return Err(Diagnostic::error(
-                "prism::eval::mesh2_index",
+                Code::EvalMesh2Index,
                 "indices are whole numbers from 0",
             )
             .at(span, "not three indices")
@@ -612,7 +611,7 @@ impl Evaluator<'_> {
                         Value::Float(f) => {
                             let Some(last) = out.last_mut() else {
                                 return Err(Diagnostic::error(
-                                    "prism::eval::mesh2",
+                                    Code::EvalMesh2,
                                     "a texture index before any face",
                                 )
                                 .at(e.span(), "here")
@@ -632,7 +631,7 @@ impl Evaluator<'_> {
                     }
                     other => {
                         return Err(Diagnostic::error(
-                            "prism::eval::unexpected",
+                            Code::EvalUnexpected,
                             format!("unexpected {} in `{name}`", describe(other)),
                         )
                         .at(other.span(), "not a face")
@@ -642,7 +641,7 @@ impl Evaluator<'_> {
             }
             if out.len() != count {
                 return Err(Diagnostic::error(
-                    "prism::eval::mesh2_count",
+                    Code::EvalMesh2Count,
                     format!("`{name}` says {count} faces but lists {}", out.len()),
                 )
                 .at(count_e.span(), "this count")
@@ -665,7 +664,7 @@ impl Evaluator<'_> {
                     }
                     other => {
                         return Err(Diagnostic::error(
-                            "prism::eval::unexpected",
+                            Code::EvalUnexpected,
                             format!("unexpected {} in `texture_list`", describe(other)),
                         )
                         .at(other.span(), "not a texture")
@@ -675,7 +674,7 @@ impl Evaluator<'_> {
             }
             if out.len() != count {
                 return Err(Diagnostic::error(
-                    "prism::eval::mesh2_count",
+                    Code::EvalMesh2Count,
                     format!(
                         "`texture_list` says {count} textures but lists {}",
                         out.len()

@@ -27,6 +27,7 @@ use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use std::sync::Arc;
 
+use crate::diag::Code;
 use crate::diag::{Diagnostic, TraceStep};
 use crate::diag::{SourceMap, Span};
 use crate::lang::ast::Element;
@@ -141,7 +142,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
                     return Err(LoadFailure {
                         diagnostics: vec![
                             Diagnostic::error(
-                                "prism::io::read_scene",
+                                Code::IoReadScene,
                                 format!("cannot read scene file `{name}`: {e}"),
                             )
                             .help("check the path and that the file is readable text"),
@@ -164,7 +165,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
         Ok(handle) => handle.join().unwrap_or_else(|_| {
             Err(LoadFailure {
                 diagnostics: vec![Diagnostic::error(
-                    "prism::internal",
+                    Code::Internal,
                     "the interpreter stopped unexpectedly",
                 )],
                 sources: SourceMap::new(),
@@ -173,7 +174,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
         }),
         Err(e) => Err(LoadFailure {
             diagnostics: vec![Diagnostic::error(
-                "prism::internal",
+                Code::Internal,
                 format!("cannot start the interpreter: {e}"),
             )],
             sources: SourceMap::new(),
@@ -261,7 +262,7 @@ pub(crate) struct Evaluator<'s> {
     /// How many sources were open where the current statement's first token stood.
     statement_depth: Option<usize>,
     /// The warnings given so far, by code and place.
-    warned: std::collections::HashSet<(&'static str, Option<Span>)>,
+    warned: std::collections::HashSet<(Code, Option<Span>)>,
     diagnostics: Vec<Diagnostic>,
     error_count: usize,
     scene: Scene,
@@ -353,9 +354,9 @@ impl<'s> Evaluator<'s> {
                     }
                 }
                 Err(d) => {
-                    let fatal = d.code == "prism::limit::iterations"
-                        || d.code == "prism::limit::depth"
-                        || d.code == "prism::directive::error_directive";
+                    let fatal = d.code == Code::LimitIterations
+                        || d.code == Code::LimitDepth
+                        || d.code == Code::DirectiveErrorDirective;
                     self.report(d);
                     if fatal {
                         break;
@@ -452,7 +453,7 @@ impl<'s> Evaluator<'s> {
         self.objects_created = self.objects_created.saturating_add(n);
         if self.objects_created > self.options.limits.max_objects {
             return Err(Diagnostic::error(
-                "prism::limit::objects",
+                Code::LimitObjects,
                 format!(
                     "the scene creates more than {} objects",
                     self.options.limits.max_objects
@@ -505,7 +506,7 @@ impl<'s> Evaluator<'s> {
             return Ok(Resolved::Library(text));
         }
         Err(
-            Diagnostic::error("prism::io::not_found", format!("cannot find `{name}`"))
+            Diagnostic::error(Code::IoNotFound, format!("cannot find `{name}`"))
                 .at(span, "this file")
                 .help(format!(
                     "searched {} and Prism's bundled library; add a folder with --include-path or {}",
@@ -518,7 +519,7 @@ impl<'s> Evaluator<'s> {
     fn check_allowed(&self, path: &Path, span: Span) -> EResult<()> {
         let canon = std::fs::canonicalize(path).map_err(|e| {
             Diagnostic::error(
-                "prism::io::read",
+                Code::IoRead,
                 format!("cannot read `{}`: {e}", path.display()),
             )
             .at(span, "this file")
@@ -527,7 +528,7 @@ impl<'s> Evaluator<'s> {
             Ok(())
         } else {
             Err(Diagnostic::error(
-                "prism::io::refused_path",
+                Code::IoRefusedPath,
                 format!("`{}` is outside the folders this scene may read", canon.display()),
             )
             .at(span, "refused")
@@ -545,12 +546,9 @@ impl<'s> Evaluator<'s> {
         let (path, text): (PathBuf, Arc<str>) = match resolved {
             Resolved::File(p) => {
                 let text = read_text(&p).map_err(|e| {
-                    Diagnostic::error(
-                        "prism::io::read",
-                        format!("cannot read `{}`: {e}", p.display()),
-                    )
-                    .at(span, "this file")
-                    .help("the file must be readable UTF-8 text")
+                    Diagnostic::error(Code::IoRead, format!("cannot read `{}`: {e}", p.display()))
+                        .at(span, "this file")
+                        .help("the file must be readable UTF-8 text")
                 })?;
                 (p, text.into())
             }

@@ -10,8 +10,8 @@ use std::rc::Rc;
 use super::cursor::{SourceKind, describe_token};
 use super::value::Value;
 use super::{EResult, Evaluator};
-use crate::diag::Diagnostic;
 use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::*;
 use crate::lang::lexer::{Tok, Token};
 
@@ -351,7 +351,7 @@ impl Evaluator<'_> {
                     self.raw_advance();
                     self.open_level("}", span.to(open), open);
                     let mut d = Diagnostic::error(
-                        "prism::parse::unknown_block",
+                        Code::ParseUnknownBlock,
                         format!("`{name}` is not a keyword that opens a block"),
                     )
                     .at(span, "unknown block keyword");
@@ -375,17 +375,16 @@ impl Evaluator<'_> {
                 }
                 Tok::UnterminatedString => {
                     self.raw_advance();
-                    return Err(Diagnostic::error(
-                        "prism::parse::syntax",
-                        "a string that never closes",
-                    )
-                    .at(span, "this string has no closing `\"`")
-                    .help("close the string on the same line"));
+                    return Err(
+                        Diagnostic::error(Code::ParseSyntax, "a string that never closes")
+                            .at(span, "this string has no closing `\"`")
+                            .help("close the string on the same line"),
+                    );
                 }
                 Tok::UnterminatedComment => {
                     self.raw_advance();
                     return Err(Diagnostic::error(
-                        "prism::parse::syntax",
+                        Code::ParseSyntax,
                         "a comment that never closes",
                     )
                     .at(
@@ -440,7 +439,7 @@ impl Evaluator<'_> {
     pub(super) fn call_macro(&mut self, name: Rc<str>, span: Span) -> EResult<()> {
         let Some(Value::Macro(def)) = self.scopes.get(&name) else {
             return Err(
-                Diagnostic::error("prism::internal", format!("`{name}` is not a macro"))
+                Diagnostic::error(Code::Internal, format!("`{name}` is not a macro"))
                     .at(span, "here"),
             );
         };
@@ -457,7 +456,7 @@ impl Evaluator<'_> {
                     }
                     Some(t) => {
                         return Err(Diagnostic::error(
-                            "prism::parse::syntax",
+                            Code::ParseSyntax,
                             format!(
                                 "expected `,` or `)` in the call of `{name}`, found {}",
                                 describe_token(&t)
@@ -468,7 +467,7 @@ impl Evaluator<'_> {
                     }
                     None => {
                         return Err(Diagnostic::error(
-                            "prism::parse::syntax",
+                            Code::ParseSyntax,
                             format!("the call of `{name}` is never closed"),
                         )
                         .at(span, "this call")
@@ -589,7 +588,7 @@ impl Evaluator<'_> {
             ops.push(op);
             if ops.len() > MAX_OPERATORS {
                 return Err(Diagnostic::error(
-                    "prism::parse::too_long",
+                    Code::ParseTooLong,
                     format!("an expression with more than {MAX_OPERATORS} operators"),
                 )
                 .at(operands[0].span(), "this expression")
@@ -635,7 +634,7 @@ impl Evaluator<'_> {
         if depth > MAX_NESTING {
             let span = self.end_span();
             return Err(Diagnostic::error(
-                "prism::parse::too_deep",
+                Code::ParseTooDeep,
                 format!("brackets or signs nested more than {MAX_NESTING} deep"),
             )
             .at(span, "here")
@@ -680,7 +679,7 @@ impl Evaluator<'_> {
                 (_, other) => {
                     let span = other.map_or(e.span(), |t| t.span);
                     return Err(Diagnostic::error(
-                        "prism::parse::syntax",
+                        Code::ParseSyntax,
                         "expected a component name after `.`",
                     )
                     .at(span, "a name like x, y, z, red or filter is expected here")
@@ -839,7 +838,7 @@ impl Evaluator<'_> {
             self.expand_macros()?;
             let Some(t) = self.token_peek()? else {
                 return Err(
-                    Diagnostic::error("prism::parse::syntax", "unexpected end of file")
+                    Diagnostic::error(Code::ParseSyntax, "unexpected end of file")
                         .at(open, "this `<` is never closed")
                         .help("close the vector with `>`"),
                 );
@@ -850,7 +849,7 @@ impl Evaluator<'_> {
                 // A `matrix` is written as a vector of 12; the evaluator limits others to 5.
                 if comps.len() > 64 {
                     return Err(Diagnostic::error(
-                        "prism::parse::vector_too_long",
+                        Code::ParseVectorTooLong,
                         "a vector has at most 5 components",
                     )
                     .at(span, "this vector")
@@ -895,12 +894,11 @@ impl Evaluator<'_> {
         end = self.colour_components(&mut parts, with_kw, end, depth)?;
         if parts.is_empty() {
             let span = self.end_span();
-            return Err(Diagnostic::error(
-                "prism::parse::syntax",
-                "expected a colour after `color`",
-            )
-            .at(span, "a colour is expected here")
-            .help("write `color rgb <1, 0, 0>`, `color Red` or `color red 1 green 0.5`"));
+            return Err(
+                Diagnostic::error(Code::ParseSyntax, "expected a colour after `color`")
+                    .at(span, "a colour is expected here")
+                    .help("write `color rgb <1, 0, 0>`, `color Red` or `color red 1 green 0.5`"),
+            );
         }
         Ok(Expr::Colour(parts, start.to(end)))
     }
@@ -946,7 +944,7 @@ impl Evaluator<'_> {
 
     fn expected_value(&self, t: &Token) -> Diagnostic {
         Diagnostic::error(
-            "prism::parse::syntax",
+            Code::ParseSyntax,
             format!("expected a value, found {}", describe_token(t)),
         )
         .at(t.span, "a value is expected here")
@@ -955,7 +953,7 @@ impl Evaluator<'_> {
 
     fn expected_value_at_end(&self) -> Diagnostic {
         Diagnostic::error(
-            "prism::parse::syntax",
+            Code::ParseSyntax,
             "expected a value, found the end of the file",
         )
         .at(self.end_of_input(), "a value is expected here")
@@ -1007,7 +1005,7 @@ fn literal(comps: Vec<Expr>, span: Span) -> Expr {
 }
 
 fn stray_closer(c: &str, span: Span) -> Diagnostic {
-    Diagnostic::error("prism::parse::syntax", format!("unexpected `{c}`"))
+    Diagnostic::error(Code::ParseSyntax, format!("unexpected `{c}`"))
         .at(span, "this closes nothing")
         .help(format!(
             "remove it, or look for a missing `{}` before it",
@@ -1021,11 +1019,11 @@ fn stray_closer(c: &str, span: Span) -> Diagnostic {
 
 fn unexpected_token(t: &Token) -> Diagnostic {
     match &t.tok {
-        Tok::Op("{") => Diagnostic::error("prism::parse::syntax", "unexpected `{`")
+        Tok::Op("{") => Diagnostic::error(Code::ParseSyntax, "unexpected `{`")
             .at(t.span, "a block needs a keyword before its `{`")
             .help("write the block's keyword first: `sphere { ... }`, `pigment { ... }`"),
         _ => Diagnostic::error(
-            "prism::parse::syntax",
+            Code::ParseSyntax,
             format!("unexpected {}", describe_token(t)),
         )
         .at(t.span, "not expected here")

@@ -9,8 +9,8 @@ use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::table::Table;
 use super::unsupported::{UNSUPPORTED, unsupported};
-use crate::diag::Diagnostic;
 use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Element, Expr};
 use crate::scene::Rgbft;
 
@@ -19,13 +19,13 @@ impl Evaluator<'_> {
         match self.next()? {
             Some(Element::Expr(e)) => Ok(e),
             Some(other) => Err(Diagnostic::error(
-                "prism::eval::expected_value",
+                Code::EvalExpectedValue,
                 format!("expected {what}, found {}", describe(&other)),
             )
             .at(other.span(), format!("{what} is expected here"))
             .help(format!("write {what} like {example}"))),
             None => Err(Diagnostic::error(
-                "prism::eval::expected_value",
+                Code::EvalExpectedValue,
                 format!("expected {what}, found the end of the block"),
             )
             .at(self.end_span(), format!("{what} is missing"))
@@ -72,7 +72,7 @@ impl Evaluator<'_> {
         match self.peek()? {
             None => Ok(()),
             Some(el) => Err(Diagnostic::error(
-                "prism::eval::unexpected",
+                Code::EvalUnexpected,
                 format!("{} is not expected in `{block}`", describe(&el)),
             )
             .at(el.span(), "nothing more is expected here")),
@@ -95,7 +95,7 @@ impl Evaluator<'_> {
             Element::Keyword(k) if UNSUPPORTED.contains(&k.name) => unsupported(k),
             Element::Keyword(k) => {
                 let mut d = Diagnostic::error(
-                    "prism::eval::unexpected_keyword",
+                    Code::EvalUnexpectedKeyword,
                     format!("`{}` is not valid in `{block}`", k.name),
                 )
                 .at(k.span, format!("not valid in {block}"));
@@ -109,7 +109,7 @@ impl Evaluator<'_> {
             Element::Expr(e) => match &**e {
                 Expr::Ident(name, _, _) if !self.scopes.is_defined(&name.text) => {
                     let mut d = Diagnostic::error(
-                        "prism::eval::unknown_keyword",
+                        Code::EvalUnknownKeyword,
                         format!("unknown keyword `{}` in `{block}`", name.text),
                     )
                     .at(name.span, "neither a keyword nor a declared name");
@@ -122,7 +122,7 @@ impl Evaluator<'_> {
                     d
                 }
                 _ => Diagnostic::error(
-                    "prism::eval::unexpected_value",
+                    Code::EvalUnexpectedValue,
                     format!("unexpected value in `{block}`"),
                 )
                 .at(e.span(), "a value where a keyword is expected")
@@ -132,7 +132,7 @@ impl Evaluator<'_> {
                 )),
             },
             other => Diagnostic::error(
-                "prism::eval::unexpected",
+                Code::EvalUnexpected,
                 format!("{} is not expected in `{block}`", describe(other)),
             )
             .at(other.span(), "not expected here")
@@ -148,7 +148,7 @@ impl Evaluator<'_> {
         valid: &[&str],
     ) -> Diagnostic {
         Diagnostic::error(
-            "prism::eval::unexpected_value",
+            Code::EvalUnexpectedValue,
             format!("unexpected {} in `{block}`", v.kind()),
         )
         .at(span, format!("this is {}", v.kind()))

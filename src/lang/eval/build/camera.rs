@@ -6,8 +6,8 @@ use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::table::{Declared, Entry, Table};
 use super::unsupported::unsupported;
-use crate::diag::Diagnostic;
 use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Block, Element, Keyword};
 use crate::scene::Camera;
@@ -207,7 +207,7 @@ impl Evaluator<'_> {
                 if self.camera_seen {
                     self.warn(
                         Diagnostic::warning(
-                            "prism::eval::second_camera",
+                            Code::EvalSecondCamera,
                             "a second camera replaces the first",
                         )
                         .at(span, "this camera is used"),
@@ -217,7 +217,7 @@ impl Evaluator<'_> {
                 self.scene.camera = c;
                 Ok(())
             }
-            Err(msg) => Err(Diagnostic::error("prism::eval::camera", msg)
+            Err(msg) => Err(Diagnostic::error(Code::EvalCamera, msg)
                 .at(span, "this camera")
                 .help("give the camera a location and a look_at point that differ")),
         }

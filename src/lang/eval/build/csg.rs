@@ -3,8 +3,8 @@
 
 use super::super::{EResult, Evaluator};
 use super::object::{ObjectEntry, ObjectOrLight};
-use crate::diag::Diagnostic;
 use crate::diag::SourceRef;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::Block;
 use crate::scene::{CsgOp, Geometry, Object};
 
@@ -31,7 +31,7 @@ impl Evaluator<'_> {
                 && obj.lights.is_empty()
             {
                 return Err(Diagnostic::error(
-                    "prism::eval::empty_csg",
+                    Code::EvalEmptyCsg,
                     format!("`{k}` needs at least one object"),
                 )
                 .at(b.keyword.span, "empty")

@@ -7,7 +7,7 @@ use super::super::value::{Value, truthy};
 use super::super::{EResult, Evaluator};
 use super::table::{Declared, Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element};
 use crate::scene::{Finish, Reflection};
 
@@ -45,7 +45,7 @@ pub(super) const FINISH: Table<Finish> = Table {
             let r = ev.expect_float("the roughness")?;
             if r <= 0.0 {
                 return Err(Diagnostic::error(
-                    "prism::eval::roughness",
+                    Code::EvalRoughness,
                     format!("roughness must be greater than 0, found {r}"),
                 )
                 .at(k.span, "here")
@@ -77,7 +77,7 @@ pub(super) const FINISH: Table<Finish> = Table {
         Entry::takes("crand", |ev, k, _| {
             ev.expect_float("the crand amount")?;
             ev.warn(
-                Diagnostic::warning("prism::eval::ignored", "`crand` is ignored by Prism")
+                Diagnostic::warning(Code::EvalIgnored, "`crand` is ignored by Prism")
                     .at(k.span, "ignored"),
             );
             Ok(())

@@ -3,7 +3,7 @@
 use super::super::{EResult, Evaluator};
 use super::table::{Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element, Keyword};
 
 /// The settings' keywords; what they set is the scene's, so the table's value is `()`.
@@ -15,7 +15,7 @@ pub(super) const GLOBAL_SETTINGS: Table<()> = Table {
             let g = ev.expect_float("the assumed gamma")?;
             if g <= 0.0 {
                 return Err(Diagnostic::error(
-                    "prism::eval::gamma",
+                    Code::EvalGamma,
                     format!("assumed_gamma must be positive, found {g}"),
                 )
                 .at(k.span, "here")
@@ -33,7 +33,7 @@ pub(super) const GLOBAL_SETTINGS: Table<()> = Table {
             let n = ev.expect_float("the maximum trace level")?;
             if n.is_nan() || n < 1.0 {
                 return Err(Diagnostic::error(
-                    "prism::eval::trace_level",
+                    Code::EvalTraceLevel,
                     format!("max_trace_level must be at least 1, found {n}"),
                 )
                 .at(k.span, "here"));
@@ -61,7 +61,7 @@ fn ignored(ev: &mut Evaluator<'_>, k: &Keyword, _: &mut ()) -> EResult<()> {
     }
     ev.warn(
         Diagnostic::warning(
-            "prism::eval::ignored_setting",
+            Code::EvalIgnoredSetting,
             format!("`{}` is ignored by Prism", k.name),
         )
         .at(k.span, "ignored"),

@@ -4,7 +4,7 @@ use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::table::{Declared, Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element, Keyword};
 use crate::scene::Interior;
 
@@ -17,7 +17,7 @@ pub(super) const INTERIOR: Table<Interior> = Table {
             let v = ev.expect_float("the index of refraction")?;
             if v <= 0.0 {
                 return Err(Diagnostic::error(
-                    "prism::eval::ior",
+                    Code::EvalIor,
                     format!("an index of refraction must be positive, found {v}"),
                 )
                 .at(k.span, "here")
@@ -52,7 +52,7 @@ fn ignored(ev: &mut Evaluator<'_>, k: &Keyword, _: &mut Interior) -> EResult<()>
     ev.expect_float("a value")?;
     ev.warn(
         Diagnostic::warning(
-            "prism::eval::ignored",
+            Code::EvalIgnored,
             format!("`{}` is ignored by Prism", k.name),
         )
         .at(k.span, "ignored"),

@@ -7,7 +7,7 @@ use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::table::{Entry, Table};
 use super::unsupported::unsupported;
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Block, Element, Keyword};
 use crate::scene::Light;
@@ -70,7 +70,7 @@ pub(super) const LIGHT: Table<LightParts> = Table {
             if on {
                 ev.warn(
                     Diagnostic::warning(
-                        "prism::compat::area_illumination",
+                        Code::CompatAreaIllumination,
                         "`area_illumination on` is not supported: area lights light from their centre",
                     )
                     .at(k.span, "ignored")
@@ -104,7 +104,7 @@ fn spot_parameter(ev: &mut Evaluator<'_>, k: &Keyword, l: &mut LightParts) -> ER
         // keeps the value for the kind named later.
         ev.warn(
             Diagnostic::warning(
-                "prism::compat::spot_order",
+                Code::CompatSpotOrder,
                 format!(
                     "`{}` before `spotlight` or `parallel`: POV-Ray 3.7 refuses this order",
                     k.name
@@ -138,7 +138,7 @@ fn area_light(ev: &mut Evaluator<'_>, _: &Keyword, l: &mut LightParts) -> EResul
         let n = ev.float(&e, what)?;
         if !(1.0..=MAX_AREA_SAMPLES as f64).contains(&n.trunc()) {
             return Err(Diagnostic::error(
-                "prism::eval::area_light_samples",
+                Code::EvalAreaLightSamples,
                 format!("an area light takes 1 to {MAX_AREA_SAMPLES} samples per side, found {n}"),
             )
             .at(e.span(), "this count"));

@@ -23,7 +23,7 @@ mod unsupported;
 
 use super::value::Value;
 use super::{EResult, Evaluator};
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element, Keyword};
 use crate::scene::Interior;
 use object::{ObjectOrLight, is_object_keyword, object_entries};
@@ -87,7 +87,7 @@ impl Evaluator<'_> {
                 // A declared camera or light on its own is not POV-Ray either; say what is.
                 let v = self.eval(e)?;
                 Err(Diagnostic::error(
-                    "prism::eval::stray_value",
+                    Code::EvalStrayValue,
                     format!("{} cannot stand on its own here", v.kind()),
                 )
                 .at(e.span(), "a value where a statement is expected")
@@ -97,18 +97,18 @@ impl Evaluator<'_> {
                 }))
             }
             Element::Comma(s) | Element::Semicolon(s) => Err(Diagnostic::error(
-                "prism::parse::stray_punctuation",
+                Code::ParseStrayPunctuation,
                 format!("unexpected `{}`", self.source_text(*s)),
             )
             .at(*s, "nothing expects this here")
             .help("a `;` ends a #declare of a number, vector or colour; commas separate values inside a block")),
             Element::Bracket(b) => Err(Diagnostic::error(
-                "prism::parse::stray_bracket",
+                Code::ParseStrayBracket,
                 "a `[ ... ]` entry outside a map",
             )
             .at(b.span, "not inside a color_map")),
             Element::Numbers(n) => Err(Diagnostic::error(
-                "prism::eval::stray_value",
+                Code::EvalStrayValue,
                 "a list of vectors cannot stand on its own here",
             )
             .at(n.span, "vectors where a statement is expected")),
@@ -120,7 +120,7 @@ impl Evaluator<'_> {
             return unsupported(k);
         }
         let mut d = Diagnostic::error(
-            "prism::eval::unexpected_keyword",
+            Code::EvalUnexpectedKeyword,
             format!("`{}` cannot start a statement", k.name),
         )
         .at(k.span, "not a statement");
@@ -151,7 +151,7 @@ impl Evaluator<'_> {
             "material" => Value::Material(Rc::new(self.material_value(b, None)?)),
             "color" | "colour" => {
                 return Err(Diagnostic::error(
-                    "prism::parse::colour_block",
+                    Code::ParseColourBlock,
                     "a colour is written without braces",
                 )
                 .at(b.span, "not a block")

@@ -10,7 +10,7 @@ use super::super::{EResult, Evaluator};
 use super::texture::layered_texture;
 use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::geometry::Shape;
 use crate::lang::ast::{Block, Element};
 use crate::scene::{Geometry, Light, Object, Texture};
@@ -207,7 +207,7 @@ impl Evaluator<'_> {
                         _ if is_object_keyword(k) => {
                             let Geometry::Csg(_, children) = &mut obj.geometry else {
                                 return Err(Diagnostic::error(
-                                    "prism::eval::nested_object",
+                                    Code::EvalNestedObject,
                                     format!("a `{k}` cannot stand inside a `{block}`"),
                                 )
                                 .at(b.keyword.span, "an object inside an object")
@@ -227,7 +227,7 @@ impl Evaluator<'_> {
                         }
                         "light_source" => {
                             return Err(Diagnostic::error(
-                                "prism::eval::light_in_shape",
+                                Code::EvalLightInShape,
                                 format!("a light_source cannot stand inside a `{block}`"),
                             )
                             .at(b.span, "here")
@@ -256,7 +256,7 @@ impl Evaluator<'_> {
                         obj.flags.double_illuminate = true;
                         self.warn(
                             Diagnostic::warning(
-                                "prism::compat::double_illuminate",
+                                Code::CompatDoubleIlluminate,
                                 "`double_illuminate` has no effect in Prism",
                             )
                             .at(k.span, "ignored")

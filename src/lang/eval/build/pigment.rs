@@ -10,8 +10,8 @@ use super::super::expr::{colour_of, type_error};
 use super::super::value::Value;
 use super::super::{EResult, Evaluator, Resolved};
 use super::transform::transform_names;
-use crate::diag::Diagnostic;
 use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element};
 use crate::scene::Pigment;
 use crate::scene::image::{Decode, Image, ImageFormat, ImageMap, Interpolation, MapType};
@@ -233,7 +233,7 @@ impl Evaluator<'_> {
                                 let v = ev.expect_vector("the gradient's direction")?;
                                 if v.length() == 0.0 || !v.is_finite() {
                                     return Err(Diagnostic::error(
-                                        "prism::eval::gradient_zero",
+                                        Code::EvalGradientZero,
                                         "a gradient needs a direction",
                                     )
                                     .at(k.span, "this gradient's vector is zero")
@@ -251,7 +251,7 @@ impl Evaluator<'_> {
                             }
                             PatternKind::Unsupported => {
                                 ev.report(Diagnostic::error(
-                                    "prism::unsupported::pattern",
+                                    Code::UnsupportedPattern,
                                     format!(
                                         "the `{name}` pattern is not supported by this build of Prism"
                                     ),
@@ -312,7 +312,7 @@ impl Evaluator<'_> {
                             };
                             if v.min_element() <= 0.0 {
                                 return Err(Diagnostic::error(
-                                    "prism::eval::brick_size",
+                                    Code::EvalBrickSize,
                                     "a brick's size must be positive on every axis",
                                 )
                                 .at(e.span(), "this size"));
@@ -340,7 +340,7 @@ impl Evaluator<'_> {
                         "warp" => p.warp(ev.warp_block(bb)?),
                         "pigment_map" | "pigment_pattern" | "image_pattern" => {
                             ev.report(Diagnostic::error(
-                                "prism::unsupported::pattern",
+                                Code::UnsupportedPattern,
                                 format!(
                                     "`{}` is not supported by this build of Prism",
                                     bb.keyword.name
@@ -369,7 +369,7 @@ impl Evaluator<'_> {
         self.noise_warned = true;
         self.warn(
             Diagnostic::warning(
-                "prism::compat::noise",
+                Code::CompatNoise,
                 format!("`{what}` uses Prism's own noise, not POV-Ray's"),
             )
             .at(span, "looks alike, but not the same pattern as POV-Ray's")
@@ -446,7 +446,7 @@ impl Evaluator<'_> {
                         })?;
                         if entries.len() > MAX_MAP_ENTRIES {
                             return Err(Diagnostic::error(
-                                "prism::eval::map_too_long",
+                                Code::EvalMapTooLong,
                                 format!("a color_map holds at most {MAX_MAP_ENTRIES} entries"),
                             )
                             .at(span, "one too many"));
@@ -454,7 +454,7 @@ impl Evaluator<'_> {
                     }
                     _ => {
                         return Err(Diagnostic::error(
-                            "prism::eval::map_entry",
+                            Code::EvalMapEntry,
                             format!(
                                 "expected a `[value colour]` entry, found {}",
                                 super::args::describe(&el)
@@ -466,11 +466,9 @@ impl Evaluator<'_> {
                 }
             }
             if entries.is_empty() {
-                return Err(
-                    Diagnostic::error("prism::eval::map_empty", "an empty color_map")
-                        .at(b.span, "no entries")
-                        .help("write `color_map { [0 rgb 0] [1 rgb 1] }`"),
-                );
+                return Err(Diagnostic::error(Code::EvalMapEmpty, "an empty color_map")
+                    .at(b.span, "no entries")
+                    .help("write `color_map { [0 rgb 0] [1 rgb 1] }`"));
             }
             Ok(Arc::new(ColourMap { entries }))
         })
@@ -501,7 +499,7 @@ impl Evaluator<'_> {
                         ) =>
                     {
                         return Err(Diagnostic::error(
-                            "prism::unsupported::warp",
+                            Code::UnsupportedWarp,
                             format!("`warp {{ {} }}` is not supported by this build of Prism", k.name),
                         )
                         .at(k.span, "not supported yet")
@@ -512,14 +510,14 @@ impl Evaluator<'_> {
                 }
             }
             let Some((span, v)) = repeat else {
-                return Err(Diagnostic::error("prism::eval::warp_repeat", "a warp without `repeat`")
+                return Err(Diagnostic::error(Code::EvalWarpRepeat, "a warp without `repeat`")
                     .at(b.keyword.span, "this warp")
                     .help("write `warp { repeat x }`"));
             };
             let axes: Vec<usize> = (0..3).filter(|&a| v[a] != 0.0).collect();
             if axes.len() != 1 || !v.is_finite() {
                 return Err(Diagnostic::error(
-                    "prism::eval::warp_repeat",
+                    Code::EvalWarpRepeat,
                     "`repeat` takes a vector along one axis",
                 )
                 .at(span, "this repeat")
@@ -559,7 +557,7 @@ impl Evaluator<'_> {
                         }
                         "gif" | "tiff" | "iff" | "sys" | "hdr" | "bmp" | "pgm" => {
                             return Err(Diagnostic::error(
-                                "prism::unsupported::image_format",
+                                Code::UnsupportedImageFormat,
                                 format!("`{}` images are not supported by this build of Prism", k.name),
                             )
                             .at(k.span, "not supported")
@@ -571,7 +569,7 @@ impl Evaluator<'_> {
                             let n = ev.float(&e, "the map type")?;
                             map_type = MapType::from_number(n).ok_or_else(|| {
                                 Diagnostic::error(
-                                    "prism::unsupported::map_type",
+                                    Code::UnsupportedMapType,
                                     format!("map_type {n} is not supported"),
                                 )
                                 .at(e.span(), "this map type")
@@ -588,7 +586,7 @@ impl Evaluator<'_> {
                                 4 => Interpolation::NormalizedDistance,
                                 _ => {
                                     return Err(Diagnostic::error(
-                                        "prism::unsupported::interpolate",
+                                        Code::UnsupportedInterpolate,
                                         format!("interpolate {n} is not supported"),
                                     )
                                     .at(e.span(), "this interpolation")
@@ -609,7 +607,7 @@ impl Evaluator<'_> {
                                 }
                             } else {
                                 return Err(Diagnostic::error(
-                                    "prism::unsupported::palette",
+                                    Code::UnsupportedPalette,
                                     format!("`{} N, amount` needs a palette image, which Prism does not read", k.name),
                                 )
                                 .at(k.span, "for one palette index")
@@ -621,7 +619,7 @@ impl Evaluator<'_> {
                             let g = ev.expect_float("the image's gamma")?;
                             if g <= 0.0 || !g.is_finite() {
                                 return Err(Diagnostic::error(
-                                    "prism::eval::gamma",
+                                    Code::EvalGamma,
                                     "an image gamma must be positive",
                                 )
                                 .at(k.span, "this gamma"));
@@ -642,7 +640,7 @@ impl Evaluator<'_> {
                             "exr" => Some(ImageFormat::Exr),
                             _ => {
                                 return Err(Diagnostic::error(
-                                    "prism::eval::image_format",
+                                    Code::EvalImageFormat,
                                     format!("cannot tell the format of `{name}`"),
                                 )
                                 .at(e.span(), "this file")
@@ -655,7 +653,7 @@ impl Evaluator<'_> {
                 }
             }
             let (Some(format), Some((name, span))) = (format, file) else {
-                return Err(Diagnostic::error("prism::eval::image_file", "an image_map without a file")
+                return Err(Diagnostic::error(Code::EvalImageFile, "an image_map without a file")
                     .at(b.keyword.span, "this image_map")
                     .help("write `image_map { png \"image.png\" }`"));
             };
@@ -683,7 +681,7 @@ impl Evaluator<'_> {
             Resolved::File(p) => p,
             Resolved::Library(_) => {
                 return Err(Diagnostic::error(
-                    "prism::io::not_found",
+                    Code::IoNotFound,
                     format!("cannot find the image `{name}`"),
                 )
                 .at(span, "this file")
@@ -713,7 +711,7 @@ impl Evaluator<'_> {
                 format!(" (found as {})", path.display())
             };
             Diagnostic::error(
-                "prism::io::image",
+                Code::IoImage,
                 format!("cannot read the image `{name}`{found}: {}", e.0),
             )
             .at(span, "this image")
@@ -753,7 +751,7 @@ fn apply_mods(p: &mut Pigment, mods: Mods) -> EResult<()> {
         } => {
             if let Some((_, span)) = mods.map {
                 return Err(Diagnostic::error(
-                    "prism::eval::map_with_block_pattern",
+                    Code::EvalMapWithBlockPattern,
                     "a color_map cannot be used with this pattern",
                 )
                 .at(span, "this color_map")
@@ -772,7 +770,7 @@ fn apply_mods(p: &mut Pigment, mods: Mods) -> EResult<()> {
         PigmentKind::Solid(_) | PigmentKind::Image(_) => {
             if let Some((_, span)) = mods.map {
                 return Err(Diagnostic::error(
-                    "prism::eval::map_without_pattern",
+                    Code::EvalMapWithoutPattern,
                     "a color_map needs a pattern",
                 )
                 .at(span, "this color_map")

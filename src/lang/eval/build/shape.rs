@@ -5,8 +5,8 @@ use glam::DVec3;
 
 use super::super::{EResult, Evaluator};
 use super::object::{ObjectEntry, ObjectOrLight};
-use crate::diag::Diagnostic;
 use crate::diag::SourceRef;
+use crate::diag::{Code, Diagnostic};
 use crate::geometry::{BoxShape, Cone, Disc, Plane, Shape, Sphere, Torus, Triangle};
 use crate::lang::ast::{Block, Element};
 use crate::scene::{CsgOp, Geometry, Object};
@@ -63,7 +63,7 @@ fn plane(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
     let d = ev.expect_float("the plane's distance from the origin")?;
     let plane = Plane::new(n, d).ok_or_else(|| {
         Diagnostic::error(
-            "prism::eval::plane_normal",
+            Code::EvalPlaneNormal,
             "a plane's normal cannot be <0, 0, 0>",
         )
         .at(e.span(), "zero normal")
@@ -109,7 +109,7 @@ fn cone_of(
     let open = ev.take_flag("open")?;
     let cone = Cone::new(pa, ra, pb, rb, open).ok_or_else(|| {
         Diagnostic::error(
-            "prism::eval::degenerate_shape",
+            Code::EvalDegenerateShape,
             format!("a {k}'s two ends are the same point"),
         )
         .at(b.keyword.span, format!("this {k}"))
@@ -140,12 +140,9 @@ fn disc(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
         hole = ev.expect_float("the disc's hole radius")?;
     }
     let disc = Disc::new(c, n, r, hole).ok_or_else(|| {
-        Diagnostic::error(
-            "prism::eval::disc_normal",
-            "a disc's normal cannot be <0, 0, 0>",
-        )
-        .at(e.span(), "zero normal")
-        .help("give the direction the disc faces, like y")
+        Diagnostic::error(Code::EvalDiscNormal, "a disc's normal cannot be <0, 0, 0>")
+            .at(e.span(), "zero normal")
+            .help("give the direction the disc faces, like y")
     })?;
     Ok(Geometry::Shape(Shape::Disc(disc)))
 }
@@ -176,7 +173,7 @@ fn triangle(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
         if !ok {
             ev.warn(
                 Diagnostic::warning(
-                    "prism::eval::inconsistent_normals",
+                    Code::EvalInconsistentNormals,
                     "a smooth_triangle whose normals point to both sides is left out, as POV-Ray leaves it",
                 )
                 .at(b.keyword.span, "inconsistent normals"),
@@ -190,7 +187,7 @@ fn triangle(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
             // POV-Ray drops a degenerate triangle with a warning.
             ev.warn(
                 Diagnostic::warning(
-                    "prism::eval::degenerate_triangle",
+                    Code::EvalDegenerateTriangle,
                     "a triangle with no area is left out",
                 )
                 .at(b.keyword.span, "degenerate"),

@@ -6,8 +6,8 @@ use super::super::{EResult, Evaluator};
 use super::pigment;
 use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
-use crate::diag::Diagnostic;
 use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element};
 use crate::scene::Texture;
 
@@ -103,7 +103,7 @@ impl Evaluator<'_> {
 /// The warning for a second texture where Prism keeps one.
 pub(in crate::lang::eval) fn layered_texture(span: Span) -> Diagnostic {
     Diagnostic::warning(
-        "prism::compat::layered_texture",
+        Code::CompatLayeredTexture,
         "layered textures are not supported: only the last `texture` is used",
     )
     .at(span, "replaces the texture before it")

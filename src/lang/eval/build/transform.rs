@@ -6,7 +6,7 @@ use glam::DVec3;
 use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Block, Element, Expr, Keyword};
 
@@ -57,7 +57,7 @@ impl Evaluator<'_> {
         if v.x == 0.0 || v.y == 0.0 || v.z == 0.0 {
             self.warn(
                 Diagnostic::warning(
-                    "prism::eval::zero_scale",
+                    Code::EvalZeroScale,
                     "scaling by 0 changed to 1, as POV-Ray does",
                 )
                 .at(e.span(), "a zero component"),
@@ -80,12 +80,12 @@ impl Evaluator<'_> {
                 other => Err(type_error("a transform", &other, e.span())),
             },
             Some(other) => Err(Diagnostic::error(
-                "prism::eval::expected_transform",
+                Code::EvalExpectedTransform,
                 "expected a transform",
             )
             .at(other.span(), "not a transform")),
             None => Err(Diagnostic::error(
-                "prism::eval::expected_transform",
+                Code::EvalExpectedTransform,
                 "expected a transform after `transform`",
             )
             .at(k.span, "nothing follows")),
@@ -104,7 +104,7 @@ impl Evaluator<'_> {
             }
             _ => {
                 return Err(Diagnostic::error(
-                    "prism::eval::matrix",
+                    Code::EvalMatrix,
                     "a matrix needs 12 numbers",
                 )
                 .at(e.span(), "not 12 numbers")
@@ -119,7 +119,7 @@ impl Evaluator<'_> {
                 m[4 * i] = 1.0;
                 self.warn(
                     Diagnostic::warning(
-                        "prism::eval::zero_scale",
+                        Code::EvalZeroScale,
                         "a matrix column of zeros changed to scale by 1, as POV-Ray does",
                     )
                     .at(e.span(), "a column of zeros"),
@@ -127,7 +127,7 @@ impl Evaluator<'_> {
             }
         }
         Transform::matrix(m).ok_or_else(|| {
-            Diagnostic::error("prism::eval::matrix", "this matrix cannot be inverted")
+            Diagnostic::error(Code::EvalMatrix, "this matrix cannot be inverted")
                 .at(e.span(), "singular matrix")
                 .help("its first nine entries must not flatten space onto a plane")
         })

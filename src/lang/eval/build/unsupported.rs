@@ -1,6 +1,6 @@
 //! The POV-Ray features Prism does not support, and the error that names one.
 
-use crate::diag::Diagnostic;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::Keyword;
 
 /// POV-Ray features Prism does not support: a clear error instead of a syntax error.
@@ -52,7 +52,7 @@ pub(super) const UNSUPPORTED: &[&str] = &[
 
 pub(super) fn unsupported(k: &Keyword) -> Diagnostic {
     Diagnostic::error(
-        "prism::unsupported::feature",
+        Code::UnsupportedFeature,
         format!("`{}` is a POV-Ray feature Prism does not support", k.name),
     )
     .at(k.span, "not supported")

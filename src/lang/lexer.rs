@@ -6,6 +6,7 @@ use std::rc::Rc;
 
 use pest::Parser as _;
 
+use super::directives;
 use super::keywords;
 use crate::diag::Span;
 
@@ -119,7 +120,7 @@ pub fn lex_at(text: &str, file: u32, base: usize) -> Vec<Token> {
 fn word(w: &str) -> Tok {
     match keywords::reserved(w) {
         // POV-Ray 2's directives, which 3.7 still reads without their `#` (with a warning).
-        Some(r @ ("declare" | "default" | "include")) => Tok::Directive(r.into()),
+        Some(r) if directives::without_hash(r) => Tok::Directive(r.into()),
         Some(r) => Tok::Reserved(r),
         None => Tok::Ident(w.into()),
     }

@@ -2,6 +2,7 @@
 //! reporting through `crate::diag`. Knows nothing of rendering.
 
 pub mod ast;
+pub mod directives;
 pub mod eval;
 pub mod keywords;
 pub mod lexer;

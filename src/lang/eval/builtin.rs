@@ -12,29 +12,88 @@ use crate::diag::{Code, Diagnostic};
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Arg, Expr};
 
-/// The signature of each function, for "takes 2 arguments" reports.
+/// POV-Ray's built-in functions, sorted: a reserved word that, followed by `(`, is a call. Each
+/// with the fewest and the most arguments it takes, for "takes 2 arguments" reports (an
+/// unsupported one takes any number: its call is reported as unsupported).
+pub(super) const BUILTINS: &[(&str, usize, usize)] = &[
+    ("abs", 1, 1),
+    ("acos", 1, 1),
+    ("acosh", 1, 1),
+    ("asc", 1, 1),
+    ("asin", 1, 1),
+    ("asinh", 1, 1),
+    ("atan", 1, 2),
+    ("atan2", 2, 2),
+    ("atanh", 1, 1),
+    ("bitwise_and", 2, MANY),
+    ("bitwise_or", 2, MANY),
+    ("bitwise_xor", 2, MANY),
+    ("ceil", 1, 1),
+    ("chr", 1, 1),
+    ("concat", 1, MANY),
+    ("cos", 1, 1),
+    ("cosh", 1, 1),
+    ("datetime", 1, 2),
+    ("defined", 1, 1),
+    ("degrees", 1, 1),
+    ("dimension_size", 2, 2),
+    ("dimensions", 1, 1),
+    ("div", 2, 2),
+    ("exp", 1, 1),
+    ("file_exists", 1, 1),
+    ("floor", 1, 1),
+    ("inside", 2, 2),
+    ("int", 1, 1),
+    ("ln", 1, 1),
+    ("log", 1, 1),
+    ("max", 1, MANY),
+    ("max_extent", 1, 1),
+    ("min", 1, MANY),
+    ("min_extent", 1, 1),
+    ("mod", 2, 2),
+    ("pow", 2, 2),
+    ("prod", 4, 4),
+    ("radians", 1, 1),
+    ("rand", 1, 1),
+    ("seed", 1, 1),
+    ("select", 3, 4),
+    ("sin", 1, 1),
+    ("sinh", 1, 1),
+    ("sqrt", 1, 1),
+    ("str", 3, 3),
+    ("strcmp", 2, 2),
+    ("strlen", 1, 1),
+    ("strlwr", 1, 1),
+    ("strupr", 1, 1),
+    ("substr", 3, 3),
+    ("sum", 4, 4),
+    ("tan", 1, 1),
+    ("tanh", 1, 1),
+    ("trace", 3, 4),
+    ("val", 1, 1),
+    ("vaxis_rotate", 3, 3),
+    ("vcross", 2, 2),
+    ("vdot", 2, 2),
+    ("vlength", 1, 1),
+    ("vnormalize", 1, 1),
+    ("vrotate", 2, 2),
+    ("vstr", 5, 5),
+    ("vturbulence", 0, MANY),
+];
+
+/// As many arguments as a call has.
+const MANY: usize = usize::MAX;
+
+/// Whether a reserved word names a built-in function.
+pub(super) fn is_builtin(word: &str) -> bool {
+    BUILTINS.binary_search_by(|(n, ..)| n.cmp(&word)).is_ok()
+}
+
+/// The fewest and the most arguments a built-in function takes.
 fn arity(name: &str) -> (usize, usize) {
-    match name {
-        "abs" | "sqrt" | "exp" | "ln" | "log" | "sin" | "cos" | "tan" | "asin" | "acos"
-        | "sinh" | "cosh" | "tanh" | "asinh" | "acosh" | "atanh" | "radians" | "degrees"
-        | "floor" | "ceil" | "int" | "vlength" | "vnormalize" | "strlen" | "strupr" | "strlwr"
-        | "chr" | "asc" | "val" | "defined" | "file_exists" | "dimensions" | "seed" | "rand" => {
-            (1, 1)
-        }
-        "atan" | "datetime" => (1, 2),
-        "pow" | "atan2" | "mod" | "div" | "vdot" | "vcross" | "vrotate" | "strcmp"
-        | "dimension_size" => (2, 2),
-        "bitwise_and" | "bitwise_or" | "bitwise_xor" => (2, usize::MAX),
-        "min" | "max" => (1, usize::MAX),
-        "select" => (3, 4),
-        "vaxis_rotate" | "str" | "substr" => (3, 3),
-        "vstr" => (5, 5),
-        "min_extent" | "max_extent" => (1, 1),
-        "inside" => (2, 2),
-        "trace" => (3, 4),
-        "sum" | "prod" => (4, 4),
-        "concat" => (1, usize::MAX),
-        _ => (0, usize::MAX),
+    match BUILTINS.binary_search_by(|(n, ..)| n.cmp(&name)) {
+        Ok(i) => (BUILTINS[i].1, BUILTINS[i].2),
+        Err(_) => (0, MANY),
     }
 }
 
@@ -471,4 +530,22 @@ fn domain(name: &str, x: f64, arg: &Arg, wants: &str) -> Diagnostic {
 /// C's `(int)x` as a float: toward zero, and never -0 (POV-Ray's `int(-0.2)` prints `0`).
 fn c_int(x: f64) -> f64 {
     x.trunc() + 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn builtins_are_sorted_reserved_words_with_a_range_of_arguments() {
+        for w in BUILTINS.windows(2) {
+            assert!(w[0].0 < w[1].0, "{} before {}", w[0].0, w[1].0);
+        }
+        for &(name, lo, hi) in BUILTINS {
+            assert_eq!(crate::lang::keywords::reserved(name), Some(name));
+            assert!(lo <= hi, "{name}");
+            assert!(is_builtin(name));
+        }
+        assert!(!is_builtin("sphere"));
+    }
 }

@@ -14,6 +14,7 @@ use super::{EResult, Evaluator};
 use crate::diag::Span;
 use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::Element;
+use crate::lang::directives::opens;
 use crate::lang::lexer::{Tok, Token};
 
 /// Where tokens come from.
@@ -91,14 +92,6 @@ pub(crate) struct Level {
     pub open: Span,
     /// Whether a builder has started reading it (`in_block`); a level nobody reads is skipped.
     pub entered: bool,
-}
-
-/// Directives that open a stretch closed by `#end`.
-fn opens(word: &str) -> bool {
-    matches!(
-        word,
-        "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro"
-    )
 }
 
 impl Evaluator<'_> {

@@ -15,18 +15,11 @@ use super::{EResult, Evaluator};
 use crate::diag::Span;
 use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::*;
+use crate::lang::directives::{self, Directive as D};
 use crate::lang::lexer::{Tok, Token};
 
 /// The most elements an array may hold (each takes 48 bytes).
 const MAX_ARRAY: usize = 4_000_000;
-
-/// Directives POV-Ray has that Prism does not.
-const UNSUPPORTED_DIRECTIVES: &[&str] = &["statistics", "render"];
-const DIRECTIVES: &[&str] = &[
-    "declare", "local", "undef", "if", "ifdef", "ifndef", "elseif", "else", "end", "while", "for",
-    "switch", "case", "range", "break", "macro", "include", "version", "debug", "warning", "error",
-    "default", "fopen", "fclose", "read", "write",
-];
 
 impl Evaluator<'_> {
     /// Runs the directive whose `#word` token was just read.
@@ -48,12 +41,7 @@ impl Evaluator<'_> {
             );
         }
         let r = self.run_directive(word, head);
-        if r.is_err()
-            && matches!(
-                &**word,
-                "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro"
-            )
-        {
+        if r.is_err() && directives::opens(word) {
             // A directive whose head is wrong: its body is not read either.
             let _ = self.skip_to(&["end"]);
         }
@@ -61,51 +49,58 @@ impl Evaluator<'_> {
     }
 
     fn run_directive(&mut self, word: &Rc<str>, head: Span) -> EResult<()> {
-        match &**word {
-            "declare" => self.declare(false, head),
-            "local" => self.declare(true, head),
-            "undef" => {
+        let Some(directive) = directives::lookup(word).and_then(|e| e.runs) else {
+            // POV-Ray's message streams take a string (`#render "text"`): read with it.
+            if matches!(self.raw_peek().map(|t| &t.tok), Some(Tok::Str(_))) {
+                self.raw_advance();
+            }
+            return Err(unknown_directive(word, head));
+        };
+        match directive {
+            D::Declare => self.declare(false, head),
+            D::Local => self.declare(true, head),
+            D::Undef => {
                 let name = self.directive_name("#undef")?;
                 self.scopes.undef(&name.text);
                 Ok(())
             }
-            "if" => {
+            D::If => {
                 let c = self.paren_condition("#if")?;
                 self.branch(c, head)
             }
-            "ifdef" | "ifndef" => {
+            D::Ifdef | D::Ifndef => {
                 let target = self.paren_lvalue(word)?;
                 let defined = self.is_defined(&target)?;
-                self.branch(defined == (&**word == "ifdef"), head)
+                self.branch(defined == (directive == D::Ifdef), head)
             }
-            "elseif" | "else" => self.else_branch(word, head),
-            "end" => self.end(head),
-            "while" => self.while_loop(head),
-            "for" => self.for_loop(head),
-            "switch" => self.switch(head),
-            "case" | "range" => self.case_fall_through(word, head),
-            "break" => self.break_out(head),
-            "macro" => self.define_macro(head),
-            "include" => self.include(head),
-            "version" => {
+            D::Elseif | D::Else => self.else_branch(word, head),
+            D::End => self.end(head),
+            D::While => self.while_loop(head),
+            D::For => self.for_loop(head),
+            D::Switch => self.switch(head),
+            D::Case | D::Range => self.case_fall_through(word, head),
+            D::Break => self.break_out(head),
+            D::Macro => self.define_macro(head),
+            D::Include => self.include(head),
+            D::Version => {
                 let e = self.parse_expr()?;
                 let v = self.float(&e, "the version")?;
                 self.optional_semicolon();
                 self.scene.settings.language_version = Some(v);
                 Ok(())
             }
-            "debug" | "warning" | "error" => {
+            D::Debug | D::Warning | D::Error => {
                 let e = self.parse_expr()?;
                 let s = self.string(&e, "the message")?;
-                match &**word {
-                    "debug" => {
+                match directive {
+                    D::Debug => {
                         if self.options.echo_debug {
                             eprint!("{s}");
                         }
                         self.debug_output.push_str(&s);
                         Ok(())
                     }
-                    "warning" => {
+                    D::Warning => {
                         self.warn(
                             Diagnostic::warning(Code::DirectiveWarning, s.trim_end().to_string())
                                 .at(head, "#warning"),
@@ -119,18 +114,11 @@ impl Evaluator<'_> {
                     .at(head, "the scene stopped here with #error")),
                 }
             }
-            "default" => self.default_directive(head),
-            "fopen" => self.fopen(head),
-            "fclose" => self.fclose(head),
-            "read" => self.read_directive(head),
-            "write" => self.write_directive(head),
-            _ => {
-                // POV-Ray's message streams take a string (`#render "text"`): read with it.
-                if matches!(self.raw_peek().map(|t| &t.tok), Some(Tok::Str(_))) {
-                    self.raw_advance();
-                }
-                Err(unknown_directive(word, head))
-            }
+            D::Default => self.default_directive(head),
+            D::Fopen => self.fopen(head),
+            D::Fclose => self.fclose(head),
+            D::Read => self.read_directive(head),
+            D::Write => self.write_directive(head),
         }
     }
 
@@ -1235,7 +1223,7 @@ fn flat_index<T: std::fmt::Debug>(
 }
 
 fn unknown_directive(name: &str, span: Span) -> Diagnostic {
-    if UNSUPPORTED_DIRECTIVES.contains(&name) {
+    if directives::is_unsupported(name) {
         return Diagnostic::error(
             Code::UnsupportedDirective,
             format!("`#{}` is a POV-Ray directive Prism does not support", name),
@@ -1249,7 +1237,7 @@ fn unknown_directive(name: &str, span: Span) -> Diagnostic {
         format!("unknown directive `#{}`", name),
     )
     .at(span, "no such directive");
-    if let Some(s) = crate::diag::suggest(name, DIRECTIVES.iter().copied()) {
+    if let Some(s) = crate::diag::suggest(name, directives::supported_words()) {
         d = d.help(format!("did you mean `#{s}`?"));
     }
     d
@@ -1263,4 +1251,22 @@ fn stray(word: &str, span: Span) -> Diagnostic {
     )
     .at(span, "nothing to end or continue here")
     .help("`#else`, `#elseif` and `#end` close an `#if`, `#ifdef`, `#while`, `#for`, `#switch` or `#macro`")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_unsupported_directive_is_reported_as_a_feature_by_its_word() {
+        let span = Span::new(0, 0, 1);
+        for e in directives::DIRECTIVES.iter().filter(|e| e.runs.is_none()) {
+            let d = unknown_directive(e.word, span);
+            assert_eq!(d.code, Code::UnsupportedDirective, "{}", e.word);
+            assert_eq!(d.feature.as_deref(), Some(&*format!("#{}", e.word)));
+        }
+        let d = unknown_directive("whille", span);
+        assert_eq!(d.code, Code::ParseUnknownDirective);
+        assert_eq!(d.help.as_deref(), Some("did you mean `#while`?"));
+    }
 }

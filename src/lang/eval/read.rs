@@ -7,6 +7,7 @@
 
 use std::rc::Rc;
 
+use super::builtin::is_builtin;
 use super::cursor::{SourceKind, describe_token};
 use super::value::Value;
 use super::{EResult, Evaluator};
@@ -19,73 +20,6 @@ use crate::lang::lexer::{Tok, Token};
 const MAX_OPERATORS: usize = 100_000;
 /// Deepest nesting of brackets and signs in one expression.
 const MAX_NESTING: usize = 256;
-
-/// POV-Ray's built-in functions: a reserved word that, followed by `(`, is a call.
-const BUILTINS: &[&str] = &[
-    "abs",
-    "acos",
-    "acosh",
-    "asc",
-    "asin",
-    "asinh",
-    "atan",
-    "atan2",
-    "atanh",
-    "bitwise_and",
-    "bitwise_or",
-    "bitwise_xor",
-    "ceil",
-    "chr",
-    "concat",
-    "cos",
-    "cosh",
-    "datetime",
-    "defined",
-    "degrees",
-    "dimension_size",
-    "dimensions",
-    "div",
-    "exp",
-    "file_exists",
-    "floor",
-    "inside",
-    "int",
-    "ln",
-    "log",
-    "max",
-    "max_extent",
-    "min",
-    "min_extent",
-    "mod",
-    "pow",
-    "prod",
-    "radians",
-    "rand",
-    "seed",
-    "select",
-    "sin",
-    "sinh",
-    "sqrt",
-    "str",
-    "strcmp",
-    "strlen",
-    "strlwr",
-    "strupr",
-    "substr",
-    "sum",
-    "tan",
-    "tanh",
-    "trace",
-    "val",
-    "vaxis_rotate",
-    "vcross",
-    "vdot",
-    "vlength",
-    "vnormalize",
-    "vrotate",
-    "vstr",
-    "vturbulence",
-];
 
 fn constant(s: &str) -> Option<Constant> {
     Some(match s {
@@ -423,7 +357,7 @@ impl Evaluator<'_> {
         if starts_colour(w) || constant(w).is_some() {
             return true;
         }
-        BUILTINS.contains(&w) && self.raw_peek2().is_some_and(|n| n.is_op("("))
+        is_builtin(w) && self.raw_peek2().is_some_and(|n| n.is_op("("))
     }
 
     fn is_macro_call(&mut self, name: &str) -> bool {
@@ -775,7 +709,7 @@ impl Evaluator<'_> {
                         self.raw_advance();
                         return Ok(Expr::Const(c, span));
                     }
-                    if BUILTINS.contains(&w) && self.raw_peek2().is_some_and(|n| n.is_op("(")) {
+                    if is_builtin(w) && self.raw_peek2().is_some_and(|n| n.is_op("(")) {
                         self.raw_advance();
                         self.raw_advance();
                         // The arguments of these are names (the counter of `sum`, what
@@ -963,7 +897,7 @@ impl Evaluator<'_> {
 
 /// Whether a reserved word can begin a value (a colour, a constant, a built-in function).
 pub(super) fn reserved_starts_value(w: &str) -> bool {
-    starts_colour(w) || constant(w).is_some() || BUILTINS.contains(&w)
+    starts_colour(w) || constant(w).is_some() || is_builtin(w)
 }
 
 /// Whether a reserved word begins a colour: `color`, `rgb` and its kin, or `red`, `green`,

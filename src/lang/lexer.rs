@@ -6,8 +6,9 @@ use std::rc::Rc;
 
 use pest::Parser as _;
 
+use super::directives;
 use super::keywords;
-use super::source::Span;
+use crate::diag::Span;
 
 #[derive(pest_derive::Parser)]
 #[grammar = "../grammar/tokens.pest"]
@@ -92,7 +93,7 @@ pub fn lex_at(text: &str, file: u32, base: usize) -> Vec<Token> {
                 let w = p.into_inner().next().map_or("", |q| q.as_str());
                 match keywords::reserved(w) {
                     // `# pigment`: POV-Ray reads the `#` as nothing.
-                    Some(r) if !keywords::DIRECTIVE_WORDS.contains(&r) => Tok::Reserved(r),
+                    Some(r) if directives::lookup(r).is_none() => Tok::Reserved(r),
                     _ => Tok::Directive(w.into()),
                 }
             }
@@ -125,7 +126,7 @@ pub fn lex_at(text: &str, file: u32, base: usize) -> Vec<Token> {
 fn word(w: &str) -> Tok {
     match keywords::reserved(w) {
         // POV-Ray 2's directives, which 3.7 still reads without their `#` (with a warning).
-        Some(r @ ("declare" | "default" | "include")) => Tok::Directive(r.into()),
+        Some(r) if directives::without_hash(r) => Tok::Directive(r.into()),
         Some(r) => Tok::Reserved(r),
         None => Tok::Ident(w.into()),
     }

@@ -14,7 +14,7 @@ use std::rc::Rc;
 use std::sync::{Arc, Mutex};
 
 use super::lexer::{self, Tok, Token};
-use super::source::Span;
+use crate::diag::Span;
 
 /// Text the cache may hold, in bytes; past that it starts again empty (a bound for a
 /// long-lived process that loads many different files).

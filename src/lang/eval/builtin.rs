@@ -7,34 +7,93 @@ use super::cfmt;
 use super::random::RandomStream;
 use super::value::{Value, VecN};
 use super::{EResult, Evaluator};
+use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Arg, Expr};
-use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::Span;
 
-/// The signature of each function, for "takes 2 arguments" reports.
+/// POV-Ray's built-in functions, sorted: a reserved word that, followed by `(`, is a call. Each
+/// with the fewest and the most arguments it takes, for "takes 2 arguments" reports (an
+/// unsupported one takes any number: its call is reported as unsupported).
+pub(super) const BUILTINS: &[(&str, usize, usize)] = &[
+    ("abs", 1, 1),
+    ("acos", 1, 1),
+    ("acosh", 1, 1),
+    ("asc", 1, 1),
+    ("asin", 1, 1),
+    ("asinh", 1, 1),
+    ("atan", 1, 2),
+    ("atan2", 2, 2),
+    ("atanh", 1, 1),
+    ("bitwise_and", 2, MANY),
+    ("bitwise_or", 2, MANY),
+    ("bitwise_xor", 2, MANY),
+    ("ceil", 1, 1),
+    ("chr", 1, 1),
+    ("concat", 1, MANY),
+    ("cos", 1, 1),
+    ("cosh", 1, 1),
+    ("datetime", 1, 2),
+    ("defined", 1, 1),
+    ("degrees", 1, 1),
+    ("dimension_size", 2, 2),
+    ("dimensions", 1, 1),
+    ("div", 2, 2),
+    ("exp", 1, 1),
+    ("file_exists", 1, 1),
+    ("floor", 1, 1),
+    ("inside", 2, 2),
+    ("int", 1, 1),
+    ("ln", 1, 1),
+    ("log", 1, 1),
+    ("max", 1, MANY),
+    ("max_extent", 1, 1),
+    ("min", 1, MANY),
+    ("min_extent", 1, 1),
+    ("mod", 2, 2),
+    ("pow", 2, 2),
+    ("prod", 4, 4),
+    ("radians", 1, 1),
+    ("rand", 1, 1),
+    ("seed", 1, 1),
+    ("select", 3, 4),
+    ("sin", 1, 1),
+    ("sinh", 1, 1),
+    ("sqrt", 1, 1),
+    ("str", 3, 3),
+    ("strcmp", 2, 2),
+    ("strlen", 1, 1),
+    ("strlwr", 1, 1),
+    ("strupr", 1, 1),
+    ("substr", 3, 3),
+    ("sum", 4, 4),
+    ("tan", 1, 1),
+    ("tanh", 1, 1),
+    ("trace", 3, 4),
+    ("val", 1, 1),
+    ("vaxis_rotate", 3, 3),
+    ("vcross", 2, 2),
+    ("vdot", 2, 2),
+    ("vlength", 1, 1),
+    ("vnormalize", 1, 1),
+    ("vrotate", 2, 2),
+    ("vstr", 5, 5),
+    ("vturbulence", 0, MANY),
+];
+
+/// As many arguments as a call has.
+const MANY: usize = usize::MAX;
+
+/// Whether a reserved word names a built-in function.
+pub(super) fn is_builtin(word: &str) -> bool {
+    BUILTINS.binary_search_by(|(n, ..)| n.cmp(&word)).is_ok()
+}
+
+/// The fewest and the most arguments a built-in function takes.
 fn arity(name: &str) -> (usize, usize) {
-    match name {
-        "abs" | "sqrt" | "exp" | "ln" | "log" | "sin" | "cos" | "tan" | "asin" | "acos"
-        | "sinh" | "cosh" | "tanh" | "asinh" | "acosh" | "atanh" | "radians" | "degrees"
-        | "floor" | "ceil" | "int" | "vlength" | "vnormalize" | "strlen" | "strupr" | "strlwr"
-        | "chr" | "asc" | "val" | "defined" | "file_exists" | "dimensions" | "seed" | "rand" => {
-            (1, 1)
-        }
-        "atan" | "datetime" => (1, 2),
-        "pow" | "atan2" | "mod" | "div" | "vdot" | "vcross" | "vrotate" | "strcmp"
-        | "dimension_size" => (2, 2),
-        "bitwise_and" | "bitwise_or" | "bitwise_xor" => (2, usize::MAX),
-        "min" | "max" => (1, usize::MAX),
-        "select" => (3, 4),
-        "vaxis_rotate" | "str" | "substr" => (3, 3),
-        "vstr" => (5, 5),
-        "min_extent" | "max_extent" => (1, 1),
-        "inside" => (2, 2),
-        "trace" => (3, 4),
-        "sum" | "prod" => (4, 4),
-        "concat" => (1, usize::MAX),
-        _ => (0, usize::MAX),
+    match BUILTINS.binary_search_by(|(n, ..)| n.cmp(&name)) {
+        Ok(i) => (BUILTINS[i].1, BUILTINS[i].2),
+        Err(_) => (0, MANY),
     }
 }
 
@@ -55,7 +114,7 @@ impl Evaluator<'_> {
                 format!("{lo} or {hi}")
             };
             return Err(Diagnostic::error(
-                "prism::eval::function_arguments",
+                Code::EvalFunctionArguments,
                 format!("`{name}` takes {want} argument(s), found {}", args.len()),
             )
             .at(span, "this call"));
@@ -68,7 +127,7 @@ impl Evaluator<'_> {
                 }
                 let Arg::Expr(Expr::Ident(n, indices, _)) = &args[0] else {
                     return Err(Diagnostic::error(
-                        "prism::eval::function_arguments",
+                        Code::EvalFunctionArguments,
                         "`defined` takes a name",
                     )
                     .at(args[0].span(), "not a name"));
@@ -81,14 +140,14 @@ impl Evaluator<'_> {
             "sum" | "prod" => {
                 let Arg::Expr(Expr::Ident(var, idx, _)) = &args[0] else {
                     return Err(Diagnostic::error(
-                        "prism::eval::function_arguments",
+                        Code::EvalFunctionArguments,
                         format!("`{name}` takes a name first: {name}(I, start, end, expression)"),
                     )
                     .at(args[0].span(), "not a name"));
                 };
                 if !idx.is_empty() {
                     return Err(Diagnostic::error(
-                        "prism::eval::function_arguments",
+                        Code::EvalFunctionArguments,
                         format!("`{name}`'s counter is a plain name"),
                     )
                     .at(args[0].span(), "indexed"));
@@ -127,7 +186,7 @@ impl Evaluator<'_> {
                 return match self.arg_value(&args[0])? {
                     Value::Seed(stream) => Ok(Value::Float(stream.next_unit())),
                     other => Err(Diagnostic::error(
-                        "prism::eval::expected_seed",
+                        Code::EvalExpectedSeed,
                         format!("`rand` takes a random stream, found {}", other.kind()),
                     )
                     .at(args[0].span(), "not a stream from `seed`")
@@ -188,7 +247,7 @@ impl Evaluator<'_> {
                 let (a, b) = (self.farg(args, 0)?, self.farg(args, 1)?);
                 if b == 0.0 {
                     return Err(Diagnostic::error(
-                        "prism::eval::division_by_zero",
+                        Code::EvalDivisionByZero,
                         format!("`{name}` by zero"),
                     )
                     .at(args[1].span(), "this is zero")
@@ -242,7 +301,7 @@ impl Evaluator<'_> {
                 let v = self.varg(args, 0)?;
                 if v.length_squared() == 0.0 {
                     return Err(Diagnostic::error(
-                        "prism::eval::domain",
+                        Code::EvalDomain,
                         "`vnormalize` of a zero-length vector",
                     )
                     .at(args[0].span(), "this vector is <0, 0, 0>"));
@@ -262,7 +321,7 @@ impl Evaluator<'_> {
                 let deg = self.farg(args, 2)?;
                 if axis.length_squared() == 0.0 {
                     return Err(Diagnostic::error(
-                        "prism::eval::domain",
+                        Code::EvalDomain,
                         "`vaxis_rotate` about a zero-length axis",
                     )
                     .at(args[1].span(), "this axis is <0, 0, 0>"));
@@ -308,7 +367,7 @@ impl Evaluator<'_> {
                 let n = s.chars().count() as i64;
                 if start < 1 || len < 0 || start + len - 1 > n {
                     return Err(Diagnostic::error(
-                        "prism::eval::domain",
+                        Code::EvalDomain,
                         format!(
                             "`substr` from {start} for {len} is outside a string of {n} characters"
                         ),
@@ -367,7 +426,7 @@ impl Evaluator<'_> {
                     }
                     Value::Array(a) => {
                         return Err(Diagnostic::error(
-                            "prism::eval::domain",
+                            Code::EvalDomain,
                             format!("this array has dimensions 1 to {}", a.dims.len()),
                         )
                         .at(args[1].span(), "no such dimension"));
@@ -400,7 +459,7 @@ impl Evaluator<'_> {
             }
             other => {
                 return Err(Diagnostic::error(
-                    "prism::unsupported::function",
+                    Code::UnsupportedFunction,
                     format!("`{other}` is a POV-Ray function Prism does not support"),
                 )
                 .at(span, "not supported")
@@ -447,7 +506,7 @@ const MAX_STRING: usize = 1 << 24;
 
 fn long_string(span: Span) -> Diagnostic {
     Diagnostic::error(
-        "prism::limit::string",
+        Code::LimitString,
         format!("a string longer than {} MiB", MAX_STRING >> 20),
     )
     .at(span, "this call")
@@ -463,15 +522,30 @@ fn bool_f(b: bool) -> f64 {
 }
 
 fn domain(name: &str, x: f64, arg: &Arg, wants: &str) -> Diagnostic {
-    Diagnostic::error(
-        "prism::eval::domain",
-        format!("`{name}` of {x} is undefined"),
-    )
-    .at(arg.span(), format!("this is {x}"))
-    .help(format!("`{name}` takes {wants}"))
+    Diagnostic::error(Code::EvalDomain, format!("`{name}` of {x} is undefined"))
+        .at(arg.span(), format!("this is {x}"))
+        .help(format!("`{name}` takes {wants}"))
 }
 
 /// C's `(int)x` as a float: toward zero, and never -0 (POV-Ray's `int(-0.2)` prints `0`).
 fn c_int(x: f64) -> f64 {
     x.trunc() + 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn builtins_are_sorted_reserved_words_with_a_range_of_arguments() {
+        for w in BUILTINS.windows(2) {
+            assert!(w[0].0 < w[1].0, "{} before {}", w[0].0, w[1].0);
+        }
+        for &(name, lo, hi) in BUILTINS {
+            assert_eq!(crate::lang::keywords::reserved(name), Some(name));
+            assert!(lo <= hi, "{name}");
+            assert!(is_builtin(name));
+        }
+        assert!(!is_builtin("sphere"));
+    }
 }

@@ -11,10 +11,11 @@ use std::rc::Rc;
 
 use super::value::Value;
 use super::{EResult, Evaluator};
+use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::Element;
-use crate::lang::diagnostic::Diagnostic;
+use crate::lang::directives::opens;
 use crate::lang::lexer::{Tok, Token};
-use crate::lang::source::Span;
 
 /// Where tokens come from.
 pub(crate) struct Source {
@@ -91,14 +92,6 @@ pub(crate) struct Level {
     pub open: Span,
     /// Whether a builder has started reading it (`in_block`); a level nobody reads is skipped.
     pub entered: bool,
-}
-
-/// Directives that open a stretch closed by `#end`.
-fn opens(word: &str) -> bool {
-    matches!(
-        word,
-        "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro"
-    )
 }
 
 impl Evaluator<'_> {
@@ -192,7 +185,7 @@ impl Evaluator<'_> {
         while self.conds.last().is_some_and(|c| c.source >= index) {
             let c = self.conds.pop().expect("checked");
             let d = Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 "this directive has no `#end` before its file or macro ends",
             )
             .at(c.head, "never closed")
@@ -264,7 +257,7 @@ impl Evaluator<'_> {
                     // each pass, on the stack.
                     if self.directive_depth >= self.options.limits.max_depth {
                         return Err(Diagnostic::error(
-                            "prism::limit::depth",
+                            Code::LimitDepth,
                             format!(
                                 "directives nest more than {} deep inside other directives' values",
                                 self.options.limits.max_depth
@@ -306,13 +299,13 @@ impl Evaluator<'_> {
                 Ok(t.span)
             }
             Some(t) => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!("expected `{op}` {what}, found {}", describe_token(&t)),
             )
             .at(t.span, format!("`{op}` expected here"))
             .help(format!("write `{op}` {what}"))),
             None => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!("expected `{op}` {what}, found the end of the file"),
             )
             .at(self.end_of_input(), "the file ends here")
@@ -502,7 +495,7 @@ impl Evaluator<'_> {
             Some(l) if l.key == open && !l.entered => l.entered = true,
             _ => {
                 return Err(
-                    Diagnostic::error("prism::internal", "a block was read out of order")
+                    Diagnostic::error(Code::Internal, "a block was read out of order")
                         .at(open, "this block"),
                 );
             }
@@ -530,7 +523,7 @@ impl Evaluator<'_> {
                 Ok(())
             }
             Some(t) => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!("expected `{}`, found {}", level.close, describe_token(&t)),
             )
             .at(t.span, "more than the block takes")
@@ -539,7 +532,7 @@ impl Evaluator<'_> {
                 level.close
             ))),
             None => Err(
-                Diagnostic::error("prism::parse::syntax", "unexpected end of file")
+                Diagnostic::error(Code::ParseSyntax, "unexpected end of file")
                     .at(
                         level.open,
                         format!("this `{}` is never closed", opener(level.close)),
@@ -551,7 +544,7 @@ impl Evaluator<'_> {
 
     fn left_over(&self, el: &Element) -> Diagnostic {
         Diagnostic::error(
-            "prism::eval::unexpected",
+            Code::EvalUnexpected,
             format!(
                 "{} is left over at the end of the block",
                 super::build::describe(el)
@@ -603,7 +596,7 @@ fn opener(close: &str) -> &'static str {
 
 pub(super) fn unclosed(head: Span) -> Diagnostic {
     Diagnostic::error(
-        "prism::parse::syntax",
+        Code::ParseSyntax,
         "this directive has no `#end` before its file or macro ends",
     )
     .at(head, "never closed")

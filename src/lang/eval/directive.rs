@@ -12,21 +12,14 @@ use super::cursor::{Cond, OpenCond, SourceKind, describe_token, unclosed};
 use super::read::MacroArg;
 use super::value::{Array, Value, truthy};
 use super::{EResult, Evaluator};
+use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::*;
-use crate::lang::diagnostic::Diagnostic;
+use crate::lang::directives::{self, Directive as D};
 use crate::lang::lexer::{Tok, Token};
-use crate::lang::source::Span;
 
 /// The most elements an array may hold (each takes 48 bytes).
 const MAX_ARRAY: usize = 4_000_000;
-
-/// Directives POV-Ray has that Prism does not.
-const UNSUPPORTED_DIRECTIVES: &[&str] = &["statistics", "render"];
-const DIRECTIVES: &[&str] = &[
-    "declare", "local", "undef", "if", "ifdef", "ifndef", "elseif", "else", "end", "while", "for",
-    "switch", "case", "range", "break", "macro", "include", "version", "debug", "warning", "error",
-    "default", "fopen", "fclose", "read", "write",
-];
 
 impl Evaluator<'_> {
     /// Runs the directive whose `#word` token was just read.
@@ -38,7 +31,7 @@ impl Evaluator<'_> {
         if !self.source_text(head).starts_with('#') {
             self.warn(
                 Diagnostic::warning(
-                    "prism::compat::directive_without_hash",
+                    Code::CompatDirectiveWithoutHash,
                     format!("`{word}` without `#` is POV-Ray 2's syntax"),
                 )
                 .at(head, format!("read as `#{word}`"))
@@ -48,12 +41,7 @@ impl Evaluator<'_> {
             );
         }
         let r = self.run_directive(word, head);
-        if r.is_err()
-            && matches!(
-                &**word,
-                "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro"
-            )
-        {
+        if r.is_err() && directives::opens(word) {
             // A directive whose head is wrong: its body is not read either.
             let _ = self.skip_to(&["end"]);
         }
@@ -61,73 +49,8 @@ impl Evaluator<'_> {
     }
 
     fn run_directive(&mut self, word: &Rc<str>, head: Span) -> EResult<()> {
-        match &**word {
-            "declare" => self.declare(false, head),
-            "local" => self.declare(true, head),
-            "undef" => {
-                let name = self.directive_name("#undef")?;
-                self.scopes.undef(&name.text);
-                Ok(())
-            }
-            "if" => {
-                let c = self.paren_condition("#if")?;
-                self.branch(c, head)
-            }
-            "ifdef" | "ifndef" => {
-                let target = self.paren_lvalue(word)?;
-                let defined = self.is_defined(&target)?;
-                self.branch(defined == (&**word == "ifdef"), head)
-            }
-            "elseif" | "else" => self.else_branch(word, head),
-            "end" => self.end(head),
-            "while" => self.while_loop(head),
-            "for" => self.for_loop(head),
-            "switch" => self.switch(head),
-            "case" | "range" => self.case_fall_through(word, head),
-            "break" => self.break_out(head),
-            "macro" => self.define_macro(head),
-            "include" => self.include(head),
-            "version" => {
-                let e = self.parse_expr()?;
-                let v = self.float(&e, "the version")?;
-                self.optional_semicolon();
-                self.scene.settings.language_version = Some(v);
-                Ok(())
-            }
-            "debug" | "warning" | "error" => {
-                let e = self.parse_expr()?;
-                let s = self.string(&e, "the message")?;
-                match &**word {
-                    "debug" => {
-                        if self.options.echo_debug {
-                            eprint!("{s}");
-                        }
-                        self.debug_output.push_str(&s);
-                        Ok(())
-                    }
-                    "warning" => {
-                        self.warn(
-                            Diagnostic::warning(
-                                "prism::directive::warning",
-                                s.trim_end().to_string(),
-                            )
-                            .at(head, "#warning"),
-                        );
-                        Ok(())
-                    }
-                    _ => Err(Diagnostic::error(
-                        "prism::directive::error_directive",
-                        s.trim_end().to_string(),
-                    )
-                    .at(head, "the scene stopped here with #error")),
-                }
-            }
-            "default" => self.default_directive(head),
-            "fopen" => self.fopen(head),
-            "fclose" => self.fclose(head),
-            "read" => self.read_directive(head),
-            "write" => self.write_directive(head),
-            w if self.scopes.is_defined(w) => {
+        let Some(directive) = directives::lookup(word).and_then(|e| e.runs) else {
+            if directives::lookup(word).is_none() && self.scopes.is_defined(word) {
                 // POV-Ray reads a `#` before a word that is no directive as nothing: `#S` is
                 // the name `S` (the lexer drops it before a keyword).
                 let t = Token {
@@ -135,15 +58,77 @@ impl Evaluator<'_> {
                     span: head,
                 };
                 self.push_source(Rc::from([t]), 0, 1, super::cursor::SourceKind::Splice);
+                return Ok(());
+            }
+            // POV-Ray's message streams take a string (`#render "text"`): read with it.
+            if matches!(self.raw_peek().map(|t| &t.tok), Some(Tok::Str(_))) {
+                self.raw_advance();
+            }
+            return Err(unknown_directive(word, head));
+        };
+        match directive {
+            D::Declare => self.declare(false, head),
+            D::Local => self.declare(true, head),
+            D::Undef => {
+                let name = self.directive_name("#undef")?;
+                self.scopes.undef(&name.text);
                 Ok(())
             }
-            _ => {
-                // POV-Ray's message streams take a string (`#render "text"`): read with it.
-                if matches!(self.raw_peek().map(|t| &t.tok), Some(Tok::Str(_))) {
-                    self.raw_advance();
-                }
-                Err(unknown_directive(word, head))
+            D::If => {
+                let c = self.paren_condition("#if")?;
+                self.branch(c, head)
             }
+            D::Ifdef | D::Ifndef => {
+                let target = self.paren_lvalue(word)?;
+                let defined = self.is_defined(&target)?;
+                self.branch(defined == (directive == D::Ifdef), head)
+            }
+            D::Elseif | D::Else => self.else_branch(word, head),
+            D::End => self.end(head),
+            D::While => self.while_loop(head),
+            D::For => self.for_loop(head),
+            D::Switch => self.switch(head),
+            D::Case | D::Range => self.case_fall_through(word, head),
+            D::Break => self.break_out(head),
+            D::Macro => self.define_macro(head),
+            D::Include => self.include(head),
+            D::Version => {
+                let e = self.parse_expr()?;
+                let v = self.float(&e, "the version")?;
+                self.optional_semicolon();
+                self.scene.settings.language_version = Some(v);
+                Ok(())
+            }
+            D::Debug | D::Warning | D::Error => {
+                let e = self.parse_expr()?;
+                let s = self.string(&e, "the message")?;
+                match directive {
+                    D::Debug => {
+                        if self.options.echo_debug {
+                            eprint!("{s}");
+                        }
+                        self.debug_output.push_str(&s);
+                        Ok(())
+                    }
+                    D::Warning => {
+                        self.warn(
+                            Diagnostic::warning(Code::DirectiveWarning, s.trim_end().to_string())
+                                .at(head, "#warning"),
+                        );
+                        Ok(())
+                    }
+                    _ => Err(Diagnostic::error(
+                        Code::DirectiveErrorDirective,
+                        s.trim_end().to_string(),
+                    )
+                    .at(head, "the scene stopped here with #error")),
+                }
+            }
+            D::Default => self.default_directive(head),
+            D::Fopen => self.fopen(head),
+            D::Fclose => self.fclose(head),
+            D::Read => self.read_directive(head),
+            D::Write => self.write_directive(head),
         }
     }
 
@@ -173,7 +158,7 @@ impl Evaluator<'_> {
                 reserved: true,
             }),
             Some(t) => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!(
                     "expected a name after `{what}`, found {}",
                     describe_token(&t)
@@ -182,7 +167,7 @@ impl Evaluator<'_> {
             .at(t.span, "a name is expected here")
             .help(format!("write `{what} Name`"))),
             None => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!("expected a name after `{what}`, found the end of the file"),
             )
             .at(self.end_of_input(), "the file ends here")),
@@ -299,7 +284,7 @@ impl Evaluator<'_> {
                     Some(Value::Float(f)) => f,
                     Some(other) => {
                         return Err(Diagnostic::error(
-                            "prism::eval::type",
+                            Code::EvalType,
                             format!("the `#for` variable `{var}` became {}", other.kind()),
                         )
                         .at(c.head, "this loop")
@@ -307,7 +292,7 @@ impl Evaluator<'_> {
                     }
                     None => {
                         return Err(Diagnostic::error(
-                            "prism::eval::undeclared",
+                            Code::EvalUndeclared,
                             format!("the `#for` variable `{var}` was undefined inside its loop"),
                         )
                         .at(c.head, "this loop"));
@@ -357,7 +342,7 @@ impl Evaluator<'_> {
             let v = self.float(&s, "the loop's step")?;
             if v == 0.0 {
                 return Err(Diagnostic::error(
-                    "prism::directive::zero_step",
+                    Code::DirectiveZeroStep,
                     "a `#for` loop's step cannot be 0",
                 )
                 .at(s.span(), "this step")
@@ -501,7 +486,7 @@ impl Evaluator<'_> {
             return Ok(());
         }
         Err(Diagnostic::error(
-            "prism::directive::break_outside",
+            Code::DirectiveBreakOutside,
             "`#break` outside a `#switch`, `#while` or `#for`",
         )
         .at(head, "nothing to break out of")
@@ -528,7 +513,7 @@ impl Evaluator<'_> {
             let end = self.end_of_input();
             let span = self.raw_peek().map_or(end, |t| t.span);
             return Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!("expected `=` after `{what} {}`", target.name.text),
             )
             .at(span, "`=` expected here")
@@ -596,7 +581,7 @@ impl Evaluator<'_> {
             .join(", ");
         self.warn(
             Diagnostic::warning(
-                "prism::compat::unsupported_declaration",
+                Code::CompatUnsupportedDeclaration,
                 format!(
                     "`{}` uses {list}, which Prism does not support: it is an error only where it is used",
                     target.name.text
@@ -621,7 +606,7 @@ impl Evaluator<'_> {
     fn decl_value(&mut self, head: Span) -> EResult<Value> {
         let Some(t) = self.token_peek()? else {
             return Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 "expected a value after `=`, found the end of the file",
             )
             .at(head, "this declaration"));
@@ -666,7 +651,7 @@ impl Evaluator<'_> {
             }
             Some(Element::Expr(e)) => self.eval(&e),
             Some(el) => Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 format!(
                     "expected a value after `=`, found {}",
                     super::build::describe(&el)
@@ -677,7 +662,7 @@ impl Evaluator<'_> {
             None => {
                 let span = self.end_span();
                 Err(Diagnostic::error(
-                    "prism::parse::syntax",
+                    Code::ParseSyntax,
                     "expected a value after `=`",
                 )
                 .at(span, "a value is expected here")
@@ -703,7 +688,7 @@ impl Evaluator<'_> {
             self.expect_op("]", "to close the array's size")?;
             if !(1.0..=MAX_ARRAY as f64).contains(&n) {
                 return Err(Diagnostic::error(
-                    "prism::eval::array_size",
+                    Code::EvalArraySize,
                     format!("an array size must be at least 1, found {n}"),
                 )
                 .at(d.span(), "this size"));
@@ -713,7 +698,7 @@ impl Evaluator<'_> {
         if dims.is_empty() {
             let at = self.end_span();
             return Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 "expected the array's size in brackets",
             )
             .at(at, "`[size]` expected here")
@@ -725,7 +710,7 @@ impl Evaluator<'_> {
             .filter(|&t| t <= MAX_ARRAY);
         let Some(total) = total else {
             return Err(
-                Diagnostic::error("prism::eval::array_size", "this array is too large")
+                Diagnostic::error(Code::EvalArraySize, "this array is too large")
                     .at(span, "this array")
                     .help(format!("arrays hold at most {MAX_ARRAY} elements")),
             );
@@ -770,7 +755,7 @@ impl Evaluator<'_> {
                 *closed = true;
                 if count != dims[level] {
                     return Err(Diagnostic::error(
-                        "prism::eval::array_init",
+                        Code::EvalArrayInit,
                         format!(
                             "this array level has {count} elements, but its size is {}",
                             dims[level]
@@ -791,7 +776,7 @@ impl Evaluator<'_> {
                 if !self.next_token_is("{")? {
                     let span = self.end_span();
                     return Err(Diagnostic::error(
-                        "prism::eval::array_init",
+                        Code::EvalArrayInit,
                         "this array needs a nested `{ ... }` here",
                     )
                     .at(span, "a value where a row is expected"));
@@ -801,7 +786,7 @@ impl Evaluator<'_> {
                 if self.next_token_is("{")? {
                     let t = self.token_peek()?.expect("peeked");
                     return Err(Diagnostic::error(
-                        "prism::eval::array_init",
+                        Code::EvalArrayInit,
                         "too many levels of braces for this array",
                     )
                     .at(t.span, "here"));
@@ -811,7 +796,7 @@ impl Evaluator<'_> {
                     Some(Element::Expr(e)) => self.eval(&e)?,
                     Some(el) => {
                         return Err(Diagnostic::error(
-                            "prism::parse::syntax",
+                            Code::ParseSyntax,
                             format!(
                                 "expected an array element, found {}",
                                 super::build::describe(&el)
@@ -822,25 +807,24 @@ impl Evaluator<'_> {
                     None => {
                         let span = self.end_span();
                         return Err(Diagnostic::error(
-                            "prism::parse::syntax",
+                            Code::ParseSyntax,
                             "expected an array element",
                         )
                         .at(span, "a value is expected here"));
                     }
                 };
                 if out.len() >= MAX_ARRAY {
-                    return Err(Diagnostic::error(
-                        "prism::eval::array_size",
-                        "this array is too large",
-                    )
-                    .at(open, "this array"));
+                    return Err(
+                        Diagnostic::error(Code::EvalArraySize, "this array is too large")
+                            .at(open, "this array"),
+                    );
                 }
                 out.push(v);
             }
             count += 1;
             if count > dims[level] {
                 return Err(Diagnostic::error(
-                    "prism::eval::array_init",
+                    Code::EvalArrayInit,
                     format!(
                         "this array level has more than its {} elements",
                         dims[level]
@@ -898,12 +882,11 @@ impl Evaluator<'_> {
                 Some(t) if t.is_op("}") => depth -= 1,
                 Some(_) => {}
                 None => {
-                    return Err(Diagnostic::error(
-                        "prism::parse::syntax",
-                        "unexpected end of file",
-                    )
-                    .at(open, "this `{` is never closed")
-                    .help("add the missing `}`"));
+                    return Err(
+                        Diagnostic::error(Code::ParseSyntax, "unexpected end of file")
+                            .at(open, "this `{` is never closed")
+                            .help("add the missing `}`"),
+                    );
                 }
             }
         }
@@ -961,7 +944,7 @@ impl Evaluator<'_> {
         let name = self.string(&e, "the include file's name")?;
         if self.include_depth >= self.options.limits.max_depth {
             return Err(Diagnostic::error(
-                "prism::limit::depth",
+                Code::LimitDepth,
                 format!(
                     "include files nest more than {} deep",
                     self.options.limits.max_depth
@@ -1016,7 +999,7 @@ impl Evaluator<'_> {
                     }
                     other => {
                         return Err(Diagnostic::error(
-                            "prism::eval::unexpected",
+                            Code::EvalUnexpected,
                             "`#default` takes `texture`, `pigment` or `finish` blocks",
                         )
                         .at(other.span(), "not one of those"));
@@ -1035,7 +1018,7 @@ impl Evaluator<'_> {
         let name = &target.name;
         if name.reserved {
             return Err(Diagnostic::error(
-                "prism::eval::reserved_name",
+                Code::EvalReservedName,
                 format!("`{}` is a reserved word and cannot be declared", name.text),
             )
             .at(name.span, "reserved word")
@@ -1060,7 +1043,7 @@ impl Evaluator<'_> {
         let mut current = slot.borrow_mut();
         let Value::Array(arr) = &mut *current else {
             return Err(Diagnostic::error(
-                "prism::eval::not_an_array",
+                Code::EvalNotAnArray,
                 format!("`{}` is {}, not an array", name.text, current.kind()),
             )
             .at(name.span, "indexed here"));
@@ -1106,7 +1089,7 @@ impl Evaluator<'_> {
         self.iterations += 1;
         if self.iterations > self.options.limits.max_iterations {
             return Err(Diagnostic::error(
-                "prism::limit::iterations",
+                Code::LimitIterations,
                 format!(
                     "the scene's loops ran more than {} iterations",
                     self.options.limits.max_iterations
@@ -1141,7 +1124,7 @@ impl Evaluator<'_> {
     ) -> EResult<(usize, Vec<super::cursor::ElementRef>)> {
         if self.macro_depth >= self.options.limits.max_depth {
             return Err(Diagnostic::error(
-                "prism::limit::depth",
+                Code::LimitDepth,
                 format!(
                     "macro calls nest more than {} deep",
                     self.options.limits.max_depth
@@ -1152,7 +1135,7 @@ impl Evaluator<'_> {
         }
         if args.len() > def.params.len() {
             return Err(Diagnostic::error(
-                "prism::eval::macro_arguments",
+                Code::EvalMacroArguments,
                 format!(
                     "macro `{}` takes {} argument{}, found {}",
                     def.name.text,
@@ -1166,7 +1149,7 @@ impl Evaluator<'_> {
         }
         if let Some(missing) = def.params[args.len()..].iter().find(|p| !p.optional) {
             return Err(Diagnostic::error(
-                "prism::eval::macro_arguments",
+                Code::EvalMacroArguments,
                 format!(
                     "macro `{}` needs its `{}` argument",
                     def.name.text, missing.name.text
@@ -1228,11 +1211,11 @@ impl Evaluator<'_> {
 
     pub(super) fn undeclared(&self, name: &Name) -> Diagnostic {
         let mut d = Diagnostic::error(
-            "prism::eval::undeclared",
+            Code::EvalUndeclared,
             format!("`{}` is not declared", name.text),
         )
         .at(name.span, "unknown name");
-        if let Some(s) = super::suggest(&name.text, self.scopes.names()) {
+        if let Some(s) = crate::diag::suggest(&name.text, self.scopes.names()) {
             d = d.help(format!("did you mean `{s}`?"));
         } else {
             d = d.help("declare it first with `#declare Name = ...;`, or check the spelling (names are case-sensitive)");
@@ -1271,7 +1254,7 @@ fn flat_index<T: std::fmt::Debug>(
 ) -> EResult<usize> {
     if indices.len() != dims.len() {
         return Err(Diagnostic::error(
-            "prism::eval::array_index",
+            Code::EvalArrayIndex,
             format!(
                 "this array has {} dimension{}, indexed with {}",
                 dims.len(),
@@ -1285,7 +1268,7 @@ fn flat_index<T: std::fmt::Debug>(
     for (&i, &n) in indices.iter().zip(dims) {
         if i < 0 || i as usize >= n {
             return Err(Diagnostic::error(
-                "prism::eval::array_index",
+                Code::EvalArrayIndex,
                 format!("index {i} is outside the array (0 to {})", n - 1),
             )
             .at(span, "indexed here")
@@ -1297,9 +1280,9 @@ fn flat_index<T: std::fmt::Debug>(
 }
 
 fn unknown_directive(name: &str, span: Span) -> Diagnostic {
-    if UNSUPPORTED_DIRECTIVES.contains(&name) {
+    if directives::is_unsupported(name) {
         return Diagnostic::error(
-            "prism::unsupported::directive",
+            Code::UnsupportedDirective,
             format!("`#{}` is a POV-Ray directive Prism does not support", name),
         )
         .at(span, "not supported")
@@ -1307,11 +1290,11 @@ fn unknown_directive(name: &str, span: Span) -> Diagnostic {
         .help("see docs/porting.md for what Prism supports");
     }
     let mut d = Diagnostic::error(
-        "prism::parse::unknown_directive",
+        Code::ParseUnknownDirective,
         format!("unknown directive `#{}`", name),
     )
     .at(span, "no such directive");
-    if let Some(s) = super::suggest(name, DIRECTIVES.iter().copied()) {
+    if let Some(s) = crate::diag::suggest(name, directives::supported_words()) {
         d = d.help(format!("did you mean `#{s}`?"));
     }
     d
@@ -1320,9 +1303,27 @@ fn unknown_directive(name: &str, span: Span) -> Diagnostic {
 /// `#else`, `#end`, ... with nothing open that it could close or continue.
 fn stray(word: &str, span: Span) -> Diagnostic {
     Diagnostic::error(
-        "prism::parse::syntax",
+        Code::ParseSyntax,
         format!("`#{word}` without an open directive"),
     )
     .at(span, "nothing to end or continue here")
     .help("`#else`, `#elseif` and `#end` close an `#if`, `#ifdef`, `#while`, `#for`, `#switch` or `#macro`")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_unsupported_directive_is_reported_as_a_feature_by_its_word() {
+        let span = Span::new(0, 0, 1);
+        for e in directives::DIRECTIVES.iter().filter(|e| e.runs.is_none()) {
+            let d = unknown_directive(e.word, span);
+            assert_eq!(d.code, Code::UnsupportedDirective, "{}", e.word);
+            assert_eq!(d.feature.as_deref(), Some(&*format!("#{}", e.word)));
+        }
+        let d = unknown_directive("whille", span);
+        assert_eq!(d.code, Code::ParseUnknownDirective);
+        assert_eq!(d.help.as_deref(), Some("did you mean `#while`?"));
+    }
 }

@@ -23,10 +23,10 @@ use super::cfmt::format_g;
 use super::cursor::describe_token;
 use super::value::{Value, VecN};
 use super::{EResult, Evaluator};
+use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{LValue, Name};
-use crate::lang::diagnostic::Diagnostic;
 use crate::lang::lexer::{Tok, Token};
-use crate::lang::source::Span;
 
 /// An open file, as the value of its name.
 #[derive(Debug)]
@@ -99,7 +99,7 @@ impl DataFile {
             }
             if !(2..=5).contains(&parts.len()) {
                 return Err(Diagnostic::error(
-                    "prism::io::read_item",
+                    Code::IoReadItem,
                     format!(
                         "a vector in a data file has 2 to 5 components, not {}",
                         parts.len()
@@ -157,7 +157,7 @@ fn bad_item(t: Option<&Token>, near: Span, wanted: &str) -> Diagnostic {
         None => ("the end of the file".to_string(), near),
     };
     Diagnostic::error(
-        "prism::io::read_item",
+        Code::IoReadItem,
         format!("expected {wanted} in the data file, found {found}"),
     )
     .at(span, "here")
@@ -191,7 +191,7 @@ impl Evaluator<'_> {
             }) => m,
             Some(t) => {
                 return Err(Diagnostic::error(
-                    "prism::parse::syntax",
+                    Code::ParseSyntax,
                     format!(
                         "expected `read`, `write` or `append` after the file name, found {}",
                         describe_token(&t)
@@ -202,7 +202,7 @@ impl Evaluator<'_> {
             }
             None => {
                 return Err(Diagnostic::error(
-                    "prism::parse::syntax",
+                    Code::ParseSyntax,
                     "expected `read`, `write` or `append` after the file name, found the end of the file",
                 )
                 .at(self.end_of_input(), "the file ends here"));
@@ -264,7 +264,7 @@ impl Evaluator<'_> {
         let file = self.file_value(&name)?;
         if !file.is_reading() {
             return Err(Diagnostic::error(
-                "prism::io::mode",
+                Code::IoMode,
                 format!("`{}` is open for writing, not reading", name.text),
             )
             .at(name.span, "this file")
@@ -278,7 +278,7 @@ impl Evaluator<'_> {
         self.expect_op(")", "to close `#read`")?;
         if targets.is_empty() {
             return Err(Diagnostic::error(
-                "prism::parse::syntax",
+                Code::ParseSyntax,
                 "`#read` names no variable to read into",
             )
             .at(head, "this #read")
@@ -327,7 +327,7 @@ impl Evaluator<'_> {
                 }
                 other => {
                     return Err(Diagnostic::error(
-                        "prism::eval::type_mismatch",
+                        Code::EvalTypeMismatch,
                         format!(
                             "`#write` writes strings, floats and vectors, not {}",
                             other.kind()
@@ -343,7 +343,7 @@ impl Evaluator<'_> {
             State::Writing { text, .. } => {
                 if text.len() + out.len() > MAX_WRITTEN {
                     return Err(Diagnostic::error(
-                        "prism::limit::file_size",
+                        Code::LimitFileSize,
                         format!(
                             "the scene writes more than {} MB to `{}`",
                             MAX_WRITTEN >> 20,
@@ -356,7 +356,7 @@ impl Evaluator<'_> {
                 Ok(())
             }
             _ => Err(Diagnostic::error(
-                "prism::io::mode",
+                Code::IoMode,
                 format!("`{}` is open for reading, not writing", name.text),
             )
             .at(name.span, "this file")
@@ -396,7 +396,7 @@ impl Evaluator<'_> {
             .at(name.span, "this file")),
             Some(v) => Err(not_a_file(name, &v)),
             None => Err(Diagnostic::error(
-                "prism::io::not_open",
+                Code::IoNotOpen,
                 format!("`{}` is not an open file", name.text),
             )
             .at(name.span, "this name")
@@ -434,7 +434,7 @@ impl Evaluator<'_> {
         })
         .map_err(|e| io_error(&path, &e, span))?;
         let file_name = path.file_name().ok_or_else(|| {
-            Diagnostic::error("prism::io::write", format!("`{name}` does not name a file"))
+            Diagnostic::error(Code::IoWrite, format!("`{name}` does not name a file"))
                 .at(span, "this name")
         })?;
         let target = canon_dir.join(file_name);
@@ -442,7 +442,7 @@ impl Evaluator<'_> {
             Ok(target)
         } else {
             Err(Diagnostic::error(
-                "prism::io::refused_path",
+                Code::IoRefusedPath,
                 format!("the scene may not write `{name}`"),
             )
             .at(span, "refused")
@@ -459,7 +459,7 @@ const MAX_WRITTEN: usize = 256 << 20;
 
 fn not_a_file(name: &Name, v: &Value) -> Diagnostic {
     Diagnostic::error(
-        "prism::eval::type_mismatch",
+        Code::EvalTypeMismatch,
         format!("`{}` is {}, not a file", name.text, v.kind()),
     )
     .at(name.span, "this name")
@@ -468,7 +468,7 @@ fn not_a_file(name: &Name, v: &Value) -> Diagnostic {
 
 fn io_error(path: &Path, e: &std::io::Error, span: Span) -> Diagnostic {
     Diagnostic::error(
-        "prism::io::write",
+        Code::IoWrite,
         format!("cannot write `{}`: {e}", path.display()),
     )
     .at(span, "this file")

@@ -27,10 +27,11 @@ use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use std::sync::Arc;
 
+use crate::diag::Code;
+use crate::diag::{Diagnostic, TraceStep};
+use crate::diag::{SourceMap, Span};
 use crate::lang::ast::Element;
-use crate::lang::diagnostic::{Diagnostic, TraceStep};
 use crate::lang::lexer::Token;
-use crate::lang::source::{SourceMap, Span};
 use crate::scene::Scene;
 
 pub use build::CameraSpec;
@@ -141,7 +142,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
                     return Err(LoadFailure {
                         diagnostics: vec![
                             Diagnostic::error(
-                                "prism::io::read_scene",
+                                Code::IoReadScene,
                                 format!("cannot read scene file `{name}`: {e}"),
                             )
                             .help("check the path and that the file is readable text"),
@@ -164,7 +165,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
         Ok(handle) => handle.join().unwrap_or_else(|_| {
             Err(LoadFailure {
                 diagnostics: vec![Diagnostic::error(
-                    "prism::internal",
+                    Code::Internal,
                     "the interpreter stopped unexpectedly",
                 )],
                 sources: SourceMap::new(),
@@ -173,7 +174,7 @@ pub fn load(input: Input<'_>, options: &LoadOptions) -> Result<Loaded, LoadFailu
         }),
         Err(e) => Err(LoadFailure {
             diagnostics: vec![Diagnostic::error(
-                "prism::internal",
+                Code::Internal,
                 format!("cannot start the interpreter: {e}"),
             )],
             sources: SourceMap::new(),
@@ -261,7 +262,7 @@ pub(crate) struct Evaluator<'s> {
     /// How many sources were open where the current statement's first token stood.
     statement_depth: Option<usize>,
     /// The warnings given so far, by code and place.
-    warned: std::collections::HashSet<(&'static str, Option<Span>)>,
+    warned: std::collections::HashSet<(Code, Option<Span>)>,
     diagnostics: Vec<Diagnostic>,
     error_count: usize,
     scene: Scene,
@@ -360,9 +361,9 @@ impl<'s> Evaluator<'s> {
                     }
                 }
                 Err(d) => {
-                    let fatal = d.code == "prism::limit::iterations"
-                        || d.code == "prism::limit::depth"
-                        || d.code == "prism::directive::error_directive";
+                    let fatal = d.code == Code::LimitIterations
+                        || d.code == Code::LimitDepth
+                        || d.code == Code::DirectiveErrorDirective;
                     self.report(d);
                     if fatal {
                         break;
@@ -427,7 +428,7 @@ impl<'s> Evaluator<'s> {
 
     fn warn(&mut self, d: Diagnostic) {
         let mut d = d;
-        d.severity = crate::lang::diagnostic::Severity::Warning;
+        d.severity = crate::diag::Severity::Warning;
         self.report(d);
     }
 
@@ -468,7 +469,7 @@ impl<'s> Evaluator<'s> {
         self.objects_created = self.objects_created.saturating_add(n);
         if self.objects_created > self.options.limits.max_objects {
             return Err(Diagnostic::error(
-                "prism::limit::objects",
+                Code::LimitObjects,
                 format!(
                     "the scene creates more than {} objects",
                     self.options.limits.max_objects
@@ -521,7 +522,7 @@ impl<'s> Evaluator<'s> {
             return Ok(Resolved::Library(text));
         }
         Err(
-            Diagnostic::error("prism::io::not_found", format!("cannot find `{name}`"))
+            Diagnostic::error(Code::IoNotFound, format!("cannot find `{name}`"))
                 .at(span, "this file")
                 .help(format!(
                     "searched {} and Prism's bundled library; add a folder with --include-path or {}",
@@ -534,7 +535,7 @@ impl<'s> Evaluator<'s> {
     fn check_allowed(&self, path: &Path, span: Span) -> EResult<()> {
         let canon = std::fs::canonicalize(path).map_err(|e| {
             Diagnostic::error(
-                "prism::io::read",
+                Code::IoRead,
                 format!("cannot read `{}`: {e}", path.display()),
             )
             .at(span, "this file")
@@ -543,7 +544,7 @@ impl<'s> Evaluator<'s> {
             Ok(())
         } else {
             Err(Diagnostic::error(
-                "prism::io::refused_path",
+                Code::IoRefusedPath,
                 format!("`{}` is outside the folders this scene may read", canon.display()),
             )
             .at(span, "refused")
@@ -561,12 +562,9 @@ impl<'s> Evaluator<'s> {
         let (path, text): (PathBuf, Arc<str>) = match resolved {
             Resolved::File(p) => {
                 let text = read_text(&p).map_err(|e| {
-                    Diagnostic::error(
-                        "prism::io::read",
-                        format!("cannot read `{}`: {e}", p.display()),
-                    )
-                    .at(span, "this file")
-                    .help("the file must be readable UTF-8 text")
+                    Diagnostic::error(Code::IoRead, format!("cannot read `{}`: {e}", p.display()))
+                        .at(span, "this file")
+                        .help("the file must be readable UTF-8 text")
                 })?;
                 (p, text.into())
             }
@@ -596,56 +594,4 @@ pub(crate) fn read_text(p: &Path) -> std::io::Result<String> {
 pub(crate) enum Resolved {
     File(PathBuf),
     Library(&'static str),
-}
-
-/// Levenshtein distance, for "did you mean".
-pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    let mut cur = vec![0; b.len() + 1];
-    for (i, ca) in a.chars().enumerate() {
-        cur[0] = i + 1;
-        for (j, &cb) in b.iter().enumerate() {
-            let cost = usize::from(ca != cb);
-            cur[j + 1] = (prev[j] + cost).min(prev[j + 1] + 1).min(cur[j] + 1);
-        }
-        std::mem::swap(&mut prev, &mut cur);
-    }
-    prev[b.len()]
-}
-
-/// The closest of `candidates` to `word`, if close enough to be a likely typo.
-pub(crate) fn suggest<'a>(
-    word: &str,
-    candidates: impl IntoIterator<Item = &'a str>,
-) -> Option<&'a str> {
-    let limit = (word.chars().count() / 3).clamp(1, 3);
-    candidates
-        .into_iter()
-        .filter(|c| *c != word)
-        .map(|c| (edit_distance(word, c), c))
-        .filter(|(d, _)| *d <= limit)
-        .min_by_key(|(d, c)| (*d, c.len()))
-        .map(|(_, c)| c)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn edit_distance_counts_single_edits() {
-        assert_eq!(edit_distance("phong_sise", "phong_size"), 1);
-        assert_eq!(edit_distance("sphere", "sphere"), 0);
-        assert_eq!(edit_distance("", "abc"), 3);
-    }
-
-    #[test]
-    fn suggestion_is_the_nearest_close_word() {
-        assert_eq!(
-            suggest("phong_sise", ["phong", "phong_size", "specular"]),
-            Some("phong_size")
-        );
-        assert_eq!(suggest("zzzzzz", ["phong", "specular"]), None);
-    }
 }

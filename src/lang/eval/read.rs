@@ -7,85 +7,19 @@
 
 use std::rc::Rc;
 
+use super::builtin::is_builtin;
 use super::cursor::{SourceKind, describe_token};
 use super::value::Value;
 use super::{EResult, Evaluator};
+use crate::diag::Span;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::*;
-use crate::lang::diagnostic::Diagnostic;
 use crate::lang::lexer::{Tok, Token};
-use crate::lang::source::Span;
 
 /// Most operators in one expression.
 const MAX_OPERATORS: usize = 100_000;
 /// Deepest nesting of brackets and signs in one expression.
 const MAX_NESTING: usize = 256;
-
-/// POV-Ray's built-in functions: a reserved word that, followed by `(`, is a call.
-const BUILTINS: &[&str] = &[
-    "abs",
-    "acos",
-    "acosh",
-    "asc",
-    "asin",
-    "asinh",
-    "atan",
-    "atan2",
-    "atanh",
-    "bitwise_and",
-    "bitwise_or",
-    "bitwise_xor",
-    "ceil",
-    "chr",
-    "concat",
-    "cos",
-    "cosh",
-    "datetime",
-    "defined",
-    "degrees",
-    "dimension_size",
-    "dimensions",
-    "div",
-    "exp",
-    "file_exists",
-    "floor",
-    "inside",
-    "int",
-    "ln",
-    "log",
-    "max",
-    "max_extent",
-    "min",
-    "min_extent",
-    "mod",
-    "pow",
-    "prod",
-    "radians",
-    "rand",
-    "seed",
-    "select",
-    "sin",
-    "sinh",
-    "sqrt",
-    "str",
-    "strcmp",
-    "strlen",
-    "strlwr",
-    "strupr",
-    "substr",
-    "sum",
-    "tan",
-    "tanh",
-    "trace",
-    "val",
-    "vaxis_rotate",
-    "vcross",
-    "vdot",
-    "vlength",
-    "vnormalize",
-    "vrotate",
-    "vstr",
-    "vturbulence",
-];
 
 fn constant(s: &str) -> Option<Constant> {
     Some(match s {
@@ -351,12 +285,14 @@ impl Evaluator<'_> {
                     self.raw_advance();
                     self.open_level("}", span.to(open), open);
                     let mut d = Diagnostic::error(
-                        "prism::parse::unknown_block",
+                        Code::ParseUnknownBlock,
                         format!("`{name}` is not a keyword that opens a block"),
                     )
                     .at(span, "unknown block keyword");
-                    d = match super::suggest(name, crate::lang::keywords::RESERVED.iter().copied())
-                    {
+                    d = match crate::diag::suggest(
+                        name,
+                        crate::lang::keywords::RESERVED.iter().copied(),
+                    ) {
                         Some(s) => d.help(format!("did you mean `{s}`?")),
                         None => d.help(
                             "a block starts with a keyword such as sphere, box, pigment or texture",
@@ -373,17 +309,16 @@ impl Evaluator<'_> {
                 }
                 Tok::UnterminatedString => {
                     self.raw_advance();
-                    return Err(Diagnostic::error(
-                        "prism::parse::syntax",
-                        "a string that never closes",
-                    )
-                    .at(span, "this string has no closing `\"`")
-                    .help("close the string on the same line"));
+                    return Err(
+                        Diagnostic::error(Code::ParseSyntax, "a string that never closes")
+                            .at(span, "this string has no closing `\"`")
+                            .help("close the string on the same line"),
+                    );
                 }
                 Tok::UnterminatedComment => {
                     self.raw_advance();
                     return Err(Diagnostic::error(
-                        "prism::parse::syntax",
+                        Code::ParseSyntax,
                         "a comment that never closes",
                     )
                     .at(
@@ -422,7 +357,7 @@ impl Evaluator<'_> {
         if starts_colour(w) || constant(w).is_some() {
             return true;
         }
-        BUILTINS.contains(&w) && self.raw_peek2().is_some_and(|n| n.is_op("("))
+        is_builtin(w) && self.raw_peek2().is_some_and(|n| n.is_op("("))
     }
 
     fn is_macro_call(&mut self, name: &str) -> bool {
@@ -438,7 +373,7 @@ impl Evaluator<'_> {
     pub(super) fn call_macro(&mut self, name: Rc<str>, span: Span) -> EResult<()> {
         let Some(Value::Macro(def)) = self.scopes.get(&name) else {
             return Err(
-                Diagnostic::error("prism::internal", format!("`{name}` is not a macro"))
+                Diagnostic::error(Code::Internal, format!("`{name}` is not a macro"))
                     .at(span, "here"),
             );
         };
@@ -455,7 +390,7 @@ impl Evaluator<'_> {
                     }
                     Some(t) => {
                         return Err(Diagnostic::error(
-                            "prism::parse::syntax",
+                            Code::ParseSyntax,
                             format!(
                                 "expected `,` or `)` in the call of `{name}`, found {}",
                                 describe_token(&t)
@@ -466,7 +401,7 @@ impl Evaluator<'_> {
                     }
                     None => {
                         return Err(Diagnostic::error(
-                            "prism::parse::syntax",
+                            Code::ParseSyntax,
                             format!("the call of `{name}` is never closed"),
                         )
                         .at(span, "this call")
@@ -594,7 +529,7 @@ impl Evaluator<'_> {
             ops.push(op);
             if ops.len() > MAX_OPERATORS {
                 return Err(Diagnostic::error(
-                    "prism::parse::too_long",
+                    Code::ParseTooLong,
                     format!("an expression with more than {MAX_OPERATORS} operators"),
                 )
                 .at(operands[0].span(), "this expression")
@@ -640,7 +575,7 @@ impl Evaluator<'_> {
         if depth > MAX_NESTING {
             let span = self.end_span();
             return Err(Diagnostic::error(
-                "prism::parse::too_deep",
+                Code::ParseTooDeep,
                 format!("brackets or signs nested more than {MAX_NESTING} deep"),
             )
             .at(span, "here")
@@ -685,7 +620,7 @@ impl Evaluator<'_> {
                 (_, other) => {
                     let span = other.map_or(e.span(), |t| t.span);
                     return Err(Diagnostic::error(
-                        "prism::parse::syntax",
+                        Code::ParseSyntax,
                         "expected a component name after `.`",
                     )
                     .at(span, "a name like x, y, z, red or filter is expected here")
@@ -781,7 +716,7 @@ impl Evaluator<'_> {
                         self.raw_advance();
                         return Ok(Expr::Const(c, span));
                     }
-                    if BUILTINS.contains(&w) && self.raw_peek2().is_some_and(|n| n.is_op("(")) {
+                    if is_builtin(w) && self.raw_peek2().is_some_and(|n| n.is_op("(")) {
                         self.raw_advance();
                         self.raw_advance();
                         // The arguments of these are names (the counter of `sum`, what
@@ -844,7 +779,7 @@ impl Evaluator<'_> {
             self.expand_macros()?;
             let Some(mut t) = self.token_peek()? else {
                 return Err(
-                    Diagnostic::error("prism::parse::syntax", "unexpected end of file")
+                    Diagnostic::error(Code::ParseSyntax, "unexpected end of file")
                         .at(open, "this `<` is never closed")
                         .help("close the vector with `>`"),
                 );
@@ -863,7 +798,7 @@ impl Evaluator<'_> {
                 // A `matrix` is written as a vector of 12; the evaluator limits others to 5.
                 if comps.len() > 64 {
                     return Err(Diagnostic::error(
-                        "prism::parse::vector_too_long",
+                        Code::ParseVectorTooLong,
                         "a vector has at most 5 components",
                     )
                     .at(span, "this vector")
@@ -905,12 +840,11 @@ impl Evaluator<'_> {
         end = self.colour_components(&mut parts, with_kw, end, depth)?;
         if parts.is_empty() {
             let span = self.end_span();
-            return Err(Diagnostic::error(
-                "prism::parse::syntax",
-                "expected a colour after `color`",
-            )
-            .at(span, "a colour is expected here")
-            .help("write `color rgb <1, 0, 0>`, `color Red` or `color red 1 green 0.5`"));
+            return Err(
+                Diagnostic::error(Code::ParseSyntax, "expected a colour after `color`")
+                    .at(span, "a colour is expected here")
+                    .help("write `color rgb <1, 0, 0>`, `color Red` or `color red 1 green 0.5`"),
+            );
         }
         Ok(Expr::Colour(parts, start.to(end)))
     }
@@ -956,7 +890,7 @@ impl Evaluator<'_> {
 
     fn expected_value(&self, t: &Token) -> Diagnostic {
         Diagnostic::error(
-            "prism::parse::syntax",
+            Code::ParseSyntax,
             format!("expected a value, found {}", describe_token(t)),
         )
         .at(t.span, "a value is expected here")
@@ -965,7 +899,7 @@ impl Evaluator<'_> {
 
     fn expected_value_at_end(&self) -> Diagnostic {
         Diagnostic::error(
-            "prism::parse::syntax",
+            Code::ParseSyntax,
             "expected a value, found the end of the file",
         )
         .at(self.end_of_input(), "a value is expected here")
@@ -975,7 +909,7 @@ impl Evaluator<'_> {
 
 /// Whether a reserved word can begin a value (a colour, a constant, a built-in function).
 pub(super) fn reserved_starts_value(w: &str) -> bool {
-    starts_colour(w) || constant(w).is_some() || BUILTINS.contains(&w)
+    starts_colour(w) || constant(w).is_some() || is_builtin(w)
 }
 
 /// Whether a reserved word begins a colour: `color`, `rgb` and its kin, or `red`, `green`,
@@ -1017,7 +951,7 @@ fn literal(comps: Vec<Expr>, span: Span) -> Expr {
 }
 
 fn stray_closer(c: &str, span: Span) -> Diagnostic {
-    Diagnostic::error("prism::parse::syntax", format!("unexpected `{c}`"))
+    Diagnostic::error(Code::ParseSyntax, format!("unexpected `{c}`"))
         .at(span, "this closes nothing")
         .help(format!(
             "remove it, or look for a missing `{}` before it",
@@ -1031,11 +965,11 @@ fn stray_closer(c: &str, span: Span) -> Diagnostic {
 
 fn unexpected_token(t: &Token) -> Diagnostic {
     match &t.tok {
-        Tok::Op("{") => Diagnostic::error("prism::parse::syntax", "unexpected `{`")
+        Tok::Op("{") => Diagnostic::error(Code::ParseSyntax, "unexpected `{`")
             .at(t.span, "a block needs a keyword before its `{`")
             .help("write the block's keyword first: `sphere { ... }`, `pigment { ... }`"),
         _ => Diagnostic::error(
-            "prism::parse::syntax",
+            Code::ParseSyntax,
             format!("unexpected {}", describe_token(t)),
         )
         .at(t.span, "not expected here")

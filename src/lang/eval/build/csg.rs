@@ -3,9 +3,9 @@
 
 use super::super::{EResult, Evaluator};
 use super::object::{ObjectEntry, ObjectOrLight};
+use crate::diag::SourceRef;
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::Block;
-use crate::lang::diagnostic::Diagnostic;
-use crate::lang::source::SourceRef;
 use crate::scene::{CsgOp, Geometry, Object};
 
 /// The CSG operations.
@@ -34,7 +34,7 @@ impl Evaluator<'_> {
                 && ev.unsupported_uses == unsupported_before
             {
                 return Err(Diagnostic::error(
-                    "prism::eval::empty_csg",
+                    Code::EvalEmptyCsg,
                     format!("`{k}` needs at least one object"),
                 )
                 .at(b.keyword.span, "empty")

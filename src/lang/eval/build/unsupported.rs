@@ -1,7 +1,7 @@
 //! The POV-Ray features Prism does not support, and the error that names one.
 
+use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::Keyword;
-use crate::lang::diagnostic::Diagnostic;
 
 /// POV-Ray features Prism does not support: a clear error instead of a syntax error.
 pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
@@ -52,7 +52,7 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
 
 pub(in crate::lang::eval) fn unsupported(k: &Keyword) -> Diagnostic {
     Diagnostic::error(
-        "prism::unsupported::feature",
+        Code::UnsupportedFeature,
         format!("`{}` is a POV-Ray feature Prism does not support", k.name),
     )
     .at(k.span, "not supported")

@@ -244,8 +244,10 @@ pub enum Expr {
     Value(Name, Rc<Value>, Vec<Expr>, Span),
     /// A built-in function: `sin(x)`.
     Builtin(&'static str, Vec<Arg>, Span),
-    /// A call of a declared function: `F(1, 2)`. (Macro calls are expanded where they stand.)
-    Call(Name, Vec<Arg>, Span),
+    /// A call of a declared function: `F(1, 2)`, with the name's value where it was read (as
+    /// `Value` has it: `F` may be a macro's parameter). (Macro calls are expanded where they
+    /// stand.)
+    Call(Name, Option<Rc<Value>>, Vec<Arg>, Span),
     Unary(UnaryOp, Box<Expr>, Span),
     Binary(BinaryOp, Box<Expr>, Box<Expr>, Span),
     Ternary(Box<Expr>, Box<Expr>, Box<Expr>, Span),
@@ -285,7 +287,7 @@ impl Expr {
             | Expr::Ident(_, _, s)
             | Expr::Value(_, _, _, s)
             | Expr::Builtin(_, _, s)
-            | Expr::Call(_, _, s)
+            | Expr::Call(_, _, _, s)
             | Expr::Unary(_, _, s)
             | Expr::Binary(_, _, _, s)
             | Expr::Ternary(_, _, _, s)

@@ -47,4 +47,22 @@ ShowV("color red 0.25 green 0.5 blue 0.75", C1)
 ShowV("color W filter 0.25", C2)
 #declare C3 = color W transmit 0.5 red 0;
 ShowV("color W transmit 0.5 red 0", C3)
+
+#debug "-- macro calls\n"
+#macro Two(A, B) (A * 10 + B) #end
+Show("Two(1 2), no comma", Two(1 2))
+#macro Apply(F, X) F(X) #end
+Show("Apply(function (x) { x * x }, 3)", Apply(function (x) { x * x }, 3))
+#macro Make() sphere { 0, 1 } #end
+#macro Ext(O, V) #local M = max_extent(O); (M.x + V) #end
+Show("Ext(Make() 1), an object from a macro", Ext(Make() 1))
+
+#debug "-- a still image's animation values\n"
+Show("frame_number", frame_number)
+Show("initial_frame", initial_frame)
+Show("final_frame", final_frame)
+Show("initial_clock", initial_clock)
+Show("final_clock", final_clock)
+Show("clock_delta", clock_delta)
+Show("clock_on", clock_on)
 #debug "-- end\n"

@@ -277,14 +277,6 @@ impl Evaluator<'_> {
         }
     }
 
-    pub(super) fn token_next(&mut self) -> EResult<Option<Token>> {
-        let t = self.token_peek()?;
-        if t.is_some() {
-            self.raw_advance();
-        }
-        Ok(t)
-    }
-
     /// Whether the next raw token is the operator `op` (a directive there ends what is being
     /// read: POV-Ray runs it only once the value before it is complete).
     pub(super) fn next_is_op(&mut self, op: &str) -> bool {

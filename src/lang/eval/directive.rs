@@ -837,7 +837,7 @@ impl Evaluator<'_> {
     }
 
     /// `function { expr }` or `function(a, b) { expr }` after `function`.
-    fn function_value(&mut self, span: Span) -> EResult<Value> {
+    pub(super) fn function_value(&mut self, span: Span) -> EResult<Value> {
         let mut params = Vec::new();
         if self.next_is_op("(") {
             self.raw_advance();

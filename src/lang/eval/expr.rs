@@ -55,7 +55,11 @@ impl Evaluator<'_> {
                 self.indexed(name, (**v).clone(), indices, *span)
             }
             Expr::Builtin(name, args, span) => self.builtin(name, args, *span),
-            Expr::Call(name, args, span) => match self.scopes.get(&name.text) {
+            Expr::Call(name, value, args, span) => match value
+                .as_deref()
+                .cloned()
+                .or_else(|| self.scopes.get(&name.text))
+            {
                 Some(Value::Function(f)) => self.call_function(&name.text, &f, args, *span),
                 // A `spline` or `function` declaration Prism could not make, called.
                 Some(Value::Unsupported(u)) => Err(self.use_of_unsupported(name, &u, *span)),
@@ -130,9 +134,10 @@ impl Evaluator<'_> {
             Constant::ClockOn => Value::Float(0.0),
             Constant::FrameNumber => Value::Float(0.0),
             Constant::InitialClock => Value::Float(0.0),
-            Constant::FinalClock => Value::Float(1.0),
-            Constant::InitialFrame => Value::Float(1.0),
-            Constant::FinalFrame => Value::Float(1.0),
+            // What POV-Ray 3.7 gives a still image (tests/lang/13_povray_quirks.pov).
+            Constant::FinalClock => Value::Float(0.0),
+            Constant::InitialFrame => Value::Float(0.0),
+            Constant::FinalFrame => Value::Float(0.0),
             Constant::ImageWidth => Value::Float(self.options.image_size.0 as f64),
             Constant::ImageHeight => Value::Float(self.options.image_size.1 as f64),
             Constant::Version => Value::Float(self.scene.settings.language_version.unwrap_or(3.7)),

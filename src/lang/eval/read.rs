@@ -382,13 +382,18 @@ impl Evaluator<'_> {
         if !self.next_token_is(")")? {
             loop {
                 args.push(self.macro_arg()?);
-                match self.token_next()? {
-                    Some(t) if t.is_op(",") => continue,
+                match self.token_peek()? {
+                    Some(t) if t.is_op(",") => self.raw_advance(),
                     Some(t) if t.is_op(")") => {
+                        self.raw_advance();
                         close = t.span;
                         break;
                     }
+                    // POV-Ray reads arguments with no comma between them too: `M(1 2)`,
+                    // `Align_Object(Center_Object(..) -y, 0)`.
+                    Some(_) if args.len() < def.params.len() => {}
                     Some(t) => {
+                        self.raw_advance();
                         return Err(Diagnostic::error(
                             Code::ParseSyntax,
                             format!(
@@ -431,8 +436,19 @@ impl Evaluator<'_> {
 
     /// One macro argument: a bare name (passed by reference), a block, or an expression.
     fn macro_arg(&mut self) -> EResult<MacroArg> {
-        let Some(t) = self.token_peek()? else {
-            return Err(self.expected_value_at_end());
+        let t = loop {
+            let Some(t) = self.token_peek()? else {
+                return Err(self.expected_value_at_end());
+            };
+            // A macro call first stands for its tokens: `Center_Object(Bevelled_Text(..), x)`
+            // passes the object the inner macro makes.
+            match &t.tok {
+                Tok::Ident(name) if self.is_macro_call(name) => {
+                    self.raw_advance();
+                    self.call_macro(name.clone(), t.span)?;
+                }
+                _ => break t,
+            }
         };
         if let Tok::Ident(name) = &t.tok
             && !self.is_macro_call(name)
@@ -446,6 +462,11 @@ impl Evaluator<'_> {
                 span: t.span,
                 reserved: false,
             }));
+        }
+        // `Graph(function (x) { sgn(x) }, ...)`: a function made for the call.
+        if t.is_reserved("function") {
+            self.raw_advance();
+            return Ok(MacroArg::Value(self.function_value(t.span)?));
         }
         if let Tok::Reserved(_) = &t.tok
             && self.raw_peek2().is_some_and(|n| n.is_op("{"))
@@ -679,7 +700,7 @@ impl Evaluator<'_> {
                         self.raw_advance();
                         let args = self.parse_args(depth)?;
                         let end = self.expect_op(")", "to close the call")?;
-                        return Ok(Expr::Call(name, args, span.to(end)));
+                        return Ok(Expr::Call(name, value.map(Rc::new), args, span.to(end)));
                     }
                     let mut indices = Vec::new();
                     let mut end = span;

@@ -266,6 +266,7 @@ pub const RESERVED: &[&str] = &[
     "merge",
     "mesh",
     "mesh2",
+    "mesh_camera",
     "metallic",
     "method",
     "metric",

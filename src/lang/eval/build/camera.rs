@@ -152,6 +152,16 @@ impl Evaluator<'_> {
                     Element::Block(bb) if bb.keyword.name == "transform" => {
                         ev.transform_block(bb)?
                     }
+                    // The camera's `normal { }` and `mesh_camera { }`: named, and read on.
+                    Element::Block(bb) if matches!(bb.keyword.name, "normal" | "mesh_camera") => {
+                        let feature = if bb.keyword.name == "normal" {
+                            "camera normal"
+                        } else {
+                            "mesh_camera"
+                        };
+                        ev.report(unsupported(&bb.keyword).feature(feature));
+                        return Ok(true);
+                    }
                     Element::Keyword(k) => match ev.transform_modifier(k)? {
                         Some(t) => t,
                         None => return Ok(false),

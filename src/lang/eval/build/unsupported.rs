@@ -47,6 +47,7 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "normal_map",
     "slope_map",
     "ovus",
+    "tiles",
     "lemon",
 ];
 

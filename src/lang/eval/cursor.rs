@@ -23,6 +23,8 @@ pub(crate) struct Source {
     pub pos: usize,
     pub end: usize,
     pub kind: SourceKind,
+    /// Unique among the sources of a load: which one a block level opened in.
+    pub id: u64,
 }
 
 #[derive(Clone, Debug)]
@@ -92,6 +94,10 @@ pub(crate) struct Level {
     pub open: Span,
     /// Whether a builder has started reading it (`in_block`); a level nobody reads is skipped.
     pub entered: bool,
+    /// The source it opened in, and whether that source was left after an error: then its
+    /// closing token is in that source, not in what follows, and nothing is skipped for it.
+    pub source: u64,
+    pub abandoned: bool,
 }
 
 impl Evaluator<'_> {
@@ -167,11 +173,13 @@ impl Evaluator<'_> {
         end: usize,
         kind: SourceKind,
     ) {
+        self.source_ids += 1;
         self.streams.push(Source {
             tokens,
             pos: start,
             end,
             kind,
+            id: self.source_ids,
         });
     }
 
@@ -352,6 +360,12 @@ impl Evaluator<'_> {
         while self.conds.last().is_some_and(|c| c.source >= keep) {
             self.conds.pop();
         }
+        let left: Vec<u64> = self.streams.iter().skip(keep).map(|s| s.id).collect();
+        for l in &mut self.blocks {
+            if left.contains(&l.source) {
+                l.abandoned = true;
+            }
+        }
         while self.streams.len() > keep {
             self.pop_source();
         }
@@ -361,7 +375,8 @@ impl Evaluator<'_> {
         self.peeked = None;
         self.pending.clear();
         self.abandon_sources(sources);
-        let mut depth = self.blocks.len();
+        // The levels whose closing tokens are still to come in the sources kept.
+        let mut depth = self.blocks.iter().filter(|l| !l.abandoned).count();
         self.blocks.clear();
         // Directives opened and closed inside the skipped tokens nest; an `#end` beyond them
         // closes a conditional the statement had opened.
@@ -446,7 +461,10 @@ impl Evaluator<'_> {
 
     /// Opens a level the next items belong to until `close`; `key` is its element's span.
     pub(super) fn open_level(&mut self, close: &'static str, key: Span, open: Span) {
+        let source = self.streams.last().map_or(0, |s| s.id);
         self.blocks.push(Level {
+            source,
+            abandoned: false,
             close,
             key,
             open,
@@ -551,7 +569,12 @@ impl Evaluator<'_> {
     pub(super) fn skip_levels_to(&mut self, depth: usize) {
         self.peeked = None;
         self.pending.clear();
-        let open = self.blocks.len().saturating_sub(depth);
+        let open = self
+            .blocks
+            .iter()
+            .skip(depth)
+            .filter(|l| !l.abandoned)
+            .count();
         self.blocks.truncate(depth);
         self.skip_raw_closing(open);
     }

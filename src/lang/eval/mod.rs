@@ -284,6 +284,8 @@ pub(crate) struct Evaluator<'s> {
     /// How many uses of unsupported features were reported (repeats too): a block whose parts
     /// were all unsupported is not reported again as empty.
     unsupported_uses: usize,
+    /// The last id given to a token source.
+    source_ids: u64,
 }
 
 impl<'s> Evaluator<'s> {
@@ -332,6 +334,7 @@ impl<'s> Evaluator<'s> {
             images: Default::default(),
             noise_warned: false,
             unsupported_uses: 0,
+            source_ids: 0,
         }
     }
 
@@ -394,7 +397,9 @@ impl<'s> Evaluator<'s> {
     /// Other errors past `max_errors` are not recorded.
     fn report(&mut self, mut d: Diagnostic) {
         if d.code == expr::FAILED_DECLARATION {
-            // Follows from the declaration's own error, reported already.
+            // Follows from the declaration's own error, reported already; it still counts, so
+            // a loop that uses the name over and over stops at the error limit.
+            self.error_count += 1;
             return;
         }
         if d.feature.is_some() && d.is_error() {

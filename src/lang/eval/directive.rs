@@ -548,11 +548,8 @@ impl Evaluator<'_> {
                 Err(d) => {
                     // The name stands for a declaration that failed, so that its uses do not
                     // each report it again as undeclared.
-                    let failed = super::value::UnsupportedDecl {
-                        features: Vec::new(),
-                        at: target.name.span,
-                    };
-                    let _ = self.assign(local, &target, Value::Unsupported(Rc::new(failed)));
+                    let failed = super::value::UnsupportedDecl::failed(target.name.span);
+                    let _ = self.assign(local, &target, failed);
                     return Err(d);
                 }
             };

@@ -538,7 +538,7 @@ impl Evaluator<'_> {
         u: &super::value::UnsupportedDecl,
         span: crate::diag::Span,
     ) -> Diagnostic {
-        if u.features.is_empty() {
+        if u.is_failure() {
             return Diagnostic::error(
                 FAILED_DECLARATION,
                 format!("`{}` is used here, but its declaration failed", name.text),

@@ -171,11 +171,8 @@ impl Evaluator<'_> {
         let r = self.open_as(&name, head);
         if r.is_err() {
             // Its `#read`s and `#write`s do not each report the file again.
-            let failed = super::value::UnsupportedDecl {
-                features: Vec::new(),
-                at: name.span,
-            };
-            let _ = self.assign_read(&name, Value::Unsupported(Rc::new(failed)));
+            let failed = super::value::UnsupportedDecl::failed(name.span);
+            let _ = self.assign_read(&name, failed);
         }
         r
     }
@@ -244,7 +241,7 @@ impl Evaluator<'_> {
         match self.scopes.get(&name.text) {
             // A file that closed at its end, or never opened: nothing to do, as in POV-Ray.
             None => Ok(()),
-            Some(Value::Unsupported(u)) if u.features.is_empty() => {
+            Some(Value::Unsupported(u)) if u.is_failure() => {
                 self.scopes.undef(&name.text);
                 Ok(())
             }
@@ -389,7 +386,7 @@ impl Evaluator<'_> {
     fn file_value(&mut self, name: &Name) -> EResult<Rc<DataFile>> {
         match self.scopes.get(&name.text) {
             Some(Value::File(f)) => Ok(f),
-            Some(Value::Unsupported(u)) if u.features.is_empty() => Err(Diagnostic::error(
+            Some(Value::Unsupported(u)) if u.is_failure() => Err(Diagnostic::error(
                 super::expr::FAILED_DECLARATION,
                 format!("`{}` did not open", name.text),
             )

@@ -118,6 +118,21 @@ pub struct UnsupportedDecl {
     pub at: crate::diag::Span,
 }
 
+impl UnsupportedDecl {
+    /// What a name stands for after its declaration failed with an error (reported there), so
+    /// that its uses do not each report it again.
+    pub fn failed(at: crate::diag::Span) -> Value {
+        Value::Unsupported(Rc::new(UnsupportedDecl {
+            features: Vec::new(),
+            at,
+        }))
+    }
+
+    pub fn is_failure(&self) -> bool {
+        self.features.is_empty()
+    }
+}
+
 /// A declared material: the texture and interior it gives an object.
 #[derive(Clone, Debug, Default)]
 pub struct Material {

@@ -61,12 +61,6 @@ const KNOWN: &[(&str, &str, &str)] = &[
         "vnormalize(<0, 0, 0>)",
         "a zero vector is an error; POV-Ray answers <0, 0, 0>",
     ),
-    // Functions Prism does not have.
-    (
-        "02_maths",
-        "vturbulence(2, 0.5, 6, <1, 2, 3>)",
-        "Prism has no vturbulence() (nor POV-Ray's noise)",
-    ),
 ];
 
 /// Files the scenes write beside themselves, removed after each run.

@@ -11,6 +11,7 @@ use crate::diag::Span;
 use crate::diag::{Code, Diagnostic};
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Arg, Expr};
+use crate::scene::pattern::noise::Octaves;
 
 /// POV-Ray's built-in functions, sorted: a reserved word that, followed by `(`, is a call. Each
 /// with the fewest and the most arguments it takes, for "takes 2 arguments" reports (an
@@ -78,7 +79,7 @@ pub(super) const BUILTINS: &[(&str, usize, usize)] = &[
     ("vnormalize", 1, 1),
     ("vrotate", 2, 2),
     ("vstr", 5, 5),
-    ("vturbulence", 0, MANY),
+    ("vturbulence", 4, 4),
 ];
 
 /// As many arguments as a call has.
@@ -310,6 +311,14 @@ impl Evaluator<'_> {
             }
             "vdot" => Value::Float(self.varg(args, 0)?.dot(self.varg(args, 1)?)),
             "vcross" => vec3(self.varg(args, 0)?.cross(self.varg(args, 1)?)),
+            "vturbulence" => {
+                // vturbulence(Lambda, Omega, Octaves, Point): the vector turbulence warps use.
+                let lambda = self.farg(args, 0)?;
+                let omega = self.farg(args, 1)?;
+                let octaves = self.farg(args, 2)?;
+                let p = self.varg(args, 3)?;
+                vec3(Octaves::new(octaves, omega, lambda).vector(p))
+            }
             "vrotate" => {
                 let v = self.varg(args, 0)?;
                 let r = self.varg(args, 1)?;

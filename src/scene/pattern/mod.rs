@@ -7,11 +7,12 @@
 //! map. Noise (`bozo`, `granite`, `turbulence`) is Prism's own gradient noise: it looks like
 //! POV-Ray's but is not the same function (POV-Ray's comes from its internal tables).
 
-use std::sync::OnceLock;
-
 use glam::DVec3;
 
 use super::colour::Rgbft;
+
+pub mod noise;
+mod noise_table;
 
 /// Patterns that choose one entry of a list.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -378,86 +379,14 @@ impl Mapped {
     }
 }
 
-// ---------------------------------------------------------------------------------------------
-// Noise: Perlin's improved gradient noise (2002) over a permutation of our own.
-// ---------------------------------------------------------------------------------------------
-
-fn permutation() -> &'static [u8; 512] {
-    static P: OnceLock<[u8; 512]> = OnceLock::new();
-    P.get_or_init(|| {
-        let mut p: [u8; 256] = std::array::from_fn(|i| i as u8);
-        // Fisher-Yates with a fixed xorshift stream: the same noise on every run.
-        let mut s: u64 = 0x5DEE_CE66_D1CE_4E5B;
-        for i in (1..256).rev() {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            p.swap(i, (s % (i as u64 + 1)) as usize);
-        }
-        std::array::from_fn(|i| p[i & 255])
-    })
-}
-
-fn grad(h: u8, x: f64, y: f64, z: f64) -> f64 {
-    let h = h & 15;
-    let u = if h < 8 { x } else { y };
-    let v = if h < 4 {
-        y
-    } else if h == 12 || h == 14 {
-        x
-    } else {
-        z
-    };
-    (if h & 1 == 0 { u } else { -u }) + (if h & 2 == 0 { v } else { -v })
-}
-
-/// Gradient noise in about -1..1, smooth, zero at integer points.
-pub fn snoise(p: DVec3) -> f64 {
-    let perm = permutation();
-    let f = p.floor();
-    let (xi, yi, zi) = (
-        (f.x as i64 & 255) as usize,
-        (f.y as i64 & 255) as usize,
-        (f.z as i64 & 255) as usize,
-    );
-    let (x, y, z) = (p.x - f.x, p.y - f.y, p.z - f.z);
-    let fade = |t: f64| t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
-    let (u, v, w) = (fade(x), fade(y), fade(z));
-    let a = perm[xi] as usize + yi;
-    let (aa, ab) = (perm[a] as usize + zi, perm[a + 1] as usize + zi);
-    let b = perm[xi + 1] as usize + yi;
-    let (ba, bb) = (perm[b] as usize + zi, perm[b + 1] as usize + zi);
-    let lerp = |t: f64, a: f64, b: f64| a + t * (b - a);
-    lerp(
-        w,
-        lerp(
-            v,
-            lerp(u, grad(perm[aa], x, y, z), grad(perm[ba], x - 1.0, y, z)),
-            lerp(
-                u,
-                grad(perm[ab], x, y - 1.0, z),
-                grad(perm[bb], x - 1.0, y - 1.0, z),
-            ),
-        ),
-        lerp(
-            v,
-            lerp(
-                u,
-                grad(perm[aa + 1], x, y, z - 1.0),
-                grad(perm[ba + 1], x - 1.0, y, z - 1.0),
-            ),
-            lerp(
-                u,
-                grad(perm[ab + 1], x, y - 1.0, z - 1.0),
-                grad(perm[bb + 1], x - 1.0, y - 1.0, z - 1.0),
-            ),
-        ),
-    )
-}
-
-/// Noise in 0..1, as POV-Ray's `bozo` reads it.
+/// Noise in 0..1 with the default generator, as `bozo` reads it.
 pub fn noise(p: DVec3) -> f64 {
-    (0.5 + 0.5 * snoise(p)).clamp(0.0, 1.0)
+    noise::noise(p, noise::Generator::default())
+}
+
+/// Noise in about -1..1.
+pub fn snoise(p: DVec3) -> f64 {
+    2.0 * noise(p) - 1.0
 }
 
 #[cfg(test)]

@@ -59,6 +59,13 @@ fn scenes(n: u64) -> Vec<(&'static str, String)> {
                  #while (I < {n})\n  #declare I = Inc(I);\n#end\n"
             ),
         ),
+        (
+            "#while, untaken #if of 50 #ifs",
+            format!(
+                "#declare I = 0;\n#while (I < {n})\n  #if (I < 0)\n{}  #end\n  #declare I = I + 1;\n#end\n",
+                "    #if (1) #declare J = 1; #end\n".repeat(50)
+            ),
+        ),
     ]
 }
 

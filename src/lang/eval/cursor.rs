@@ -18,6 +18,14 @@ use crate::lang::directives::opens;
 use crate::lang::lexer::{Tok, Token};
 
 /// Where tokens come from.
+/// Where a skip started: in which tokens (their address), at which one, to which directives.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) struct SkipKey {
+    tokens: usize,
+    from: usize,
+    stops: usize,
+}
+
 pub(crate) struct Source {
     pub tokens: Rc<[Token]>,
     pub pos: usize,
@@ -320,18 +328,37 @@ impl Evaluator<'_> {
     /// Skips raw tokens of the current source to the next directive among `stops` at this
     /// level of nesting (directives in between nest by their `#end`s), and returns it, consumed.
     /// `None` (with nothing consumed past the source's end) if the source ends first.
-    pub(super) fn skip_to(&mut self, stops: &[&str]) -> Option<Token> {
+    pub(super) fn skip_to(&mut self, stops: &'static [&'static str]) -> Option<Token> {
+        // A stretch skipped once is skipped again in one step: a loop or a macro that defines
+        // a macro or holds an untaken branch skips the same tokens on every pass.
+        let s = self.streams.last()?;
+        let key = SkipKey {
+            tokens: Rc::as_ptr(&s.tokens) as *const Token as usize,
+            from: s.pos,
+            stops: stops.as_ptr() as usize,
+        };
+        if let Some((_, at)) = self.skips.get(&key).filter(|(_, at)| *at < s.end) {
+            let at = *at;
+            let s = self.streams.last_mut()?;
+            s.pos = at + 1;
+            return Some(s.tokens[at].clone());
+        }
         let mut depth = 0usize;
         loop {
             let s = self.streams.last_mut()?;
             if s.pos >= s.end {
                 return None;
             }
-            let t = &s.tokens[s.pos];
+            let at = s.pos;
+            let t = &s.tokens[at];
             s.pos += 1;
             if let Tok::Directive(w) = &t.tok {
                 if depth == 0 && stops.contains(&&**w) {
-                    return Some(t.clone());
+                    let t = t.clone();
+                    // The tokens are kept with the entry, so their address names them.
+                    let tokens = s.tokens.clone();
+                    self.skips.insert(key, (tokens, at));
+                    return Some(t);
                 }
                 if opens(w) {
                     depth += 1;

@@ -286,6 +286,8 @@ pub(crate) struct Evaluator<'s> {
     unsupported_uses: usize,
     /// The last id given to a token source.
     source_ids: u64,
+    /// Stretches skipped so far (`skip_to`): where each ended, with the tokens it is in.
+    skips: std::collections::HashMap<cursor::SkipKey, (Rc<[Token]>, usize)>,
 }
 
 impl<'s> Evaluator<'s> {
@@ -335,6 +337,7 @@ impl<'s> Evaluator<'s> {
             noise_warned: false,
             unsupported_uses: 0,
             source_ids: 0,
+            skips: std::collections::HashMap::new(),
         }
     }
 

@@ -172,14 +172,11 @@ impl Row {
             && self.rendered()
             && self.prism.difference.is_some_and(|d| d.within_tolerance())
     }
-    /// The approximations Prism warned of that can change the image: its own noise, only the
-    /// last of layered textures.
+    /// The approximations Prism warned of that can change the image: only the last of layered
+    /// textures.
     fn approximations(&self) -> Vec<&'static str> {
         let has = |code: &str| self.prism.warnings.iter().any(|w| w == code);
         let mut out = Vec::new();
-        if has("prism::compat::noise") {
-            out.push("noise");
-        }
         if has("prism::compat::layered_texture") {
             out.push("layered textures");
         }
@@ -444,10 +441,8 @@ fn report(rows: &[Row], examples: &Path) -> String {
     );
     s += "*Prism checks*: `prism check` finds no error; *renders*: it also makes an image; the \
           last three columns count only scenes POV-Ray renders. A scene that differs and uses \
-          what Prism only approximates is marked with it: *noise* (Prism's own noise for \
-          `bozo`, `granite`, `wood` or `marble` with turbulence, … warned as \
-          `prism::compat::noise`), *layered textures* (only the last layer is drawn, \
-          `prism::compat::layered_texture`). The textures issue makes both POV-Ray's.\n\n";
+          what Prism only approximates is marked with it: *layered textures* (only the last \
+          layer is drawn, `prism::compat::layered_texture`).\n\n";
     s += &blockers(&povray_ok);
     s += "## Every scene\n\n";
     s += "| scene | status | RMSE | pixels > 8/255 | POV-Ray s | Prism s |\n";

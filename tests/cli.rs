@@ -326,13 +326,13 @@ fn explain_prints_the_plan() {
 #[test]
 fn check_names_each_unsupported_feature_once() {
     let d = tempfile::tempdir().unwrap();
-    // agate twice in the scene and once through a declared texture that is used; another
-    // declared texture with agate is never used, which is only a warning; a normal in the same
-    // object as an agate, a sky_sphere, a media, photons.
+    // pavement twice in the scene and once through a declared texture that is used; another
+    // declared texture with pavement is never used, which is only a warning; a normal in the same
+    // object as an pavement, a sky_sphere, a media, photons.
     scene(
         d.path(),
         "inc.inc",
-        "#declare T = texture { pigment { agate } }\n#declare Unused = texture { pigment { agate } }\n",
+        "#declare T = texture { pigment { pavement } }\n#declare Unused = texture { pigment { pavement } }\n",
     );
     scene(
         d.path(),
@@ -340,8 +340,8 @@ fn check_names_each_unsupported_feature_once() {
         "#include \"inc.inc\"\n\
          camera { location <0, 1, -3> look_at 0 }\n\
          sky_sphere { pigment { color rgb 1 } }\n\
-         sphere { 0, 1 texture { pigment { agate } normal { bumps 0.5 } } }\n\
-         sphere { 1, 1 pigment { agate } interior { media { } } }\n\
+         sphere { 0, 1 texture { pigment { pavement } normal { bumps 0.5 } } }\n\
+         sphere { 1, 1 pigment { pavement } interior { media { } } }\n\
          box { 0, 1 photons { target } }\n\
          sphere { 2, 1 texture { T } }\n",
     );
@@ -351,12 +351,12 @@ fn check_names_each_unsupported_feature_once() {
     assert_no_panic(&o);
     let last = e.lines().last().unwrap_or_default();
     assert_eq!(
-        last, "unsupported features used: sky_sphere, agate (3 places), normal, media, photons",
+        last, "unsupported features used: sky_sphere, pavement (3 places), normal, media, photons",
         "{e}"
     );
     // Each is reported as an error once, at its first use; the use of `T` names `T`.
     assert_eq!(
-        e.matches("`agate` pattern is not supported").count(),
+        e.matches("`pavement` pattern is not supported").count(),
         1,
         "{e}"
     );
@@ -364,5 +364,5 @@ fn check_names_each_unsupported_feature_once() {
     assert!(e.contains("(and in 2 more places)"), "{e}");
     // The unused declaration is a warning naming it.
     assert!(e.contains("prism::compat::unsupported_declaration"), "{e}");
-    assert!(e.contains("`Unused` uses `agate`"), "{e}");
+    assert!(e.contains("`Unused` uses `pavement`"), "{e}");
 }

@@ -7,6 +7,7 @@ use std::sync::Arc;
 
 use common::*;
 use prism::scene::PigmentKind;
+use prism::scene::texture::PigmentMap;
 
 fn pigment_kind(l: &prism::Loaded, i: usize) -> PigmentKind {
     l.scene.objects[i]
@@ -56,30 +57,52 @@ fn colour_maps_can_be_declared_and_reused() {
     .unwrap();
     for i in 0..2 {
         match pigment_kind(&l, i) {
-            PigmentKind::Mapped(m) => assert_eq!(m.map.entries.len(), 2),
+            PigmentKind::Pattern {
+                map: PigmentMap::Colours(m),
+                ..
+            } => assert_eq!(m.entries.len(), 2),
             other => panic!("not a mapped pattern: {other:?}"),
         }
     }
 }
 
 #[test]
-fn prisms_own_noise_is_warned_about_once() {
-    let l = load_text(
-        "sphere { 0, 1 pigment { bozo } }
-         sphere { 0, 1 pigment { granite } }
-         sphere { 0, 1 pigment { gradient x turbulence 0.4 } }",
-        &root(),
-    )
-    .unwrap();
-    let noise: Vec<_> = l
-        .warnings
-        .iter()
-        .filter(|d| d.code == "prism::compat::noise")
-        .collect();
-    assert_eq!(noise.len(), 1);
-    // Without noise, no warning.
-    let l = load_text("sphere { 0, 1 pigment { marble turbulence 0 } }", &root()).unwrap();
-    assert!(l.warnings.is_empty());
+fn a_pattern_reads_the_noise_generator_in_force() {
+    use prism::scene::pattern::Generator;
+    let generators = |text: &str| -> Vec<Generator> {
+        let l = load_text(text, &root()).unwrap();
+        (0..l.scene.objects.len())
+            .map(|i| match pigment_kind(&l, i) {
+                PigmentKind::Pattern { pattern, .. } => pattern.generator,
+                other => panic!("not a pattern: {other:?}"),
+            })
+            .collect()
+    };
+    // POV-Ray's default is 2; a pattern may name its own; 0 is the default.
+    assert_eq!(
+        generators(
+            "sphere { 0, 1 pigment { bozo } }
+             sphere { 0, 1 pigment { bozo noise_generator 3 } }
+             sphere { 0, 1 pigment { bozo noise_generator 0 } }"
+        ),
+        [
+            Generator::RangeCorrected,
+            Generator::Perlin,
+            Generator::RangeCorrected
+        ]
+    );
+    // The scene's setting, and a scene older than 3.5 without one: the original noise.
+    assert_eq!(
+        generators(
+            "global_settings { noise_generator 3 }
+             sphere { 0, 1 pigment { granite } }"
+        ),
+        [Generator::Perlin]
+    );
+    assert_eq!(
+        generators("#version 3.1;\nsphere { 0, 1 pigment { bozo } }"),
+        [Generator::Original]
+    );
 }
 
 #[test]

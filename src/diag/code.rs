@@ -31,7 +31,6 @@ codes! {
     CompatDirectiveWithoutHash = "prism::compat::directive_without_hash",
     CompatDoubleIlluminate = "prism::compat::double_illuminate",
     CompatLayeredTexture = "prism::compat::layered_texture",
-    CompatNoise = "prism::compat::noise",
     CompatSpotOrder = "prism::compat::spot_order",
     CompatUnsupportedDeclaration = "prism::compat::unsupported_declaration",
 
@@ -66,6 +65,7 @@ codes! {
     EvalFunctionArguments = "prism::eval::function_arguments",
     EvalGamma = "prism::eval::gamma",
     EvalGradientZero = "prism::eval::gradient_zero",
+    EvalNoiseGenerator = "prism::eval::noise_generator",
     EvalIgnored = "prism::eval::ignored",
     EvalIgnoredSetting = "prism::eval::ignored_setting",
     EvalImageFile = "prism::eval::image_file",

@@ -18,6 +18,12 @@ impl Rgbft {
         transmit: 0.0,
     };
 
+    pub const WHITE: Rgbft = Rgbft {
+        rgb: DVec3::ONE,
+        filter: 0.0,
+        transmit: 0.0,
+    };
+
     pub fn rgb(rgb: DVec3) -> Rgbft {
         Rgbft {
             rgb,

@@ -2,68 +2,60 @@
 //! pattern space to world space; it includes every transform applied to the object after the
 //! pigment was attached, so the pattern follows the object.
 
+use std::sync::Arc;
+
 use glam::{DVec2, DVec3};
 
 use super::colour::Rgbft;
 use super::image::ImageMap;
 use super::material::Finish;
-use super::pattern::{BlockPattern, Mapped, Turbulence};
+use super::pattern::{ColourMap, Pattern, Pick, Warp, Warps, blend};
 use crate::geometry::transform::Transform;
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum PigmentKind {
     Solid(Rgbft),
-    /// A block pattern choosing one of its pigments.
-    Block {
-        pattern: BlockPattern,
-        entries: Vec<Pigment>,
-        turbulence: Option<Turbulence>,
+    /// A pattern through a map of colours or pigments (an index pattern's list is a map with
+    /// entries at 0, 1, 2, ...).
+    Pattern {
+        pattern: Box<Pattern>,
+        map: PigmentMap,
     },
-    /// A value pattern through a colour map.
-    Mapped(Mapped),
     Image(ImageMap),
 }
 
-/// `warp { repeat V offset O flip F }`: pattern space cut into copies along one axis.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Repeat {
-    pub axis: usize,
-    /// The signed width of a copy along the axis.
-    pub width: f64,
-    pub offset: DVec3,
-    pub flip: DVec3,
-}
-
-impl Repeat {
-    fn apply(&self, mut p: DVec3) -> DVec3 {
-        let a = self.axis;
-        let n = (p[a] / self.width).floor();
-        p[a] -= n * self.width;
-        p += n * self.offset;
-        if n.rem_euclid(2.0) != 0.0 {
-            for k in 0..3 {
-                if self.flip[k] != 0.0 {
-                    p[k] = if k == a { self.width - p[k] } else { -p[k] };
-                }
-            }
-        }
-        p
-    }
-}
-
-/// A step from a pattern's space out toward the world, in written order.
+/// What a pattern's value picks in a pigment.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Step {
-    Transform(Transform),
-    Repeat(Repeat),
+pub enum PigmentMap {
+    Colours(Arc<ColourMap>),
+    /// `pigment_map`, or an index pattern's list of pigments.
+    Pigments(Arc<Vec<(f64, Pigment)>>),
+}
+
+impl PigmentMap {
+    fn colour(&self, v: f64, q: DVec3) -> Rgbft {
+        match self {
+            PigmentMap::Colours(m) => m.lookup(v),
+            PigmentMap::Pigments(e) => match blend::pick(e.iter().map(|x| x.0), v) {
+                Pick::One(i) => e.get(i).map_or(Rgbft::BLACK, |x| x.1.eval(q)),
+                Pick::Between { lo, hi, t } => e[lo].1.eval(q).lerp(e[hi].1.eval(q), t),
+            },
+        }
+    }
+
+    fn is_opaque(&self) -> bool {
+        match self {
+            PigmentMap::Colours(m) => m.entries.iter().all(|(_, c)| !c.is_transparent()),
+            PigmentMap::Pigments(e) => e.iter().all(|(_, p)| p.is_opaque()),
+        }
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Pigment {
     pub kind: PigmentKind,
-    /// Transforms and warps in written order; a point is taken through them last to first
-    /// (transforms inverted) into pattern space.
-    pub steps: Vec<Step>,
+    /// Transforms and warps in written order.
+    pub warps: Warps,
     /// `uv_mapping`: the pattern is read at (u, v, 0) of the surface, and the object's
     /// transforms do not reach it.
     pub uv: bool,
@@ -80,7 +72,7 @@ impl Pigment {
     pub fn solid(c: Rgbft) -> Pigment {
         Pigment {
             kind: PigmentKind::Solid(c),
-            steps: Vec::new(),
+            warps: Warps::default(),
             uv: false,
         }
     }
@@ -88,10 +80,7 @@ impl Pigment {
     /// A transform written in the pigment (or its texture): acts in pattern space, uv space
     /// included.
     pub fn transform(&mut self, t: &Transform) {
-        match self.steps.last_mut() {
-            Some(Step::Transform(old)) => *old = old.then(t),
-            _ => self.steps.push(Step::Transform(*t)),
-        }
+        self.warps.transform(t);
     }
 
     /// A transform of the object the pigment is on: the pattern follows it, unless it is read
@@ -107,13 +96,16 @@ impl Pigment {
     pub fn uses_uv(&self) -> bool {
         self.uv
             || match &self.kind {
-                PigmentKind::Block { entries, .. } => entries.iter().any(Pigment::uses_uv),
+                PigmentKind::Pattern {
+                    map: PigmentMap::Pigments(e),
+                    ..
+                } => e.iter().any(|(_, p)| p.uses_uv()),
                 _ => false,
             }
     }
 
-    pub fn warp(&mut self, r: Repeat) {
-        self.steps.push(Step::Repeat(r));
+    pub fn warp(&mut self, w: Warp) {
+        self.warps.push(w);
     }
 
     /// The colour at world point `p`, whose surface coordinates are `uv`.
@@ -127,28 +119,17 @@ impl Pigment {
 
     /// The colour at `q` in the space around this pigment.
     fn eval(&self, q: DVec3) -> Rgbft {
-        let mut local = q;
-        for step in self.steps.iter().rev() {
-            local = match step {
-                Step::Transform(t) => t.inv_point(local),
-                Step::Repeat(r) => r.apply(local),
-            };
+        if let PigmentKind::Solid(c) = &self.kind {
+            return *c;
         }
+        let local = self.warps.apply(q);
         match &self.kind {
             PigmentKind::Solid(c) => *c,
-            // Entries carry their own steps relative to this pigment's space.
-            PigmentKind::Block {
-                pattern,
-                entries,
-                turbulence,
-            } => {
-                let at = match turbulence {
-                    Some(t) if !t.is_none() => t.displace(local),
-                    _ => local,
-                };
-                entries[pattern.select(at)].eval(local)
+            // Entries read their own warps on from the point this pattern read.
+            PigmentKind::Pattern { pattern, map } => {
+                let inner = pattern.inner(local);
+                map.colour(pattern.value_inner(inner), inner)
             }
-            PigmentKind::Mapped(m) => m.colour(local),
             PigmentKind::Image(im) => im.colour(local),
         }
     }
@@ -157,8 +138,7 @@ impl Pigment {
     pub fn is_opaque(&self) -> bool {
         match &self.kind {
             PigmentKind::Solid(c) => !c.is_transparent(),
-            PigmentKind::Block { entries, .. } => entries.iter().all(Pigment::is_opaque),
-            PigmentKind::Mapped(m) => m.map.entries.iter().all(|(_, c)| !c.is_transparent()),
+            PigmentKind::Pattern { map, .. } => map.is_opaque(),
             PigmentKind::Image(im) => {
                 !im.once
                     && im.filter_all == 0.0
@@ -190,19 +170,18 @@ impl Texture {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::pattern::ValuePattern;
+    use crate::scene::pattern::{Block, Kind};
 
     fn checker() -> Pigment {
         Pigment {
-            kind: PigmentKind::Block {
-                pattern: BlockPattern::Checker,
-                entries: vec![
-                    Pigment::solid(Rgbft::rgb(DVec3::ONE)),
-                    Pigment::solid(Rgbft::BLACK),
-                ],
-                turbulence: None,
+            kind: PigmentKind::Pattern {
+                pattern: Box::new(Pattern::new(Kind::Block(Block::Checker))),
+                map: PigmentMap::Pigments(Arc::new(vec![
+                    (0.0, Pigment::solid(Rgbft::rgb(DVec3::ONE))),
+                    (1.0, Pigment::solid(Rgbft::BLACK)),
+                ])),
             },
-            steps: Vec::new(),
+            warps: Warps::default(),
             uv: false,
         }
     }
@@ -221,8 +200,11 @@ mod tests {
     fn transforms_apply_in_written_order() {
         // gradient x scale 2 translate 0.5x reads frac((x - 0.5) / 2).
         let mut p = Pigment {
-            kind: PigmentKind::Mapped(Mapped::new(ValuePattern::Gradient(DVec3::X))),
-            steps: Vec::new(),
+            kind: PigmentKind::Pattern {
+                pattern: Box::new(Pattern::new(Kind::Gradient(DVec3::X))),
+                map: PigmentMap::Colours(Arc::new(ColourMap::gray())),
+            },
+            warps: Warps::default(),
             uv: false,
         };
         p.transform(&Transform::scale(DVec3::splat(2.0)));
@@ -240,37 +222,5 @@ mod tests {
         let at = |u, v| p.colour_at(DVec3::new(9.0, 9.0, 9.0), DVec2::new(u, v)).rgb;
         assert_eq!(at(0.25, 0.25), DVec3::ONE);
         assert_eq!(at(0.75, 0.25), DVec3::ZERO);
-    }
-
-    #[test]
-    fn repeat_warps_copy_pattern_space() {
-        let r = Repeat {
-            axis: 0,
-            width: 2.0,
-            offset: DVec3::new(0.0, 1.0, 0.0),
-            flip: DVec3::ZERO,
-        };
-        assert_eq!(
-            r.apply(DVec3::new(5.0, 0.0, 0.0)),
-            DVec3::new(1.0, 2.0, 0.0)
-        );
-        assert_eq!(
-            r.apply(DVec3::new(-0.5, 0.0, 0.0)),
-            DVec3::new(1.5, -1.0, 0.0)
-        );
-        let f = Repeat {
-            flip: DVec3::new(1.0, 0.0, 1.0),
-            offset: DVec3::ZERO,
-            ..r
-        };
-        // Odd copies mirror: along the axis within the copy, and z negated.
-        assert_eq!(
-            f.apply(DVec3::new(2.5, 1.0, 3.0)),
-            DVec3::new(1.5, 1.0, -3.0)
-        );
-        assert_eq!(
-            f.apply(DVec3::new(4.5, 1.0, 3.0)),
-            DVec3::new(0.5, 1.0, 3.0)
-        );
     }
 }

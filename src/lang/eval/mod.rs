@@ -279,8 +279,8 @@ pub(crate) struct Evaluator<'s> {
     function_args: Vec<Vec<(Rc<str>, f64)>>,
     /// Images read so far, by file and decoding: each is read once however many maps use it.
     images: std::collections::HashMap<(PathBuf, String), Arc<crate::scene::image::Image>>,
-    /// Whether the scene has been warned that its noise is Prism's own.
-    noise_warned: bool,
+    /// `global_settings { noise_generator }`, once the scene sets it.
+    noise_generator: Option<crate::scene::pattern::Generator>,
     /// How many uses of unsupported features were reported (repeats too): a block whose parts
     /// were all unsupported is not reported again as empty.
     unsupported_uses: usize,
@@ -334,7 +334,7 @@ impl<'s> Evaluator<'s> {
             camera_seen: false,
             function_args: Vec::new(),
             images: Default::default(),
-            noise_warned: false,
+            noise_generator: None,
             unsupported_uses: 0,
             source_ids: 0,
             skips: std::collections::HashMap::new(),

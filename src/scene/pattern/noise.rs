@@ -70,7 +70,7 @@ impl Lcg {
 }
 
 /// The shuffled permutation of 0..4096, twice over so that a sum of two entries indexes it.
-fn hash() -> &'static [u16; 8192] {
+pub(super) fn hash() -> &'static [u16; 8192] {
     static H: OnceLock<Box<[u16; 8192]>> = OnceLock::new();
     H.get_or_init(|| {
         let mut h = Box::new([0u16; 8192]);

@@ -58,7 +58,10 @@ pub(super) const GLOBAL_SETTINGS: Table<()> = Table {
         Entry::takes("irid_wavelength", ignored),
         Entry::takes("max_intersections", ignored),
         Entry::takes("number_of_waves", ignored),
-        Entry::takes("noise_generator", ignored),
+        Entry::takes("noise_generator", |ev, k, _| {
+            let n = ev.expect_float("the noise generator (1, 2 or 3)")?;
+            ev.set_noise_generator(n, k.span)
+        }),
         // The scale of `subsurface` (itself unsupported): nothing else uses it.
         Entry::takes("mm_per_unit", ignored),
     ],

@@ -14,6 +14,7 @@ mod interior;
 mod light;
 mod material;
 mod object;
+mod pattern;
 mod pigment;
 mod shape;
 mod table;
@@ -176,12 +177,13 @@ mod tests {
         let mut out = vec![
             ("statements", STATEMENTS.iter().map(|(w, _)| *w).collect()),
             ("objects", object_entries().map(|e| e.keyword).collect()),
-            ("patterns", pigment::pattern_words().collect()),
+            ("patterns", pattern::pattern_words().collect()),
             ("transforms", transform::transform_names().collect()),
             ("unsupported", UNSUPPORTED.to_vec()),
             ("object modifiers", object::OBJECT_MODIFIERS.to_vec()),
             ("texture", texture::TEXTURE_WORDS.to_vec()),
             ("pigment", pigment::PIGMENT_WORDS.to_vec()),
+            ("pattern modifiers", pattern::MODIFIERS.to_vec()),
         ];
         for (block, words) in table::block_words() {
             out.push((block, words.iter().map(|(w, _)| *w).collect()));
@@ -218,7 +220,9 @@ mod tests {
             .map(|e| e.keyword)
             .chain(STATEMENTS.iter().map(|(w, _)| *w))
             .chain(transform::transform_names())
-            .chain(pigment::supported_patterns())
+            // Not the patterns: they are read only where a pattern may stand, before any
+            // lookup in the unsupported list (`cubic` is a pattern and an unsupported shape).
+            .chain(pattern::MODIFIERS.iter().copied())
             .chain(pigment::PIGMENT_WORDS.iter().copied())
             .chain(texture::TEXTURE_WORDS.iter().copied())
             .chain(object::OBJECT_MODIFIERS.iter().copied());

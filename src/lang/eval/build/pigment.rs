@@ -9,37 +9,23 @@ use glam::DVec3;
 use super::super::expr::{colour_of, type_error};
 use super::super::value::Value;
 use super::super::{EResult, Evaluator, Resolved};
+use super::pattern::{self, MODIFIERS, Mods, Read};
 use super::transform::transform_names;
 use crate::diag::Span;
 use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element};
 use crate::scene::Pigment;
 use crate::scene::image::{Decode, Image, ImageFormat, ImageMap, Interpolation, MapType};
-use crate::scene::pattern::{
-    BlockPattern, ColourMap, MAX_MAP_ENTRIES, Mapped, Turbulence, ValuePattern, Wave,
-};
-use crate::scene::texture::{PigmentKind, Repeat};
+use crate::scene::pattern::warp::{BlackHole, Mapping};
+use crate::scene::pattern::{ColourMap, MAX_MAP_ENTRIES, Repeat, Turbulence, Warp, noise::Octaves};
+use crate::scene::texture::{PigmentKind, PigmentMap};
 
-/// What `pigment { ... }` takes besides its patterns and transforms.
+/// What `pigment { ... }` takes besides its patterns, their modifiers and transforms.
 pub(super) const PIGMENT_WORDS: &[&str] = &[
     "image_map",
     "color_map",
+    "pigment_map",
     "uv_mapping",
-    "frequency",
-    "phase",
-    "ramp_wave",
-    "triangle_wave",
-    "sine_wave",
-    "scallop_wave",
-    "cubic_wave",
-    "poly_wave",
-    "turbulence",
-    "octaves",
-    "omega",
-    "lambda",
-    "noise_generator",
-    "brick_size",
-    "mortar",
     "warp",
 ];
 
@@ -48,140 +34,18 @@ pub(super) const PIGMENT_WORDS: &[&str] = &[
 fn pigment_takes() -> Vec<&'static str> {
     ["color", "rgb"]
         .into_iter()
-        .chain(supported_patterns())
+        .chain(pattern::supported_patterns())
         .chain(PIGMENT_WORDS.iter().copied())
+        .chain(MODIFIERS.iter().copied())
         .chain(transform_names())
         .chain(["quick_color"])
         .collect()
 }
 
-/// Modifiers a pigment's pattern takes, gathered over the block and applied at its end (POV-Ray
-/// takes them in any order after the pattern).
-#[derive(Default)]
-struct Mods {
-    map: Option<(Arc<ColourMap>, Span)>,
-    wave: Option<Wave>,
-    frequency: Option<f64>,
-    phase: Option<f64>,
-    turbulence: Option<DVec3>,
-    octaves: Option<u32>,
-    omega: Option<f64>,
-    lambda: Option<f64>,
-    brick_size: Option<DVec3>,
-    mortar: Option<f64>,
-}
-
-impl Mods {
-    fn turbulence(&self, base: Option<Turbulence>) -> Option<Turbulence> {
-        if self.turbulence.is_none()
-            && self.octaves.is_none()
-            && self.omega.is_none()
-            && self.lambda.is_none()
-        {
-            return base;
-        }
-        let mut t = base.unwrap_or_default();
-        if let Some(a) = self.turbulence {
-            t.amount = a;
-        }
-        if let Some(o) = self.octaves {
-            t.octaves = o;
-        }
-        if let Some(o) = self.omega {
-            t.omega = o;
-        }
-        if let Some(l) = self.lambda {
-            t.lambda = l;
-        }
-        Some(t)
-    }
-}
-
-/// What a pattern keyword makes.
-#[derive(Clone, Copy)]
-enum PatternKind {
-    /// A block pattern, followed by its list of colours or pigments.
-    Block(BlockPattern),
-    /// `gradient V`.
-    Gradient,
-    /// A value pattern, coloured by a colour map.
-    Value(ValuePattern),
-    /// A pattern POV-Ray has and Prism does not.
-    Unsupported,
-}
-
-/// Every pattern keyword of POV-Ray 3.7, and what Prism makes of it. Pigments, patterned
-/// textures, the unsupported report and the pigment's errors all go by this list.
-const PATTERNS: &[(&str, PatternKind)] = &[
-    ("checker", PatternKind::Block(BlockPattern::Checker)),
-    ("hexagon", PatternKind::Block(BlockPattern::Hexagon)),
-    (
-        "brick",
-        PatternKind::Block(BlockPattern::Brick {
-            size: DVec3::new(8.0, 3.0, 4.5),
-            mortar: 0.5,
-        }),
-    ),
-    ("gradient", PatternKind::Gradient),
-    ("radial", PatternKind::Value(ValuePattern::Radial)),
-    ("marble", PatternKind::Value(ValuePattern::Marble)),
-    ("wood", PatternKind::Value(ValuePattern::Wood)),
-    ("bozo", PatternKind::Value(ValuePattern::Bozo)),
-    ("spotted", PatternKind::Value(ValuePattern::Bozo)),
-    ("granite", PatternKind::Value(ValuePattern::Granite)),
-    ("agate", PatternKind::Unsupported),
-    ("bumps", PatternKind::Unsupported),
-    ("dents", PatternKind::Unsupported),
-    ("leopard", PatternKind::Unsupported),
-    ("onion", PatternKind::Unsupported),
-    ("wrinkles", PatternKind::Unsupported),
-    ("ripples", PatternKind::Unsupported),
-    ("waves", PatternKind::Unsupported),
-    ("crackle", PatternKind::Unsupported),
-    ("spiral1", PatternKind::Unsupported),
-    ("spiral2", PatternKind::Unsupported),
-    ("mandel", PatternKind::Unsupported),
-    ("julia", PatternKind::Unsupported),
-    ("boxed", PatternKind::Unsupported),
-    ("cylindrical", PatternKind::Unsupported),
-    ("spherical", PatternKind::Unsupported),
-    ("planar", PatternKind::Unsupported),
-    ("cells", PatternKind::Unsupported),
-    ("facets", PatternKind::Unsupported),
-    ("average", PatternKind::Unsupported),
-    ("object", PatternKind::Unsupported),
-    ("tiling", PatternKind::Unsupported),
-    ("pavement", PatternKind::Unsupported),
-    ("quilted", PatternKind::Unsupported),
-    ("function", PatternKind::Unsupported),
-    ("density_file", PatternKind::Unsupported),
-    ("slope", PatternKind::Unsupported),
-    ("magnet", PatternKind::Unsupported),
-    ("image_pattern", PatternKind::Unsupported),
-    ("pigment_pattern", PatternKind::Unsupported),
-];
-
-fn pattern(word: &str) -> Option<PatternKind> {
-    PATTERNS.iter().find(|(w, _)| *w == word).map(|(_, p)| *p)
-}
-
-/// Whether `word` names a pattern (one Prism has, or one it knows it lacks).
-pub(super) fn is_pattern_keyword(word: &str) -> bool {
-    pattern(word).is_some()
-}
-
-/// The patterns Prism has, in the registry's order.
-pub(super) fn supported_patterns() -> impl Iterator<Item = &'static str> {
-    PATTERNS
-        .iter()
-        .filter(|(_, p)| !matches!(p, PatternKind::Unsupported))
-        .map(|(w, _)| *w)
-}
-
-/// Every pattern keyword, for the registry's tests.
-#[cfg(test)]
-pub(super) fn pattern_words() -> impl Iterator<Item = &'static str> {
-    PATTERNS.iter().map(|(w, _)| *w)
+/// A pigment's map as the block gave it.
+enum MapGiven {
+    Colours(Arc<ColourMap>),
+    Pigments(Arc<Vec<(f64, Pigment)>>),
 }
 
 impl Evaluator<'_> {
@@ -191,6 +55,9 @@ impl Evaluator<'_> {
             let unsupported_before = ev.unsupported_uses;
             let mut p = Pigment::default();
             let mut mods = Mods::default();
+            let mut map: Option<(MapGiven, Span)> = None;
+            // The list after an index pattern (`checker rgb 1 rgb 0`).
+            let mut list: Option<Vec<Pigment>> = None;
             let mut first = true;
             while let Some(el) = ev.next()? {
                 let was_first = std::mem::replace(&mut first, false);
@@ -222,118 +89,42 @@ impl Evaluator<'_> {
                     },
                     Element::Keyword(k) => match k.name {
                         "uv_mapping" => p.uv = true,
-                        name if let Some(kind) = pattern(name) => match kind {
-                            PatternKind::Block(pattern) => {
-                                let entries = ev.pattern_entries(pattern)?;
-                                p.kind = PigmentKind::Block {
-                                    pattern,
-                                    entries,
-                                    turbulence: None,
+                        "quick_color" | "quick_colour" => {
+                            ev.expect_colour("the quick colour")?;
+                        }
+                        _ => match ev.read_pattern(k)? {
+                            Read::Pattern(pat) => {
+                                list = match pat.entries() {
+                                    Some(n) => Some(ev.pattern_entries(n)?),
+                                    None => None,
+                                };
+                                p.kind = PigmentKind::Pattern {
+                                    pattern: Box::new(pat),
+                                    map: PigmentMap::Colours(Arc::new(pat.kind.default_map())),
                                 };
                             }
-                            PatternKind::Gradient => {
-                                let v = ev.expect_vector("the gradient's direction")?;
-                                if v.length() == 0.0 || !v.is_finite() {
-                                    return Err(Diagnostic::error(
-                                        Code::EvalGradientZero,
-                                        "a gradient needs a direction",
-                                    )
-                                    .at(k.span, "this gradient's vector is zero")
-                                    .help("write `gradient x` or `gradient <1, 1, 0>`"));
-                                }
-                                p.kind = PigmentKind::Mapped(Mapped::new(ValuePattern::Gradient(
-                                    v.normalize(),
-                                )));
-                            }
-                            PatternKind::Value(pattern) => {
-                                if pattern.uses_noise() {
-                                    ev.warn_noise(k.name, k.span);
-                                }
-                                p.kind = PigmentKind::Mapped(Mapped::new(pattern));
-                            }
-                            PatternKind::Unsupported => {
-                                ev.report(Diagnostic::error(
-                                    Code::UnsupportedPattern,
-                                    format!(
-                                        "the `{name}` pattern is not supported by this build of Prism"
-                                    ),
-                                )
-                                .at(k.span, "not supported yet")
-                                .feature(name)
-                                .help(format!(
-                                    "supported: {} and image_map",
-                                    supported_patterns().collect::<Vec<_>>().join(", ")
-                                )));
+                            Read::Unsupported => {
                                 // The pattern's own modifiers would only add errors of their
                                 // own: the rest of the block is skipped, and the statement
                                 // reads on so that check names every feature.
                                 while ev.next()?.is_some() {}
                                 return Ok(p);
                             }
-                        },
-                        "frequency" => mods.frequency = Some(ev.expect_float("the frequency")?),
-                        "phase" => mods.phase = Some(ev.expect_float("the phase")?),
-                        "ramp_wave" => mods.wave = Some(Wave::Ramp),
-                        "triangle_wave" => mods.wave = Some(Wave::Triangle),
-                        "sine_wave" => mods.wave = Some(Wave::Sine),
-                        "scallop_wave" => mods.wave = Some(Wave::Scallop),
-                        "cubic_wave" => mods.wave = Some(Wave::Cubic),
-                        "poly_wave" => mods.wave = Some(Wave::Poly(ev.optional_float(1.0)?)),
-                        "turbulence" => {
-                            let e = ev.expect_expr("the turbulence", "0.5 or <0.5, 0.2, 0>")?;
-                            let amount = match ev.eval(&e)? {
-                                Value::Float(f) => DVec3::splat(f),
-                                Value::Vector(v) => v.vec3(),
-                                other => {
-                                    return Err(type_error(
-                                        "a float or a vector",
-                                        &other,
-                                        e.span(),
-                                    ));
+                            Read::No => {
+                                if ev.read_pattern_modifier(k, &mut mods)? {
+                                    continue;
                                 }
-                            };
-                            if amount != DVec3::ZERO {
-                                ev.warn_noise("turbulence", k.span);
-                            }
-                            mods.turbulence = Some(amount);
-                        }
-                        "octaves" => {
-                            let n = ev.expect_float("the octaves")?;
-                            mods.octaves = Some(n.clamp(1.0, 10.0) as u32);
-                        }
-                        "noise_generator" => {
-                            // Which of POV-Ray's noises: Prism has its own (one), so all three
-                            // are it, as the noise warning says.
-                            ev.expect_float("the noise generator (1, 2 or 3)")?;
-                            ev.warn_noise("noise_generator", k.span);
-                        }
-                        "omega" => mods.omega = Some(ev.expect_float("omega")?),
-                        "lambda" => mods.lambda = Some(ev.expect_float("lambda")?),
-                        "brick_size" => {
-                            let e = ev.expect_expr("the brick size", "<8, 3, 4.5>")?;
-                            let v = match ev.eval(&e)? {
-                                Value::Float(f) => DVec3::splat(f),
-                                Value::Vector(v) => v.vec3(),
-                                other => {
-                                    return Err(type_error("a vector", &other, e.span()));
+                                match ev.transform_modifier(k)? {
+                                    Some(t) => p.transform(&t),
+                                    None => {
+                                        return Err(ev.unexpected(
+                                            &el,
+                                            "pigment",
+                                            &pigment_takes(),
+                                        ));
+                                    }
                                 }
-                            };
-                            if v.min_element() <= 0.0 {
-                                return Err(Diagnostic::error(
-                                    Code::EvalBrickSize,
-                                    "a brick's size must be positive on every axis",
-                                )
-                                .at(e.span(), "this size"));
                             }
-                            mods.brick_size = Some(v);
-                        }
-                        "mortar" => mods.mortar = Some(ev.expect_float("the mortar's width")?),
-                        "quick_color" | "quick_colour" => {
-                            ev.expect_colour("the quick colour")?;
-                        }
-                        _ => match ev.transform_modifier(k)? {
-                            Some(t) => p.transform(&t),
-                            None => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
                         },
                     },
                     Element::Block(bb) => match bb.keyword.name {
@@ -342,21 +133,25 @@ impl Evaluator<'_> {
                             p.transform(&t);
                         }
                         "color_map" | "colour_map" => {
-                            mods.map = Some((ev.colour_map_block(bb)?, bb.keyword.span));
+                            map = Some((
+                                MapGiven::Colours(ev.colour_map_block(bb)?),
+                                bb.keyword.span,
+                            ));
+                        }
+                        "pigment_map" => {
+                            map = Some((
+                                MapGiven::Pigments(ev.pigment_map_block(bb)?),
+                                bb.keyword.span,
+                            ));
                         }
                         "image_map" => p.kind = PigmentKind::Image(ev.image_map_block(bb)?),
-                        "warp" => p.warp(ev.warp_block(bb)?),
-                        "pigment_map" | "pigment_pattern" | "image_pattern" => {
-                            ev.report(Diagnostic::error(
-                                Code::UnsupportedPattern,
-                                format!(
-                                    "`{}` is not supported by this build of Prism",
-                                    bb.keyword.name
-                                ),
-                            )
-                            .at(bb.keyword.span, "not supported yet")
-                            .feature(bb.keyword.name)
-                            .help("a pattern takes a color_map or a list of colours"));
+                        "warp" => {
+                            if let Some(w) = ev.warp_block(bb)? {
+                                p.warp(w);
+                            }
+                        }
+                        "pigment_pattern" | "image_pattern" => {
+                            ev.report(super::unsupported::unsupported(&bb.keyword));
                         }
                         "function" => ev.report(super::unsupported::unsupported(&bb.keyword)),
                         _ => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
@@ -369,31 +164,83 @@ impl Evaluator<'_> {
                 // its map has nothing to follow.
                 return Ok(p);
             }
-            apply_mods(&mut p, mods)?;
+            finish_pigment(&mut p, mods, map, list)?;
             Ok(p)
         })
     }
 
-    /// One warning per load that noise is Prism's own.
-    fn warn_noise(&mut self, what: &str, span: Span) {
-        if self.noise_warned {
-            return;
-        }
-        self.noise_warned = true;
-        self.warn(
-            Diagnostic::warning(
-                Code::CompatNoise,
-                format!("`{what}` uses Prism's own noise, not POV-Ray's"),
-            )
-            .at(span, "looks alike, but not the same pattern as POV-Ray's")
-            .help("docs/porting.md: bozo, granite, spotted and turbulence differ from POV-Ray"),
-        );
+    /// `pigment_map { [v pigment] ... }`, or a declared one.
+    fn pigment_map_block(&mut self, b: &Block) -> EResult<Arc<Vec<(f64, Pigment)>>> {
+        self.in_block(b, |ev| {
+            let mut entries = Vec::new();
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Bracket(br) => {
+                        let span = br.span;
+                        ev.in_bracket(br, |ev| {
+                            let v = ev.expect_float("the entry's value")?;
+                            ev.skip_comma()?;
+                            let pg = match ev.next()? {
+                                Some(Element::Block(pb)) if pb.keyword.name == "pigment" => {
+                                    ev.pigment_block(&pb)?
+                                }
+                                Some(Element::Expr(e)) => match ev.eval(&e)? {
+                                    Value::Pigment(pg) => (*pg).clone(),
+                                    v @ (Value::Colour(_) | Value::Vector(_) | Value::Float(_)) => {
+                                        Pigment::solid(colour_of(v, e.span())?)
+                                    }
+                                    other => {
+                                        return Err(type_error("a pigment", &other, e.span()));
+                                    }
+                                },
+                                _ => {
+                                    return Err(Diagnostic::error(
+                                        Code::EvalMapEntry,
+                                        "a pigment_map entry needs a pigment",
+                                    )
+                                    .at(span, "this entry")
+                                    .help("write `[0.5 pigment { rgb 1 }]`"));
+                                }
+                            };
+                            entries.push((v as f32 as f64, pg));
+                            ev.expect_end("pigment_map entry")
+                        })?;
+                        if entries.len() > MAX_MAP_ENTRIES {
+                            return Err(Diagnostic::error(
+                                Code::EvalMapTooLong,
+                                format!("a pigment_map holds at most {MAX_MAP_ENTRIES} entries"),
+                            )
+                            .at(span, "one too many"));
+                        }
+                    }
+                    _ => {
+                        return Err(Diagnostic::error(
+                            Code::EvalMapEntry,
+                            format!(
+                                "expected a `[value pigment]` entry, found {}",
+                                super::args::describe(&el)
+                            ),
+                        )
+                        .at(el.span(), "not a pigment_map entry")
+                        .help(
+                            "write `pigment_map { [0 pigment { rgb 0 }] [1 pigment { rgb 1 }] }`",
+                        ));
+                    }
+                }
+            }
+            if entries.is_empty() {
+                return Err(
+                    Diagnostic::error(Code::EvalMapEmpty, "an empty pigment_map")
+                        .at(b.span, "no entries"),
+                );
+            }
+            Ok(Arc::new(entries))
+        })
     }
 
     /// The list after a block pattern keyword: colours or pigments, commas optional; missing
     /// ones are POV-Ray's defaults.
-    fn pattern_entries(&mut self, pattern: BlockPattern) -> EResult<Vec<Pigment>> {
-        let n = pattern.entries();
+    fn pattern_entries(&mut self, n: usize) -> EResult<Vec<Pigment>> {
         let mut out = Vec::new();
         while out.len() < n {
             match self.peek()? {
@@ -418,10 +265,6 @@ impl Evaluator<'_> {
                 }
                 _ => break,
             }
-        }
-        let defaults = pattern.default_colours();
-        while out.len() < n {
-            out.push(Pigment::solid(defaults[out.len()]));
         }
         Ok(out)
     }
@@ -487,62 +330,160 @@ impl Evaluator<'_> {
         })
     }
 
-    /// `warp { repeat V [offset V] [flip V] }`.
-    fn warp_block(&mut self, b: &Block) -> EResult<Repeat> {
+    /// `warp { ... }`: repeat, turbulence, black_hole, and the mapping warps. None for a
+    /// warp Prism lacks (reported).
+    fn warp_block(&mut self, b: &Block) -> EResult<Option<Warp>> {
+        const TAKES: &[&str] = &[
+            "repeat",
+            "offset",
+            "flip",
+            "turbulence",
+            "octaves",
+            "omega",
+            "lambda",
+            "black_hole",
+            "strength",
+            "falloff",
+            "inverse",
+            "type",
+            "cylindrical",
+            "spherical",
+            "toroidal",
+            "planar",
+            "cubic",
+            "orientation",
+            "dist_exp",
+            "major_radius",
+        ];
         self.in_block(b, |ev| {
+            let mut warp: Option<(Span, &'static str)> = None;
             let mut repeat: Option<(Span, DVec3)> = None;
-            let mut offset = DVec3::ZERO;
-            let mut flip = DVec3::ZERO;
+            let (mut offset, mut flip) = (DVec3::ZERO, DVec3::ZERO);
+            let mut turb = Turbulence::default();
+            let (mut octaves, mut omega, mut lambda) = (6.0, 0.5, 2.0);
+            let mut hole = BlackHole {
+                centre: DVec3::ZERO,
+                radius: 1.0,
+                strength: 1.0,
+                falloff: 2.0,
+                inverse: false,
+                repeat: DVec3::ZERO,
+                turbulence: DVec3::ZERO,
+            };
+            let mut mapping = Mapping::default();
+            let mut major_radius = 1.0;
+            let mut planar_offset = 0.0;
             while let Some(el) = ev.next()? {
-                match &el {
-                    Element::Keyword(k) if k.name == "repeat" => {
+                let Element::Keyword(k) = &el else {
+                    return Err(ev.unexpected(&el, "warp", TAKES));
+                };
+                let kind = warp.map(|w| w.1);
+                match k.name {
+                    "repeat" if kind == Some("black_hole") => {
+                        hole.repeat = ev.float_or_vector_arg("the repeat")?;
+                    }
+                    "repeat" => {
+                        warp = Some((k.span, "repeat"));
                         repeat = Some((k.span, ev.expect_vector("the repeat vector")?));
                     }
-                    Element::Keyword(k) if k.name == "offset" => {
-                        offset = ev.expect_vector("the offset")?;
+                    "offset" => offset = ev.expect_vector("the offset")?,
+                    "flip" => flip = ev.expect_vector("the flip vector")?,
+                    "turbulence" if kind == Some("black_hole") => {
+                        hole.turbulence = ev.float_or_vector_arg("the turbulence")?;
                     }
-                    Element::Keyword(k) if k.name == "flip" => {
-                        flip = ev.expect_vector("the flip vector")?;
+                    "turbulence" => {
+                        warp = Some((k.span, "turbulence"));
+                        turb.amount = ev.float_or_vector_arg("the turbulence")?;
                     }
-                    Element::Keyword(k)
-                        if matches!(
-                            k.name,
-                            "turbulence" | "black_hole" | "cylindrical" | "spherical" | "toroidal"
-                                | "planar" | "cubic"
-                        ) =>
-                    {
-                        return Err(Diagnostic::error(
-                            Code::UnsupportedWarp,
-                            format!("`warp {{ {} }}` is not supported by this build of Prism", k.name),
-                        )
-                        .at(k.span, "not supported yet")
-                        .feature(format!("warp {{ {} }}", k.name))
-                        .help("`warp { repeat ... }` is; for turbulence write `turbulence` in the pigment"));
+                    "octaves" => octaves = ev.expect_float("the octaves")?,
+                    "omega" => omega = ev.expect_float("omega")?,
+                    "lambda" => lambda = ev.expect_float("lambda")?,
+                    "black_hole" => {
+                        warp = Some((k.span, "black_hole"));
+                        hole.centre = ev.expect_vector("the black hole's centre")?;
+                        ev.skip_comma()?;
+                        hole.radius = ev.expect_float("the black hole's radius")?;
                     }
-                    _ => return Err(ev.unexpected(&el, "warp", &["repeat", "offset", "flip"])),
+                    "strength" => hole.strength = ev.expect_float("the strength")?,
+                    "falloff" => hole.falloff = ev.expect_float("the falloff")?,
+                    "inverse" => hole.inverse = true,
+                    "type" => {
+                        ev.expect_float("the black hole's type")?;
+                    }
+                    "cylindrical" | "spherical" | "toroidal" | "cubic" => {
+                        warp = Some((k.span, k.name));
+                    }
+                    "planar" => {
+                        warp = Some((k.span, "planar"));
+                        if let Some(Element::Expr(_)) = ev.peek()? {
+                            mapping.orientation = ev.expect_vector("the plane's normal")?;
+                            ev.skip_comma()?;
+                            planar_offset = ev.expect_float("the plane's offset")?;
+                        }
+                    }
+                    "orientation" => {
+                        mapping.orientation =
+                            ev.expect_vector("the orientation")?.normalize_or(DVec3::Z);
+                    }
+                    "dist_exp" => mapping.dist_exp = ev.expect_float("dist_exp")?,
+                    "major_radius" => major_radius = ev.expect_float("the major radius")?,
+                    _ => return Err(ev.unexpected(&el, "warp", TAKES)),
                 }
             }
-            let Some((span, v)) = repeat else {
-                return Err(Diagnostic::error(Code::EvalWarpRepeat, "a warp without `repeat`")
+            let octaves = Octaves::new(octaves.clamp(1.0, 10.0), omega, lambda);
+            let Some((span, kind)) = warp else {
+                return Err(Diagnostic::error(Code::EvalWarpRepeat, "an empty warp")
                     .at(b.keyword.span, "this warp")
-                    .help("write `warp { repeat x }`"));
+                    .help("write `warp { repeat x }` or `warp { turbulence 0.5 }`"));
             };
-            let axes: Vec<usize> = (0..3).filter(|&a| v[a] != 0.0).collect();
-            if axes.len() != 1 || !v.is_finite() {
-                return Err(Diagnostic::error(
-                    Code::EvalWarpRepeat,
-                    "`repeat` takes a vector along one axis",
-                )
-                .at(span, "this repeat")
-                .help("write `repeat x*2` or `repeat -z`"));
-            }
-            Ok(Repeat {
-                axis: axes[0],
-                width: v[axes[0]],
-                offset,
-                flip,
-            })
+            Ok(Some(match kind {
+                "repeat" => {
+                    let Some((_, v)) = repeat else {
+                        unreachable!("set with the kind")
+                    };
+                    let axes: Vec<usize> = (0..3).filter(|&a| v[a] != 0.0).collect();
+                    if axes.len() != 1 || !v.is_finite() {
+                        return Err(Diagnostic::error(
+                            Code::EvalWarpRepeat,
+                            "`repeat` takes a vector along one axis",
+                        )
+                        .at(span, "this repeat")
+                        .help("write `repeat x*2` or `repeat -z`"));
+                    }
+                    Warp::Repeat(Repeat {
+                        axis: axes[0],
+                        width: v[axes[0]],
+                        offset,
+                        flip,
+                    })
+                }
+                "turbulence" => Warp::Turbulence(Turbulence {
+                    amount: turb.amount,
+                    octaves,
+                }),
+                "black_hole" => Warp::BlackHole(hole.finish()),
+                "cylindrical" => Warp::Cylindrical(mapping),
+                "spherical" => Warp::Spherical(mapping),
+                "toroidal" => Warp::Toroidal {
+                    mapping,
+                    major_radius,
+                },
+                "planar" => Warp::Planar {
+                    orientation: mapping.orientation,
+                    offset: planar_offset,
+                },
+                _ => Warp::Cubic,
+            }))
         })
+    }
+
+    fn float_or_vector_arg(&mut self, what: &str) -> EResult<DVec3> {
+        let e = self.expect_expr(what, "0.5 or <0.5, 0.2, 0>")?;
+        match self.eval(&e)? {
+            Value::Float(f) => Ok(DVec3::splat(f)),
+            Value::Vector(v) => Ok(v.vec3()),
+            other => Err(type_error("a float or a vector", &other, e.span())),
+        }
     }
 
     /// `image_map { png "file" map_type N interpolate N once filter all F transmit all T }`.
@@ -739,49 +680,45 @@ impl Evaluator<'_> {
     }
 }
 
-/// Applies what the block said about the pattern to the pattern it ended with.
-fn apply_mods(p: &mut Pigment, mods: Mods) -> EResult<()> {
+/// Applies what the block said about the pattern to the pattern it ended with, and gives it
+/// its map: the one written, the list after an index pattern (POV-Ray's colours for the
+/// entries missing), or the pattern's own.
+fn finish_pigment(
+    p: &mut Pigment,
+    mods: Mods,
+    map: Option<(MapGiven, Span)>,
+    list: Option<Vec<Pigment>>,
+) -> EResult<()> {
     match &mut p.kind {
-        PigmentKind::Mapped(m) => {
-            if let Some((map, _)) = mods.map.clone() {
-                m.map = map;
-            }
-            if let Some(w) = mods.wave {
-                m.wave = w;
-            }
-            if let Some(f) = mods.frequency {
-                m.frequency = f;
-            }
-            if let Some(ph) = mods.phase {
-                m.phase = ph;
-            }
-            m.turbulence = mods.turbulence(m.turbulence);
-        }
-        PigmentKind::Block {
-            pattern,
-            turbulence,
-            ..
-        } => {
-            if let Some((_, span)) = mods.map {
-                return Err(Diagnostic::error(
-                    Code::EvalMapWithBlockPattern,
-                    "a color_map cannot be used with this pattern",
-                )
-                .at(span, "this color_map")
-                .help("checker, hexagon and brick take their colours as a list: `checker color rgb 1 color rgb 0`"));
-            }
-            *turbulence = mods.turbulence(*turbulence);
-            if let BlockPattern::Brick { size, mortar } = pattern {
-                if let Some(s) = mods.brick_size {
-                    *size = s;
+        PigmentKind::Pattern { pattern, map: m } => {
+            mods.apply(pattern);
+            if let crate::scene::pattern::Kind::Block(b) = pattern.kind {
+                if let Some((_, span)) = map {
+                    return Err(Diagnostic::error(
+                        Code::EvalMapWithBlockPattern,
+                        "a map cannot be used with this pattern",
+                    )
+                    .at(span, "this map")
+                    .help("checker, hexagon, brick and the other index patterns take their colours as a list: `checker color rgb 1 color rgb 0`"));
                 }
-                if let Some(m) = mods.mortar {
-                    *mortar = m;
+                // A declared pigment with its list, modified: its list stays.
+                let Some(mut entries) = list else {
+                    return Ok(());
+                };
+                let defaults = b.default_colours();
+                while entries.len() < b.entries() {
+                    entries.push(Pigment::solid(defaults[entries.len()]));
                 }
+                *m = index_map(entries);
+            } else if let Some((given, _)) = map {
+                *m = match given {
+                    MapGiven::Colours(c) => PigmentMap::Colours(c),
+                    MapGiven::Pigments(e) => PigmentMap::Pigments(e),
+                };
             }
         }
         PigmentKind::Solid(_) | PigmentKind::Image(_) => {
-            if let Some((_, span)) = mods.map {
+            if let Some((_, span)) = map {
                 return Err(Diagnostic::error(
                     Code::EvalMapWithoutPattern,
                     "a color_map needs a pattern",
@@ -792,4 +729,27 @@ fn apply_mods(p: &mut Pigment, mods: Mods) -> EResult<()> {
         }
     }
     Ok(())
+}
+
+/// An index pattern's list as a map with entries at 0, 1, 2, ...: of colours when every entry
+/// is one (the faster lookup), of pigments otherwise.
+fn index_map(entries: Vec<Pigment>) -> PigmentMap {
+    let colours: Option<Vec<(f64, crate::scene::Rgbft)>> = entries
+        .iter()
+        .enumerate()
+        .map(|(i, p)| match (&p.kind, p.warps.is_empty()) {
+            (PigmentKind::Solid(c), true) => Some((i as f64, *c)),
+            _ => None,
+        })
+        .collect();
+    match colours {
+        Some(entries) => PigmentMap::Colours(Arc::new(ColourMap { entries })),
+        None => PigmentMap::Pigments(Arc::new(
+            entries
+                .into_iter()
+                .enumerate()
+                .map(|(i, p)| (i as f64, p))
+                .collect(),
+        )),
+    }
 }

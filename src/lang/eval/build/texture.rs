@@ -3,7 +3,6 @@
 use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
-use super::pigment;
 use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
 use crate::diag::Span;
@@ -66,7 +65,9 @@ impl Evaluator<'_> {
                     // A patterned texture (`texture { gradient x texture_map { ... } }`)
                     // starts with its pattern: reported as the texture_map it leads to, with
                     // the rest of the block skipped.
-                    Element::Keyword(k) if was_first && pigment::is_pattern_keyword(k.name) => {
+                    Element::Keyword(k)
+                        if was_first && super::pattern::is_pattern_keyword(k.name) =>
+                    {
                         let mut map = None;
                         while let Some(el) = ev.next()? {
                             if let Element::Block(bb) = &el

@@ -42,7 +42,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "density",
     "looks_like",
     "projected_through",
-    "pigment_map",
     "texture_map",
     "normal_map",
     "slope_map",

@@ -172,16 +172,6 @@ impl Row {
             && self.rendered()
             && self.prism.difference.is_some_and(|d| d.within_tolerance())
     }
-    /// The approximations Prism warned of that can change the image: only the last of layered
-    /// textures.
-    fn approximations(&self) -> Vec<&'static str> {
-        let has = |code: &str| self.prism.warnings.iter().any(|w| w == code);
-        let mut out = Vec::new();
-        if has("prism::compat::layered_texture") {
-            out.push("layered textures");
-        }
-        out
-    }
     fn status(&self) -> String {
         if let PovRay::Failed { why } = &self.povray {
             return format!("POV-Ray failed ({why})");
@@ -208,9 +198,6 @@ impl Row {
         match self.prism.difference {
             None => "differs (image size)".into(),
             Some(d) if d.within_tolerance() => "passes".into(),
-            Some(_) if !self.approximations().is_empty() => {
-                format!("differs (uses {})", self.approximations().join(", "))
-            }
             Some(_) => "differs".into(),
         }
     }
@@ -440,9 +427,7 @@ fn report(rows: &[Row], examples: &Path) -> String {
         count(&|r| r.passes()),
     );
     s += "*Prism checks*: `prism check` finds no error; *renders*: it also makes an image; the \
-          last three columns count only scenes POV-Ray renders. A scene that differs and uses \
-          what Prism only approximates is marked with it: *layered textures* (only the last \
-          layer is drawn, `prism::compat::layered_texture`).\n\n";
+          last three columns count only scenes POV-Ray renders.\n\n";
     s += &blockers(&povray_ok);
     s += "## Every scene\n\n";
     s += "| scene | status | RMSE | pixels > 8/255 | POV-Ray s | Prism s |\n";

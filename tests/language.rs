@@ -986,27 +986,35 @@ fn light_modifiers_take_effect_in_any_order() {
 }
 
 #[test]
-fn a_second_texture_on_one_object_warns_that_only_the_last_is_used() {
+fn a_texture_on_an_object_that_has_one_is_a_layer_over_it() {
     let l = load_text(
         "sphere { 0, 1 texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb <0, 0, 1> } } }
          #declare S = sphere { 0, 1 texture { pigment { rgb <1, 0, 0> } } }
-         object { S texture { pigment { rgb <0, 1, 0> } } }",
+         object { S texture { pigment { rgb <0, 1, 0> } } }
+         #declare T = texture { pigment { rgb 1 } } texture { pigment { rgb 0.5 } }
+         sphere { 0, 1 texture { T } texture { pigment { rgb 0 } } }",
         &root(),
     )
     .unwrap();
-    let codes: Vec<_> = l.warnings.iter().map(|w| w.code).collect();
-    // Replacing a declared object's texture is not layering: one warning, for the sphere.
-    assert_eq!(codes, ["prism::compat::layered_texture"]);
-    let colour = |i: usize| {
+    assert!(l.warnings.is_empty(), "{:?}", l.warnings);
+    // Each object's layers, top first: the last written on top, as POV-Ray links them (a
+    // declared object's texture included).
+    let layers = |i: usize| -> Vec<glam::DVec3> {
         l.scene.objects[i]
             .texture
             .as_ref()
             .unwrap()
-            .pigment
-            .colour_at(glam::DVec3::ZERO, glam::DVec2::ZERO)
+            .layers()
+            .map(|t| t.pigment.colour_at(glam::DVec3::ZERO, glam::DVec2::ZERO).rgb)
+            .collect()
     };
-    assert_eq!(colour(0).rgb, glam::DVec3::new(0.0, 0.0, 1.0));
-    assert_eq!(colour(1).rgb, glam::DVec3::new(0.0, 1.0, 0.0));
+    let rgb = glam::DVec3::new;
+    assert_eq!(layers(0), [rgb(0.0, 0.0, 1.0), rgb(1.0, 0.0, 0.0)]);
+    assert_eq!(layers(1), [rgb(0.0, 1.0, 0.0), rgb(1.0, 0.0, 0.0)]);
+    assert_eq!(
+        layers(2),
+        [rgb(0.0, 0.0, 0.0), rgb(0.5, 0.5, 0.5), rgb(1.0, 1.0, 1.0)]
+    );
 }
 
 #[test]

@@ -119,6 +119,14 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("36_inverse_parts", "36_inverse_parts", 320, 240, Aa::Off),
     ("37_shadow_fade", "37_shadow_fade", 320, 240, Aa::Off),
     ("38_rand_scatter", "38_rand_scatter", 320, 240, Aa::Off),
+    ("39_noise_patterns", "39_noise_patterns", 320, 240, Aa::Off),
+    (
+        "40_layered_textures",
+        "40_layered_textures",
+        320,
+        240,
+        Aa::Off,
+    ),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

@@ -30,7 +30,6 @@ codes! {
     CompatAreaIllumination = "prism::compat::area_illumination",
     CompatDirectiveWithoutHash = "prism::compat::directive_without_hash",
     CompatDoubleIlluminate = "prism::compat::double_illuminate",
-    CompatLayeredTexture = "prism::compat::layered_texture",
     CompatSpotOrder = "prism::compat::spot_order",
     CompatUnsupportedDeclaration = "prism::compat::unsupported_declaration",
 
@@ -152,7 +151,6 @@ codes! {
     UnsupportedMapType = "prism::unsupported::map_type",
     UnsupportedPalette = "prism::unsupported::palette",
     UnsupportedPattern = "prism::unsupported::pattern",
-    UnsupportedWarp = "prism::unsupported::warp",
 }
 
 impl fmt::Display for Code {

@@ -16,7 +16,8 @@ pub struct Plan {
     pub transparent_shadows: bool,
     /// Some material reflects.
     pub reflection: bool,
-    /// Some material lets light through (filter or transmit).
+    /// Some material shows what is under its top layer (filter or transmit): its lower layers
+    /// or what is behind it.
     pub transmission: bool,
     /// Some transparent material has an index of refraction other than 1.
     pub refraction: bool,

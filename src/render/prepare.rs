@@ -29,8 +29,10 @@ pub struct Prim {
 #[derive(Clone, Debug)]
 pub struct Material {
     pub texture: Arc<Texture>,
-    /// No filter or transmit anywhere in the pigment: light never passes.
+    /// Some layer has no filter or transmit anywhere in its pigment: light never passes.
     pub opaque: bool,
+    /// The top layer may let what is under it show: the layers below, or what is behind.
+    pub see_through: bool,
 }
 
 #[derive(Debug)]
@@ -77,7 +79,8 @@ impl Builder {
         let id = self.materials.len() as u32;
         self.materials.push(Material {
             texture: t.clone(),
-            opaque: t.pigment.is_opaque(),
+            opaque: t.is_opaque(),
+            see_through: !t.pigment.is_opaque(),
         });
         self.material_ids.insert(key, id);
         id
@@ -270,8 +273,8 @@ fn make_plan(scene: &Scene, b: &Builder, aa: &Antialias) -> Plan {
     let reflection = b
         .materials
         .iter()
-        .any(|m| !m.texture.finish.reflection.is_none());
-    let transmission = b.materials.iter().any(|m| !m.opaque);
+        .any(|m| m.texture.layers().any(|l| !l.finish.reflection.is_none()));
+    let transmission = b.materials.iter().any(|m| m.see_through);
     let mut refraction = false;
     for p in &b.prims {
         p.part.for_each_leaf(&mut |l| {
@@ -279,10 +282,11 @@ fn make_plan(scene: &Scene, b: &Builder, aa: &Antialias) -> Plan {
                 && b.interiors[l.interior as usize].ior != 1.0;
         });
     }
-    let highlights = b
-        .materials
-        .iter()
-        .any(|m| m.texture.finish.phong != 0.0 || m.texture.finish.specular != 0.0);
+    let highlights = b.materials.iter().any(|m| {
+        m.texture
+            .layers()
+            .any(|l| l.finish.phong != 0.0 || l.finish.specular != 0.0)
+    });
     let area_lights = scene
         .lights
         .iter()

@@ -88,6 +88,19 @@ pub struct Tracer<'a> {
     pub general: bool,
     /// An area light's samples at the current point, traced at most once each.
     area_cache: Vec<Option<DVec3>>,
+    /// The layers of the surface being shaded (kept to save an allocation per hit; a ray
+    /// spawned while shading takes a fresh one).
+    layers: Vec<SeenLayer<'a>>,
+}
+
+/// One layer of a texture as a hit sees it.
+struct SeenLayer<'a> {
+    layer: &'a crate::scene::Texture,
+    c: Rgbft,
+    /// How much of its own colour shows.
+    att: f64,
+    /// The filter of the layers above it.
+    above: DVec3,
 }
 
 /// One area light seen from one point: where its samples are and how to subdivide.
@@ -118,6 +131,7 @@ impl<'a> Tracer<'a> {
             scratch: Vec::new(),
             straight: 0,
             area_cache: Vec::new(),
+            layers: Vec::new(),
             general: !p.plan.direct_only(),
         }
     }
@@ -268,7 +282,6 @@ impl<'a> Tracer<'a> {
     ) -> DVec3 {
         let p = self.p;
         let tex = &p.materials[hit.material as usize].texture;
-        let fin = &tex.finish;
         let plan = &p.plan;
         // POV-Ray turns the normal to face the incoming ray: the shading normal by its own side
         // (as POV-Ray does with a smooth triangle's), the geometric one (which places spawned
@@ -281,17 +294,54 @@ impl<'a> Tracer<'a> {
         if ng.dot(ray.dir) > 0.0 {
             ng = -ng;
         }
-        let c = tex.pigment.colour_at(hit.point, hit.uv);
-        // Without transmission anywhere every colour is opaque.
-        let att = if FX && plan.transmission {
-            shading::opacity(&c, p.legacy_opacity)
-        } else {
-            1.0
-        };
-        let mut col = shading::ambient(&c, fin, p.settings.ambient_light, att);
+        let transmission = FX && plan.transmission;
+        let cos_i = -ray.dir.dot(n);
 
-        // Direct light.
-        if fin.diffuse != 0.0 || (FX && (fin.phong != 0.0 || fin.specular != 0.0)) {
+        // The layers seen, top first: each one's colour, its opacity, and the filter of the
+        // layers above it. A layer is seen through the filter and transmit of those above;
+        // below a layer that lets through less than the bailout, nothing is.
+        let mut layers = std::mem::take(&mut self.layers);
+        layers.clear();
+        let mut filter = DVec3::ONE;
+        let mut through = 1.0;
+        for layer in tex.layers() {
+            let c = layer.pigment.colour_at(hit.point, hit.uv);
+            let att = if transmission {
+                shading::opacity(&c, p.legacy_opacity)
+            } else {
+                1.0
+            };
+            layers.push(SeenLayer {
+                layer,
+                c,
+                att,
+                above: filter,
+            });
+            if !transmission {
+                break;
+            }
+            filter *= c.transmitted();
+            through = grey(filter).abs().min(1.0);
+            if through <= p.settings.adc_bailout {
+                break;
+            }
+        }
+        if !transmission {
+            filter = DVec3::ZERO;
+        }
+
+        let mut col = DVec3::ZERO;
+        for s in &layers {
+            col +=
+                s.above * shading::ambient(&s.c, &s.layer.finish, p.settings.ambient_light, s.att);
+        }
+
+        // Direct light: each light's shadow once, lighting every layer seen.
+        let lit = layers.iter().any(|s| {
+            let f = &s.layer.finish;
+            f.diffuse != 0.0 || (FX && (f.phong != 0.0 || f.specular != 0.0))
+        });
+        if lit {
             for (li, light) in p.lights.iter().enumerate() {
                 let Some((l, dist, mut lc)) = light_at(light, hit.point) else {
                     continue;
@@ -319,45 +369,63 @@ impl<'a> Tracer<'a> {
                         continue;
                     }
                 }
-                if fin.diffuse != 0.0 {
-                    col += shading::diffuse(&c, fin, cos_l, att, lc);
-                }
-                // POV-Ray: a shadowless light is a fill light, and fill lights make no highlights.
-                if FX && plan.highlights && !light.shadowless {
-                    let h =
-                        shading::phong(fin, ray.dir, n, l) + shading::specular(fin, ray.dir, n, l);
-                    if h != 0.0 {
-                        col += lc * shading::metallic_tint(fin.metallic, c.rgb, cos_l) * h;
+                for s in &layers {
+                    let fin = &s.layer.finish;
+                    let mut lit = DVec3::ZERO;
+                    if fin.diffuse != 0.0 {
+                        lit += shading::diffuse(&s.c, fin, cos_l, s.att, lc);
                     }
+                    // POV-Ray: a shadowless light is a fill light, and fill lights make no
+                    // highlights.
+                    if FX && plan.highlights && !light.shadowless {
+                        let h = shading::phong(fin, ray.dir, n, l)
+                            + shading::specular(fin, ray.dir, n, l);
+                        if h != 0.0 {
+                            lit += lc * shading::metallic_tint(fin.metallic, s.c.rgb, cos_l) * h;
+                        }
+                    }
+                    col += s.above * lit;
                 }
             }
         }
 
         if !FX || (!plan.reflection && !plan.transmission) {
+            self.layers = layers;
             return col;
         }
-        let cos_i = -ray.dir.dot(n);
-        let needs_eta = (plan.transmission && c.is_transparent()) || fin.reflection.fresnel;
+        let top = &layers[0];
+        let fresnel = layers.iter().any(|s| s.layer.finish.reflection.fresnel);
+        let needs_eta = (transmission && top.c.is_transparent()) || fresnel;
         let crossing = needs_eta.then(|| inside.cross(hit.interior, &p.interiors));
 
-        // How much reflects, and the weight of the reflected ray.
-        let (reflec, reflect_weight) = if plan.reflection && !fin.reflection.is_none() {
-            reflectivity(
-                &fin.reflection,
-                cos_i,
-                crossing.map(|(eta, _)| 1.0 / eta),
-                c.rgb,
-                weight,
-            )
-        } else {
-            (DVec3::ZERO, 0.0)
-        };
+        // How much reflects: every layer seen reflects in full, not filtered by those above.
+        let mut reflec = DVec3::ZERO;
+        let mut reflect_weight = 0.0f64;
+        if plan.reflection {
+            for s in &layers {
+                let r = &s.layer.finish.reflection;
+                if r.is_none() {
+                    continue;
+                }
+                let (a, w) = reflectivity(
+                    r,
+                    cos_i,
+                    crossing.map(|(eta, _)| 1.0 / eta),
+                    s.c.rgb,
+                    weight,
+                );
+                reflec += a;
+                reflect_weight = reflect_weight.max(w);
+            }
+        }
+        let conserve = top.layer.finish.conserve_energy;
+        self.layers = layers;
 
         // Transmitted light: through the surface, bent by Snell's law unless ior is 1.
         let mut tir = false;
-        if let Some((eta, after)) = crossing.filter(|_| plan.transmission && c.is_transparent()) {
-            let mut fil = c.transmitted();
-            if fin.conserve_energy {
+        if let Some((eta, after)) = crossing.filter(|_| transmission && through > 0.0) {
+            let mut fil = filter;
+            if conserve {
                 fil *= (DVec3::ONE - reflec).min(DVec3::ONE);
             }
             let trans = grey(fil).abs().min(1.0);
@@ -425,7 +493,7 @@ impl<'a> Tracer<'a> {
                 RayKind::Reflected,
                 false,
             );
-            let e = fin.reflection.exponent;
+            let e = tex.finish.reflection.exponent;
             let rc = if e == 1.0 {
                 rc
             } else {
@@ -465,8 +533,7 @@ impl<'a> Tracer<'a> {
             if mat.opaque {
                 return DVec3::ZERO;
             }
-            let c: Rgbft = mat.texture.pigment.colour_at(h.point, h.uv);
-            filter *= c.transmitted();
+            filter *= mat.texture.transmitted(h.point, h.uv);
             let interior = &self.p.interiors[h.interior as usize];
             if interior.fade_power > 0.0 && interior.fade_distance != 0.0 {
                 let at = tmax - remaining + h.t;

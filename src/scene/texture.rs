@@ -153,17 +153,51 @@ impl Pigment {
 pub struct Texture {
     pub pigment: Pigment,
     pub finish: Finish,
+    /// The layers under this one, top first (`texture { A } texture { B }` puts B over A: the
+    /// last written is the top).
+    pub below: Vec<Texture>,
 }
 
 impl Texture {
-    /// A transform written in the texture.
+    /// A transform written in the texture: its layers move with it.
     pub fn transform(&mut self, t: &Transform) {
         self.pigment.transform(t);
+        for l in &mut self.below {
+            l.transform(t);
+        }
     }
 
     /// A transform of the object the texture is on.
     pub fn follow(&mut self, t: &Transform) {
         self.pigment.follow(t);
+        for l in &mut self.below {
+            l.follow(t);
+        }
+    }
+
+    /// This texture laid over `under` (and the layers under it).
+    pub fn over(mut self, mut under: Texture) -> Texture {
+        let rest = std::mem::take(&mut under.below);
+        self.below.push(under);
+        self.below.extend(rest);
+        self
+    }
+
+    /// The layers, top first.
+    pub fn layers(&self) -> impl Iterator<Item = &Texture> {
+        std::iter::once(self).chain(self.below.iter())
+    }
+
+    /// True if no light passes: some layer is opaque everywhere.
+    pub fn is_opaque(&self) -> bool {
+        self.layers().any(|l| l.pigment.is_opaque())
+    }
+
+    /// What light passing through the surface at `p` keeps: each layer's filter and transmit.
+    pub fn transmitted(&self, p: DVec3, uv: DVec2) -> DVec3 {
+        self.layers()
+            .map(|l| l.pigment.colour_at(p, uv).transmitted())
+            .product()
     }
 }
 

@@ -641,8 +641,13 @@ impl Evaluator<'_> {
                     let Some(Element::Block(layer)) = self.read_element()? else {
                         unreachable!("a keyword and `{{` are a block");
                     };
-                    self.warn(super::build::layered_texture(layer.keyword.span));
-                    v = self.block_value(&layer);
+                    let under = v;
+                    v = self.block_value(&layer).map(|top| match (top, under) {
+                        (Value::Texture(top), Ok(Value::Texture(under))) => {
+                            Value::Texture(Rc::new((*top).clone().over((*under).clone())))
+                        }
+                        (top, _) => top,
+                    });
                 }
                 v
             }
@@ -1006,6 +1011,7 @@ impl Evaluator<'_> {
             ev.defaults.texture = Some(Arc::new(crate::scene::Texture {
                 pigment: ev.defaults.pigment.clone().unwrap_or_default(),
                 finish: ev.defaults.finish,
+                below: Vec::new(),
             }));
             Ok(())
         })

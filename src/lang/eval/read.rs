@@ -885,6 +885,11 @@ impl Evaluator<'_> {
         }) = self.peek_through().cloned()
         {
             if let Some(kind) = rgb_kind(w) {
+                // A second spec starts the next colour (`checker rgb 1 rgb 0` is two), as
+                // POV-Ray 3.7 reads it; only components add to a colour.
+                if !parts.is_empty() {
+                    break;
+                }
                 self.raw_advance();
                 let e = self.parse_binary(false, depth + 1)?;
                 end = e.span();

@@ -31,7 +31,6 @@ use object::{ObjectOrLight, is_object_keyword, object_entries};
 
 pub(super) use args::describe;
 pub use camera::CameraSpec;
-pub(super) use texture::layered_texture;
 pub(super) use unsupported::{UNSUPPORTED, unsupported};
 
 /// Runs a statement block.

@@ -7,7 +7,6 @@ use std::sync::Arc;
 use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
-use super::texture::layered_texture;
 use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
 use crate::diag::{Code, Diagnostic};
@@ -160,7 +159,6 @@ impl Evaluator<'_> {
         obj: &mut Object,
         block: &str,
     ) -> EResult<()> {
-        let mut texture_seen = false;
         while let Some(el) = self.next()? {
             match &el {
                 Element::Block(b) => {
@@ -183,12 +181,13 @@ impl Evaluator<'_> {
                             self.texture_mut(obj).finish = f;
                         }
                         "texture" => {
-                            if std::mem::replace(&mut texture_seen, true) {
-                                // POV-Ray layers a second texture over the first; Prism's
-                                // shading has one texture per surface.
-                                self.warn(layered_texture(b.keyword.span));
-                            }
+                            // A texture on an object that has one (a second one written, or a
+                            // declared object's) is a layer over it, as POV-Ray links them.
                             let t = self.texture_block(b, None)?;
+                            let t = match obj.texture.take() {
+                                Some(under) => t.over((*under).clone()),
+                                None => t,
+                            };
                             obj.texture = Some(Arc::new(t));
                         }
                         "interior" => {
@@ -296,6 +295,7 @@ impl Evaluator<'_> {
             Arc::new(Texture {
                 pigment: defaults.pigment.clone().unwrap_or_default(),
                 finish: defaults.finish,
+                below: Vec::new(),
             })
         }))
     }

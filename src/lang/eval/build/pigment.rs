@@ -51,122 +51,119 @@ enum MapGiven {
 impl Evaluator<'_> {
     /// A `pigment { ... }`.
     pub(in crate::lang::eval) fn pigment_block(&mut self, b: &Block) -> EResult<Pigment> {
-        self.in_block(b, |ev| {
-            let unsupported_before = ev.unsupported_uses;
-            let mut p = Pigment::default();
-            let mut mods = Mods::default();
-            let mut map: Option<(MapGiven, Span)> = None;
-            // The list after an index pattern (`checker rgb 1 rgb 0`).
-            let mut list: Option<Vec<Pigment>> = None;
-            let mut first = true;
-            while let Some(el) = ev.next()? {
-                let was_first = std::mem::replace(&mut first, false);
-                match &el {
-                    Element::Expr(e) if ev.is_undeclared(e) => {
-                        return Err(ev.unexpected(&el, "pigment", &pigment_takes()));
-                    }
-                    Element::Expr(e) if was_first => match ev.eval(e)? {
-                        Value::Pigment(pg) => p = (*pg).clone(),
-                        v @ (Value::Colour(_) | Value::Vector(_) | Value::Float(_)) => {
-                            p = Pigment::solid(colour_of(v, e.span())?);
-                        }
-                        other => return Err(type_error("a pigment or a colour", &other, e.span())),
-                    },
-                    Element::Expr(e) => match ev.eval(e)? {
-                        // `pigment { checker ... }` then a colour: POV-Ray replaces the pattern
-                        // with a solid colour. Keep its transforms.
-                        v @ Value::Colour(_) => {
-                            p.kind = PigmentKind::Solid(colour_of(v, e.span())?);
-                        }
-                        other => {
-                            return Err(ev.unexpected_value_in(
-                                &other,
-                                e.span(),
-                                "pigment",
-                                &pigment_takes(),
-                            ));
-                        }
-                    },
-                    Element::Keyword(k) => match k.name {
-                        "uv_mapping" => p.uv = true,
-                        "quick_color" | "quick_colour" => {
-                            ev.expect_colour("the quick colour")?;
-                        }
-                        _ => match ev.read_pattern(k)? {
-                            Read::Pattern(pat) => {
-                                list = match pat.entries() {
-                                    Some(n) => Some(ev.pattern_entries(n)?),
-                                    None => None,
-                                };
-                                p.kind = PigmentKind::Pattern {
-                                    pattern: Box::new(pat),
-                                    map: PigmentMap::Colours(Arc::new(pat.kind.default_map())),
-                                };
-                            }
-                            Read::Unsupported => {
-                                // The pattern's own modifiers would only add errors of their
-                                // own: the rest of the block is skipped, and the statement
-                                // reads on so that check names every feature.
-                                while ev.next()?.is_some() {}
-                                return Ok(p);
-                            }
-                            Read::No => {
-                                if ev.read_pattern_modifier(k, &mut mods)? {
-                                    continue;
-                                }
-                                match ev.transform_modifier(k)? {
-                                    Some(t) => p.transform(&t),
-                                    None => {
-                                        return Err(ev.unexpected(
-                                            &el,
-                                            "pigment",
-                                            &pigment_takes(),
-                                        ));
-                                    }
-                                }
-                            }
-                        },
-                    },
-                    Element::Block(bb) => match bb.keyword.name {
-                        "transform" => {
-                            let t = ev.transform_block(bb)?;
-                            p.transform(&t);
-                        }
-                        "color_map" | "colour_map" => {
-                            map = Some((
-                                MapGiven::Colours(ev.colour_map_block(bb)?),
-                                bb.keyword.span,
-                            ));
-                        }
-                        "pigment_map" => {
-                            map = Some((
-                                MapGiven::Pigments(ev.pigment_map_block(bb)?),
-                                bb.keyword.span,
-                            ));
-                        }
-                        "image_map" => p.kind = PigmentKind::Image(ev.image_map_block(bb)?),
-                        "warp" => {
-                            if let Some(w) = ev.warp_block(bb)? {
-                                p.warp(w);
-                            }
-                        }
-                        "pigment_pattern" | "image_pattern" => {
-                            ev.report(super::unsupported::unsupported(&bb.keyword));
-                        }
-                        "function" => ev.report(super::unsupported::unsupported(&bb.keyword)),
-                        _ => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
-                    },
-                    _ => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
+        self.in_block(b, |ev| ev.pigment_body())
+    }
+
+    /// What a pigment's braces hold (a pigment map's entries hold the same, without braces).
+    fn pigment_body(&mut self) -> EResult<Pigment> {
+        let ev = self;
+        let unsupported_before = ev.unsupported_uses;
+        let mut p = Pigment::default();
+        let mut mods = Mods::default();
+        let mut map: Option<(MapGiven, Span)> = None;
+        // The list after an index pattern (`checker rgb 1 rgb 0`).
+        let mut list: Option<Vec<Pigment>> = None;
+        let mut first = true;
+        while let Some(el) = ev.next()? {
+            let was_first = std::mem::replace(&mut first, false);
+            match &el {
+                Element::Expr(e) if ev.is_undeclared(e) => {
+                    return Err(ev.unexpected(&el, "pigment", &pigment_takes()));
                 }
+                Element::Expr(e) if was_first => match ev.eval(e)? {
+                    Value::Pigment(pg) => p = (*pg).clone(),
+                    v @ (Value::Colour(_) | Value::Vector(_) | Value::Float(_)) => {
+                        p = Pigment::solid(colour_of(v, e.span())?);
+                    }
+                    other => return Err(type_error("a pigment or a colour", &other, e.span())),
+                },
+                Element::Expr(e) => match ev.eval(e)? {
+                    // `pigment { checker ... }` then a colour: POV-Ray replaces the pattern
+                    // with a solid colour. Keep its transforms.
+                    v @ Value::Colour(_) => {
+                        p.kind = PigmentKind::Solid(colour_of(v, e.span())?);
+                    }
+                    other => {
+                        return Err(ev.unexpected_value_in(
+                            &other,
+                            e.span(),
+                            "pigment",
+                            &pigment_takes(),
+                        ));
+                    }
+                },
+                Element::Keyword(k) => match k.name {
+                    "uv_mapping" => p.uv = true,
+                    "quick_color" | "quick_colour" => {
+                        ev.expect_colour("the quick colour")?;
+                    }
+                    _ => match ev.read_pattern(k)? {
+                        Read::Pattern(pat) => {
+                            list = match pat.entries() {
+                                Some(n) => Some(ev.pattern_entries(n)?),
+                                None => None,
+                            };
+                            p.kind = PigmentKind::Pattern {
+                                pattern: Box::new(pat),
+                                map: PigmentMap::Colours(Arc::new(pat.kind.default_map())),
+                            };
+                        }
+                        Read::Unsupported => {
+                            // The pattern's own modifiers would only add errors of their
+                            // own: the rest of the block is skipped, and the statement
+                            // reads on so that check names every feature.
+                            while ev.next()?.is_some() {}
+                            return Ok(p);
+                        }
+                        Read::No => {
+                            if ev.read_pattern_modifier(k, &mut mods)? {
+                                continue;
+                            }
+                            match ev.transform_modifier(k)? {
+                                Some(t) => p.transform(&t),
+                                None => {
+                                    return Err(ev.unexpected(&el, "pigment", &pigment_takes()));
+                                }
+                            }
+                        }
+                    },
+                },
+                Element::Block(bb) => match bb.keyword.name {
+                    "transform" => {
+                        let t = ev.transform_block(bb)?;
+                        p.transform(&t);
+                    }
+                    "color_map" | "colour_map" => {
+                        map = Some((MapGiven::Colours(ev.colour_map_block(bb)?), bb.keyword.span));
+                    }
+                    "pigment_map" => {
+                        map = Some((
+                            MapGiven::Pigments(ev.pigment_map_block(bb)?),
+                            bb.keyword.span,
+                        ));
+                    }
+                    "image_map" => p.kind = PigmentKind::Image(ev.image_map_block(bb)?),
+                    "warp" => {
+                        if let Some(w) = ev.warp_block(bb)? {
+                            p.warp(w);
+                        }
+                    }
+                    "pigment_pattern" | "image_pattern" => {
+                        ev.report(super::unsupported::unsupported(&bb.keyword));
+                    }
+                    "function" => ev.report(super::unsupported::unsupported(&bb.keyword)),
+                    _ => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
+                },
+                _ => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
             }
-            if ev.unsupported_uses > unsupported_before {
-                // Its pattern was a feature Prism lacks (`function { }`), reported already:
-                // its map has nothing to follow.
-                return Ok(p);
-            }
-            finish_pigment(&mut p, mods, map, list)?;
-            Ok(p)
-        })
+        }
+        if ev.unsupported_uses > unsupported_before {
+            // Its pattern was a feature Prism lacks (`function { }`), reported already:
+            // its map has nothing to follow.
+            return Ok(p);
+        }
+        finish_pigment(&mut p, mods, map, list)?;
+        Ok(p)
     }
 
     /// `pigment_map { [v pigment] ... }`, or a declared one.
@@ -180,30 +177,10 @@ impl Evaluator<'_> {
                         ev.in_bracket(br, |ev| {
                             let v = ev.expect_float("the entry's value")?;
                             ev.skip_comma()?;
-                            let pg = match ev.next()? {
-                                Some(Element::Block(pb)) if pb.keyword.name == "pigment" => {
-                                    ev.pigment_block(&pb)?
-                                }
-                                Some(Element::Expr(e)) => match ev.eval(&e)? {
-                                    Value::Pigment(pg) => (*pg).clone(),
-                                    v @ (Value::Colour(_) | Value::Vector(_) | Value::Float(_)) => {
-                                        Pigment::solid(colour_of(v, e.span())?)
-                                    }
-                                    other => {
-                                        return Err(type_error("a pigment", &other, e.span()));
-                                    }
-                                },
-                                _ => {
-                                    return Err(Diagnostic::error(
-                                        Code::EvalMapEntry,
-                                        "a pigment_map entry needs a pigment",
-                                    )
-                                    .at(span, "this entry")
-                                    .help("write `[0.5 pigment { rgb 1 }]`"));
-                                }
-                            };
+                            // A pigment's body, as between a pigment's braces.
+                            let pg = ev.pigment_body()?;
                             entries.push((v as f32 as f64, pg));
-                            ev.expect_end("pigment_map entry")
+                            Ok(())
                         })?;
                         if entries.len() > MAX_MAP_ENTRIES {
                             return Err(Diagnostic::error(

@@ -5,8 +5,6 @@ use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
-use crate::diag::Span;
-use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element};
 use crate::scene::Texture;
 
@@ -32,6 +30,7 @@ impl Evaluator<'_> {
             let mut t = base.unwrap_or_else(|| Texture {
                 pigment: ev.defaults.pigment.clone().unwrap_or_default(),
                 finish: ev.defaults.finish,
+                below: Vec::new(),
             });
             let mut first = true;
             let mut uv = false;
@@ -99,14 +98,4 @@ impl Evaluator<'_> {
             Ok(t)
         })
     }
-}
-
-/// The warning for a second texture where Prism keeps one.
-pub(in crate::lang::eval) fn layered_texture(span: Span) -> Diagnostic {
-    Diagnostic::warning(
-        Code::CompatLayeredTexture,
-        "layered textures are not supported: only the last `texture` is used",
-    )
-    .at(span, "replaces the texture before it")
-    .help("write one texture: POV-Ray shows the earlier layers through the filter and transmit of the later ones")
 }

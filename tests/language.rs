@@ -1005,7 +1005,11 @@ fn a_texture_on_an_object_that_has_one_is_a_layer_over_it() {
             .as_ref()
             .unwrap()
             .layers()
-            .map(|t| t.pigment.colour_at(glam::DVec3::ZERO, glam::DVec2::ZERO).rgb)
+            .map(|t| {
+                t.pigment
+                    .colour_at(glam::DVec3::ZERO, glam::DVec2::ZERO)
+                    .rgb
+            })
             .collect()
     };
     let rgb = glam::DVec3::new;

@@ -127,6 +127,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
         240,
         Aa::Off,
     ),
+    ("41_normals", "41_normals", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

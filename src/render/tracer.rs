@@ -101,6 +101,8 @@ struct SeenLayer<'a> {
     att: f64,
     /// The filter of the layers above it.
     above: DVec3,
+    /// Its shading normal, tilted by its `normal { }`, facing the viewer.
+    n: DVec3,
 }
 
 /// One area light seen from one point: where its samples are and how to subdivide.
@@ -295,7 +297,6 @@ impl<'a> Tracer<'a> {
             ng = -ng;
         }
         let transmission = FX && plan.transmission;
-        let cos_i = -ray.dir.dot(n);
 
         // The layers seen, top first: each one's colour, its opacity, and the filter of the
         // layers above it. A layer is seen through the filter and transmit of those above;
@@ -316,6 +317,7 @@ impl<'a> Tracer<'a> {
                 c,
                 att,
                 above: filter,
+                n: layer.shading_normal(n, hit.point, hit.uv),
             });
             if !transmission {
                 break;
@@ -346,8 +348,8 @@ impl<'a> Tracer<'a> {
                 let Some((l, dist, mut lc)) = light_at(light, hit.point) else {
                     continue;
                 };
-                let cos_l = n.dot(l);
-                if cos_l < 1e-10 {
+                // A layer whose (tilted) normal faces away from the light gets none of it.
+                if layers.iter().all(|s| s.n.dot(l) < 1e-10) {
                     continue;
                 }
                 if plan.shadow_lights[li] {
@@ -370,6 +372,10 @@ impl<'a> Tracer<'a> {
                     }
                 }
                 for s in &layers {
+                    let cos_l = s.n.dot(l);
+                    if cos_l < 1e-10 {
+                        continue;
+                    }
                     let fin = &s.layer.finish;
                     let mut lit = DVec3::ZERO;
                     if fin.diffuse != 0.0 {
@@ -378,8 +384,8 @@ impl<'a> Tracer<'a> {
                     // POV-Ray: a shadowless light is a fill light, and fill lights make no
                     // highlights.
                     if FX && plan.highlights && !light.shadowless {
-                        let h = shading::phong(fin, ray.dir, n, l)
-                            + shading::specular(fin, ray.dir, n, l);
+                        let h = shading::phong(fin, ray.dir, s.n, l)
+                            + shading::specular(fin, ray.dir, s.n, l);
                         if h != 0.0 {
                             lit += lc * shading::metallic_tint(fin.metallic, s.c.rgb, cos_l) * h;
                         }
@@ -394,6 +400,9 @@ impl<'a> Tracer<'a> {
             return col;
         }
         let top = &layers[0];
+        // Reflection and refraction follow the top layer's normal.
+        let n = top.n;
+        let cos_i = -ray.dir.dot(n);
         let fresnel = layers.iter().any(|s| s.layer.finish.reflection.fresnel);
         let needs_eta = (transmission && top.c.is_transparent()) || fresnel;
         let crossing = needs_eta.then(|| inside.cross(hit.interior, &p.interiors));

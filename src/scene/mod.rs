@@ -7,6 +7,7 @@ pub mod colour;
 pub mod image;
 pub mod light;
 pub mod material;
+pub mod normal;
 pub mod object;
 pub mod pattern;
 pub mod texture;

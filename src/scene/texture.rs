@@ -9,6 +9,7 @@ use glam::{DVec2, DVec3};
 use super::colour::Rgbft;
 use super::image::ImageMap;
 use super::material::Finish;
+use super::normal::Normal;
 use super::pattern::{ColourMap, Pattern, Pick, Warp, Warps, blend};
 use crate::geometry::transform::Transform;
 
@@ -152,6 +153,8 @@ impl Pigment {
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Texture {
     pub pigment: Pigment,
+    /// `normal { }`: how the surface's shading normal tilts; None for the true normal.
+    pub normal: Option<Arc<Normal>>,
     pub finish: Finish,
     /// The layers under this one, top first (`texture { A } texture { B }` puts B over A: the
     /// last written is the top).
@@ -162,6 +165,9 @@ impl Texture {
     /// A transform written in the texture: its layers move with it.
     pub fn transform(&mut self, t: &Transform) {
         self.pigment.transform(t);
+        if let Some(n) = &mut self.normal {
+            Arc::make_mut(n).transform(t);
+        }
         for l in &mut self.below {
             l.transform(t);
         }
@@ -170,6 +176,9 @@ impl Texture {
     /// A transform of the object the texture is on.
     pub fn follow(&mut self, t: &Transform) {
         self.pigment.follow(t);
+        if let Some(n) = &mut self.normal {
+            Arc::make_mut(n).follow(t);
+        }
         for l in &mut self.below {
             l.follow(t);
         }
@@ -181,6 +190,14 @@ impl Texture {
         self.below.push(under);
         self.below.extend(rest);
         self
+    }
+
+    /// The shading normal at `p` for the unit normal `n` facing the viewer.
+    pub fn shading_normal(&self, n: DVec3, p: DVec3, uv: DVec2) -> DVec3 {
+        match &self.normal {
+            Some(b) => b.perturb(n, p, uv),
+            None => n,
+        }
     }
 
     /// The layers, top first.

@@ -1011,6 +1011,7 @@ impl Evaluator<'_> {
             ev.defaults.texture = Some(Arc::new(crate::scene::Texture {
                 pigment: ev.defaults.pigment.clone().unwrap_or_default(),
                 finish: ev.defaults.finish,
+                normal: None,
                 below: Vec::new(),
             }));
             Ok(())

@@ -13,6 +13,7 @@ mod global_settings;
 mod interior;
 mod light;
 mod material;
+mod normal;
 mod object;
 mod pattern;
 mod pigment;
@@ -141,6 +142,7 @@ impl Evaluator<'_> {
         let k = b.keyword.name;
         Ok(match k {
             "pigment" => Value::Pigment(Rc::new(self.pigment_block(b)?)),
+            "normal" => self.normal_value(b)?,
             "color_map" | "colour_map" => Value::ColourMap(self.colour_map_block(b)?),
             "finish" => Value::Finish(Rc::new(self.finish_block(b, self.defaults.finish)?)),
             "texture" => Value::Texture(Rc::new(self.texture_block(b, None)?)),
@@ -182,6 +184,7 @@ mod tests {
             ("object modifiers", object::OBJECT_MODIFIERS.to_vec()),
             ("texture", texture::TEXTURE_WORDS.to_vec()),
             ("pigment", pigment::PIGMENT_WORDS.to_vec()),
+            ("normal", normal::NORMAL_WORDS.to_vec()),
             ("pattern modifiers", pattern::MODIFIERS.to_vec()),
         ];
         for (block, words) in table::block_words() {

@@ -17,6 +17,7 @@ use crate::scene::{Geometry, Light, Object, Texture};
 /// What every object takes besides the transforms, for its errors.
 pub(super) const OBJECT_MODIFIERS: &[&str] = &[
     "pigment",
+    "normal",
     "finish",
     "texture",
     "interior",
@@ -172,6 +173,10 @@ impl Evaluator<'_> {
                             let p = self.pigment_block(b)?;
                             self.texture_mut(obj).pigment = p;
                         }
+                        "normal" => {
+                            let n = self.normal_block(b)?.map(Arc::new);
+                            self.texture_mut(obj).normal = n;
+                        }
                         "finish" => {
                             let base = obj
                                 .texture
@@ -295,6 +300,7 @@ impl Evaluator<'_> {
             Arc::new(Texture {
                 pigment: defaults.pigment.clone().unwrap_or_default(),
                 finish: defaults.finish,
+                normal: None,
                 below: Vec::new(),
             })
         }))

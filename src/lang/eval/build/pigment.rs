@@ -309,7 +309,7 @@ impl Evaluator<'_> {
 
     /// `warp { ... }`: repeat, turbulence, black_hole, and the mapping warps. None for a
     /// warp Prism lacks (reported).
-    fn warp_block(&mut self, b: &Block) -> EResult<Option<Warp>> {
+    pub(super) fn warp_block(&mut self, b: &Block) -> EResult<Option<Warp>> {
         const TAKES: &[&str] = &[
             "repeat",
             "offset",

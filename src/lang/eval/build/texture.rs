@@ -1,5 +1,7 @@
 //! `texture { ... }`: a pigment and a finish with their transforms; one layer per surface.
 
+use std::sync::Arc;
+
 use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
@@ -9,7 +11,7 @@ use crate::lang::ast::{Block, Element};
 use crate::scene::Texture;
 
 /// What `texture { ... }` takes besides the transforms: its two blocks and `uv_mapping`.
-pub(super) const TEXTURE_WORDS: &[&str] = &["pigment", "uv_mapping", "finish"];
+pub(super) const TEXTURE_WORDS: &[&str] = &["pigment", "normal", "uv_mapping", "finish"];
 
 /// Everything `texture { ... }` takes, for its errors.
 fn texture_takes() -> Vec<&'static str> {
@@ -30,6 +32,7 @@ impl Evaluator<'_> {
             let mut t = base.unwrap_or_else(|| Texture {
                 pigment: ev.defaults.pigment.clone().unwrap_or_default(),
                 finish: ev.defaults.finish,
+                normal: None,
                 below: Vec::new(),
             });
             let mut first = true;
@@ -51,6 +54,7 @@ impl Evaluator<'_> {
                             t.transform(&m);
                         }
                         "pigment" => t.pigment = ev.pigment_block(bb)?,
+                        "normal" => t.normal = ev.normal_block(bb)?.map(Arc::new),
                         "finish" => t.finish = ev.finish_block(bb, t.finish)?,
                         k if UNSUPPORTED.contains(&k) => ev.report(unsupported(&bb.keyword)),
                         _ => {
@@ -94,6 +98,9 @@ impl Evaluator<'_> {
             }
             if uv {
                 t.pigment.uv = true;
+                if let Some(n) = &mut t.normal {
+                    Arc::make_mut(n).uv = true;
+                }
             }
             Ok(t)
         })

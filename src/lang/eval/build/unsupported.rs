@@ -28,7 +28,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "cubic",
     "quartic",
     "parametric",
-    "normal",
     "bump_map",
     "clipped_by",
     "function",

@@ -1,0 +1,132 @@
+//! `normal { }`: a pattern that tilts the shading normal, as POV-Ray perturbs it. The perturbed
+//! normal drives diffuse, highlights, reflection and refraction; the geometry (and so where
+//! rays start) keeps the true one.
+//!
+//! `bumps`, `dents`, `wrinkles`, `ripples`, `waves` and `quilted` have normals of their own,
+//! made from the vector noise or their waves. Every other pattern tilts the normal by its
+//! slope: POV-Ray samples it at the four corners of a tetrahedron `accuracy` across around the
+//! point (no sample at the point itself) and adds each corner's direction weighted by its value,
+//! which is `-(2/15) bump_size ∇v` in pattern space.
+
+use glam::{DVec2, DVec3};
+
+use super::pattern::geometric::{cube_offset, quilt_cubic};
+use super::pattern::{Kind, Pattern, Warps, noise, sources};
+use crate::geometry::transform::Transform;
+
+/// POV-Ray's default `bump_size` and `accuracy`.
+pub const DEFAULT_BUMP_SIZE: f64 = 0.5;
+pub const DEFAULT_ACCURACY: f64 = 0.02;
+
+/// The corners of the tetrahedron the slope is sampled on.
+const PYRAMID: [DVec3; 4] = [
+    DVec3::new(0.942809041, -0.333333333, 0.0),
+    DVec3::new(-0.471404521, -0.333333333, 0.816496581),
+    DVec3::new(-0.471404521, -0.333333333, -0.816496581),
+    DVec3::new(0.0, 1.0, 0.0),
+];
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Normal {
+    pub pattern: Pattern,
+    pub warps: Warps,
+    /// How far the normal tilts (single precision, as POV-Ray keeps it).
+    pub bump_size: f64,
+    /// The size of the tetrahedron a slope is sampled on.
+    pub accuracy: f64,
+    /// `uv_mapping`: read at (u, v, 0).
+    pub uv: bool,
+}
+
+impl Normal {
+    pub fn new(pattern: Pattern) -> Normal {
+        Normal {
+            pattern,
+            warps: Warps::default(),
+            bump_size: DEFAULT_BUMP_SIZE,
+            accuracy: DEFAULT_ACCURACY,
+            uv: false,
+        }
+    }
+
+    /// A transform written in the normal (or its texture).
+    pub fn transform(&mut self, t: &Transform) {
+        self.warps.transform(t);
+    }
+
+    /// A transform of the object it is on.
+    pub fn follow(&mut self, t: &Transform) {
+        if !self.uv {
+            self.transform(t);
+        }
+    }
+
+    /// The unit normal `n` (world space, facing the viewer) tilted at world point `p`.
+    pub fn perturb(&self, n: DVec3, p: DVec3, uv: DVec2) -> DVec3 {
+        let at = if self.uv {
+            DVec3::new(uv.x, uv.y, 0.0)
+        } else {
+            p
+        };
+        let mut m = self.warps.normal_in(n).normalize_or(n);
+        let q = self.pattern.inner(self.warps.apply(at));
+        let a = self.bump_size;
+        let shaping = &self.pattern.shaping;
+        let g = self.pattern.generator;
+        match self.pattern.kind {
+            Kind::Bumps => m += a * noise::vector(q),
+            Kind::Dents => m += noise::noise(q, g).powi(3) * a * noise::vector(q),
+            Kind::Wrinkles => {
+                let mut r = DVec3::ZERO;
+                let mut scale = 1.0;
+                for _ in 0..10 {
+                    r += noise::vector(q * scale).abs() / scale;
+                    scale *= 2.0;
+                }
+                m += a * r;
+            }
+            Kind::Ripples => {
+                m += sources::ripples_normal(q, shaping.frequency, shaping.phase, a);
+            }
+            Kind::Waves => m += sources::waves_normal(q, shaping.frequency, shaping.phase, a),
+            Kind::Quilted { control0, control1 } => {
+                let v = cube_offset(q);
+                m += a * quilt_cubic(v.length(), control0, control1) * v;
+            }
+            _ => {
+                let k = a * -5.0 * (0.02 / self.accuracy);
+                for c in PYRAMID {
+                    m += self.pattern.value_inner(q + self.accuracy * c) * k * c;
+                }
+            }
+        }
+        let out = self.warps.normal_out(m.normalize_or(n));
+        out.normalize_or(n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_flat_pattern_leaves_the_normal_alone() {
+        // gradient y is constant across x and z: a normal along y does not tilt.
+        let n = Normal::new(Pattern::new(Kind::Gradient(DVec3::X * 0.0 + DVec3::Y)));
+        let out = n.perturb(DVec3::X, DVec3::new(0.3, 0.2, 0.1), DVec2::ZERO);
+        // The slope is along y; the normal along x tilts toward -y only.
+        assert!(out.z.abs() < 1e-9 && out.y < 0.0, "{out}");
+    }
+
+    #[test]
+    fn bumps_tilt_by_the_vector_noise_and_stay_unit() {
+        let n = Normal::new(Pattern::new(Kind::Bumps));
+        for i in 0..50 {
+            let p = DVec3::new(i as f64 * 0.37, 0.5, -1.0);
+            let out = n.perturb(DVec3::Y, p, DVec2::ZERO);
+            assert!((out.length() - 1.0).abs() < 1e-12);
+            let want = (DVec3::Y + 0.5 * noise::vector(p)).normalize();
+            assert!((out - want).length() < 1e-12);
+        }
+    }
+}

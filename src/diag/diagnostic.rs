@@ -289,6 +289,17 @@ const EXCERPT_LINES: usize = 8;
 const LONG_LINE: usize = 1000;
 const KEPT: usize = 120;
 
+/// The line breaks in `bytes` as miette counts them: `\n`, `\r\n` as one, and a lone `\r`.
+fn miette_lines(bytes: &[u8]) -> usize {
+    let mut n = 0;
+    for (i, &b) in bytes.iter().enumerate() {
+        if b == b'\n' || (b == b'\r' && bytes.get(i + 1) != Some(&b'\n')) {
+            n += 1;
+        }
+    }
+    n
+}
+
 fn floor_char_boundary(s: &str, mut i: usize) -> usize {
     while !s.is_char_boundary(i) {
         i -= 1;
@@ -317,7 +328,34 @@ impl Excerpt {
         let bytes = file.text.as_bytes();
         if file.has_lone_cr() {
             // miette counts a lone `\r` as a line break and the source map does not: the
-            // excerpt's first line would be numbered wrong.
+            // excerpt's first line would be numbered wrong, so the excerpt is the whole file,
+            // unless the span is far along a long line (miette panics drawing a label past
+            // column 65,535): then it is cut as below, its lines counted as miette counts them.
+            let from = (span.start as usize).min(bytes.len());
+            let to = (span.end as usize).clamp(from, bytes.len());
+            let line_start = bytes[..from]
+                .iter()
+                .rposition(|&b| b == b'\n' || b == b'\r')
+                .map_or(0, |i| i + 1);
+            if from - line_start > LONG_LINE {
+                let start = floor_char_boundary(&file.text, from - KEPT);
+                let line_end = bytes[to..]
+                    .iter()
+                    .position(|&b| b == b'\n' || b == b'\r')
+                    .map_or(bytes.len(), |i| to + i);
+                let end = line_end.min(floor_char_boundary(
+                    &file.text,
+                    (to + KEPT).min(bytes.len()),
+                ));
+                return Excerpt {
+                    name: file.name.clone(),
+                    text: file.text.clone(),
+                    start,
+                    end: end.max(to),
+                    first_line: miette_lines(&bytes[..line_start]),
+                    skipped: start - line_start,
+                };
+            }
             return Excerpt {
                 name: file.name.clone(),
                 text: file.text.clone(),
@@ -501,6 +539,27 @@ mod tests {
             "{}",
             drawn.data().len()
         );
+    }
+
+    #[test]
+    fn a_span_far_along_a_long_line_in_a_file_with_lone_returns_is_drawn() {
+        // A lone `\r` before and on the long line (the fuzzer's find): miette draws the report
+        // instead of panicking on a label past column 65,535, at the line it counts.
+        let text = format!(
+            "a\rb\n{} #include \"x.inc\"\rc\n",
+            "#while (0) ".repeat(8000)
+        );
+        let mut sources = SourceMap::new();
+        let id = sources.add(Path::new("cr.pov"), "cr.pov".into(), text.clone().into());
+        let at = text.find("#include").unwrap();
+        let d = Diagnostic::error(Code::ParseSyntax, "x").at(Span::new(id, at, at + 8), "here");
+        let report = Report::new(&d, &sources);
+        let mut drawn = String::new();
+        miette::GraphicalReportHandler::new_themed(miette::GraphicalTheme::unicode_nocolor())
+            .render_report(&mut drawn, &report)
+            .unwrap();
+        assert!(drawn.contains("cr.pov:3:"), "{drawn}");
+        assert!(drawn.len() < 2000, "{}", drawn.len());
     }
 
     #[test]

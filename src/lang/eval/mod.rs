@@ -235,6 +235,9 @@ pub(crate) struct Defaults {
     pub texture: Option<Arc<crate::scene::Texture>>,
 }
 
+/// A file's size and modification time when it was read, and its tokens.
+type IncludeStamp = ((u64, Option<std::time::SystemTime>), Rc<[Token]>);
+
 pub(crate) struct Evaluator<'s> {
     sources: &'s mut SourceMap,
     options: LoadOptions,
@@ -286,6 +289,8 @@ pub(crate) struct Evaluator<'s> {
     unsupported_uses: usize,
     /// The last id given to a token source.
     source_ids: u64,
+    /// The files included so far, by path: their size and time when read, and their tokens.
+    included: std::collections::HashMap<PathBuf, IncludeStamp>,
     /// Stretches skipped so far (`skip_to`): where each ended, with the tokens it is in.
     skips: std::collections::HashMap<cursor::SkipKey, (Rc<[Token]>, usize)>,
 }
@@ -338,6 +343,7 @@ impl<'s> Evaluator<'s> {
             unsupported_uses: 0,
             source_ids: 0,
             skips: std::collections::HashMap::new(),
+            included: std::collections::HashMap::new(),
         }
     }
 
@@ -567,6 +573,20 @@ impl<'s> Evaluator<'s> {
         name: &str,
         span: Span,
     ) -> EResult<Rc<[Token]>> {
+        // A file included again unchanged (an include inside a loop) is the same source and
+        // the same tokens, not another copy of each.
+        let stamp = match &resolved {
+            Resolved::File(p) => std::fs::metadata(p)
+                .ok()
+                .map(|m| (m.len(), m.modified().ok())),
+            Resolved::Library(_) => None,
+        };
+        if let (Resolved::File(p), Some(stamp)) = (&resolved, stamp)
+            && let Some((seen, tokens)) = self.included.get(p)
+            && *seen == stamp
+        {
+            return Ok(tokens.clone());
+        }
         let (path, text): (PathBuf, Arc<str>) = match resolved {
             Resolved::File(p) => {
                 let text = read_text(&p).map_err(|e| {
@@ -582,7 +602,11 @@ impl<'s> Evaluator<'s> {
             ),
         };
         let id = self.sources.add(&path, name.to_string(), text.clone());
-        Ok(crate::lang::token_cache::lex_file(&path, &text, id).into())
+        let tokens: Rc<[Token]> = crate::lang::token_cache::lex_file(&path, &text, id).into();
+        if let Some(stamp) = stamp {
+            self.included.insert(path, (stamp, tokens.clone()));
+        }
+        Ok(tokens)
     }
 
     pub(crate) fn source_text(&self, span: Span) -> &str {

@@ -365,7 +365,8 @@ impl Evaluator<'_> {
         Ok(true)
     }
 
-    fn float_or_vector(&mut self, what: &str) -> EResult<DVec3> {
+    /// A float (every component) or a vector: `turbulence 0.5`, `brick_size <1, 2, 3>`.
+    pub(super) fn float_or_vector(&mut self, what: &str) -> EResult<DVec3> {
         let e = self.expect_expr(what, "0.5 or <0.5, 0.2, 0>")?;
         match self.eval(&e)? {
             Value::Float(f) => Ok(DVec3::splat(f)),

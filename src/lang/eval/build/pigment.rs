@@ -357,7 +357,7 @@ impl Evaluator<'_> {
                 let kind = warp.map(|w| w.1);
                 match k.name {
                     "repeat" if kind == Some("black_hole") => {
-                        hole.repeat = ev.float_or_vector_arg("the repeat")?;
+                        hole.repeat = ev.float_or_vector("the repeat")?;
                     }
                     "repeat" => {
                         warp = Some((k.span, "repeat"));
@@ -366,11 +366,11 @@ impl Evaluator<'_> {
                     "offset" => offset = ev.expect_vector("the offset")?,
                     "flip" => flip = ev.expect_vector("the flip vector")?,
                     "turbulence" if kind == Some("black_hole") => {
-                        hole.turbulence = ev.float_or_vector_arg("the turbulence")?;
+                        hole.turbulence = ev.float_or_vector("the turbulence")?;
                     }
                     "turbulence" => {
                         warp = Some((k.span, "turbulence"));
-                        turb.amount = ev.float_or_vector_arg("the turbulence")?;
+                        turb.amount = ev.float_or_vector("the turbulence")?;
                     }
                     "octaves" => octaves = ev.expect_float("the octaves")?,
                     "omega" => omega = ev.expect_float("omega")?,
@@ -452,15 +452,6 @@ impl Evaluator<'_> {
                 _ => Warp::Cubic,
             }))
         })
-    }
-
-    fn float_or_vector_arg(&mut self, what: &str) -> EResult<DVec3> {
-        let e = self.expect_expr(what, "0.5 or <0.5, 0.2, 0>")?;
-        match self.eval(&e)? {
-            Value::Float(f) => Ok(DVec3::splat(f)),
-            Value::Vector(v) => Ok(v.vec3()),
-            other => Err(type_error("a float or a vector", &other, e.span())),
-        }
     }
 
     /// `image_map { png "file" map_type N interpolate N once filter all F transmit all T }`.

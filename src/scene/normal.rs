@@ -110,11 +110,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_flat_pattern_leaves_the_normal_alone() {
-        // gradient y is constant across x and z: a normal along y does not tilt.
-        let n = Normal::new(Pattern::new(Kind::Gradient(DVec3::X * 0.0 + DVec3::Y)));
+    fn a_slope_tilts_the_normal_down_the_gradient_only() {
+        // gradient y changes along y alone: a normal along x tilts toward -y, not along z.
+        let n = Normal::new(Pattern::new(Kind::Gradient(DVec3::Y)));
         let out = n.perturb(DVec3::X, DVec3::new(0.3, 0.2, 0.1), DVec2::ZERO);
-        // The slope is along y; the normal along x tilts toward -y only.
         assert!(out.z.abs() < 1e-9 && out.y < 0.0, "{out}");
     }
 

@@ -848,7 +848,7 @@ fn record(t: &mut Tally, o: &Options, corpus: &Corpus, f: Failure, m: &fuzz::Mut
     }
     let _ = writeln!(
         note,
-        "reproduce: prism check --include-path {} --max-iterations 100000 --max-objects 100000 {}",
+        "reproduce: prism check --include-path {} --max-iterations 100000 --max-objects 100000 --max-tokens 20000000 {}",
         seed.dir().display(),
         scene.display()
     );

@@ -94,6 +94,9 @@ struct SceneArgs {
     /// Most objects a scene may create.
     #[arg(long, default_value_t = 10_000_000)]
     max_objects: usize,
+    /// Most tokens a scene may read, each loop pass and macro call counted anew.
+    #[arg(long, default_value_t = 10_000_000_000)]
+    max_tokens: u64,
 }
 
 #[derive(Args)]
@@ -169,6 +172,7 @@ fn load_options(a: &SceneArgs, size: (u32, u32)) -> LoadOptions {
             max_iterations: a.max_iterations,
             max_depth: a.max_depth,
             max_objects: a.max_objects,
+            max_tokens: a.max_tokens,
         },
         echo_debug: true,
         ..LoadOptions::default()

@@ -1066,3 +1066,36 @@ fn an_orthographic_angle_sizes_the_view_at_the_look_at_distance() {
     let c = cam("camera { location <0, 0, -5> look_at 0 angle 60 }");
     assert!((c.right.length() - 1.33).abs() < 1e-12);
 }
+
+#[test]
+fn the_token_limit_ends_a_loop_that_does_too_much_on_each_pass() {
+    // 1,000 passes, under any iteration limit, each reading about 2,000 tokens.
+    let body = "#declare X = 1 + 1;".repeat(300);
+    let text = format!("#for (I, 1, 1000) {body} #end\nsphere {{ 0, 1 }}");
+    let load = |max_tokens| {
+        prism::load(
+            prism::Input::Text {
+                name: "t.scn",
+                text: &text,
+                dir: &root(),
+            },
+            &prism::LoadOptions {
+                limits: prism::Limits {
+                    max_tokens,
+                    ..prism::Limits::default()
+                },
+                ..prism::LoadOptions::default()
+            },
+        )
+    };
+    let f = load(100_000).unwrap_err();
+    let errors: Vec<_> = f.diagnostics.iter().filter(|d| d.is_error()).collect();
+    assert_eq!(
+        errors.len(),
+        1,
+        "one report, not one per statement after it"
+    );
+    assert_eq!(errors[0].code, "prism::limit::tokens");
+    // The same scene within a limit that allows its 2.1 million tokens loads.
+    assert!(load(3_000_000).is_ok());
+}

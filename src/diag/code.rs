@@ -126,6 +126,7 @@ codes! {
     LimitMesh = "prism::limit::mesh",
     LimitObjects = "prism::limit::objects",
     LimitString = "prism::limit::string",
+    LimitTokens = "prism::limit::tokens",
 
     ParseColourBlock = "prism::parse::colour_block",
     ParseStrayBracket = "prism::parse::stray_bracket",

@@ -26,6 +26,7 @@ pub fn load_options() -> LoadOptions {
             max_iterations: 100_000,
             max_depth: 200,
             max_objects: 100_000,
+            max_tokens: 20_000_000,
         },
         echo_debug: false,
         ..LoadOptions::default()

@@ -151,6 +151,7 @@ impl Evaluator<'_> {
                 self.last_span = t.span;
             }
             s.pos += 1;
+            self.tokens_read += 1;
         }
     }
 
@@ -264,6 +265,9 @@ impl Evaluator<'_> {
 
     /// The next token that is not a directive, running the directives before it.
     pub(super) fn token_peek(&mut self) -> EResult<Option<Token>> {
+        if self.tokens_read > self.options.limits.max_tokens {
+            return Err(self.token_limit());
+        }
         loop {
             match self.raw_peek() {
                 Some(t) if matches!(t.tok, Tok::Directive(_)) => {
@@ -291,6 +295,22 @@ impl Evaluator<'_> {
                 None => return Ok(None),
             }
         }
+    }
+
+    /// The report that the scene read more tokens than `Limits::max_tokens` allows.
+    #[cold]
+    fn token_limit(&self) -> Diagnostic {
+        let at = self.peek_through().map_or(self.last_span, |t| t.span);
+        let d = Diagnostic::error(
+            Code::LimitTokens,
+            format!(
+                "the scene read more than {} tokens (each pass of a loop and each macro call counts anew)",
+                self.options.limits.max_tokens
+            ),
+        )
+        .at(at, "reading stopped here")
+        .help("a loop or macro does more work on each pass than intended; raise the limit with --max-tokens if the scene really needs more");
+        self.traced(d)
     }
 
     /// Whether the next raw token is the operator `op` (a directive there ends what is being

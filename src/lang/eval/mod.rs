@@ -46,6 +46,9 @@ pub struct Limits {
     pub max_depth: usize,
     /// Primitive objects created.
     pub max_objects: usize,
+    /// Tokens read, each pass of a loop and each macro call counted anew: what bounds the work
+    /// of a scene whose loops stay under `max_iterations` but do much on each pass.
+    pub max_tokens: u64,
 }
 
 impl Default for Limits {
@@ -54,6 +57,7 @@ impl Default for Limits {
             max_iterations: 10_000_000,
             max_depth: 200,
             max_objects: 10_000_000,
+            max_tokens: 10_000_000_000,
         }
     }
 }
@@ -271,6 +275,8 @@ pub(crate) struct Evaluator<'s> {
     scene: Scene,
     defaults: Defaults,
     iterations: u64,
+    /// Tokens consumed so far (see `Limits::max_tokens`).
+    tokens_read: u64,
     macro_depth: usize,
     /// Directives being run inside the reading of another (`<1, #if (A) 2 #end>`).
     directive_depth: usize,
@@ -331,6 +337,7 @@ impl<'s> Evaluator<'s> {
             scene: Scene::default(),
             defaults: Defaults::default(),
             iterations: 0,
+            tokens_read: 0,
             macro_depth: 0,
             directive_depth: 0,
             include_depth: 0,
@@ -351,7 +358,10 @@ impl<'s> Evaluator<'s> {
         let n = tokens.len();
         self.push_source(tokens, 0, n, cursor::SourceKind::File);
         loop {
-            if self.error_count >= self.options.max_errors {
+            // Past the token limit every read fails: its one report is enough.
+            if self.error_count >= self.options.max_errors
+                || self.tokens_read > self.options.limits.max_tokens
+            {
                 break;
             }
             let scope_depth = self.scopes.depth();
@@ -374,6 +384,7 @@ impl<'s> Evaluator<'s> {
                 }
                 Err(d) => {
                     let fatal = d.code == Code::LimitIterations
+                        || d.code == Code::LimitTokens
                         || d.code == Code::LimitDepth
                         || d.code == Code::DirectiveErrorDirective;
                     self.report(d);

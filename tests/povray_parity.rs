@@ -128,6 +128,13 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
         Aa::Off,
     ),
     ("41_normals", "41_normals", 320, 240, Aa::Off),
+    (
+        "42_fractals_average",
+        "42_fractals_average",
+        320,
+        240,
+        Aa::Off,
+    ),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

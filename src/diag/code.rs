@@ -63,6 +63,7 @@ codes! {
     EvalFailedDeclaration = "prism::eval::failed_declaration",
     EvalFunctionArguments = "prism::eval::function_arguments",
     EvalGamma = "prism::eval::gamma",
+    EvalFractal = "prism::eval::fractal",
     EvalGradientZero = "prism::eval::gradient_zero",
     EvalNoiseGenerator = "prism::eval::noise_generator",
     EvalIgnored = "prism::eval::ignored",

@@ -60,11 +60,33 @@ impl Rgbft {
         self.rgb * self.filter + DVec3::splat(self.transmit)
     }
 
+    /// Every channel times `k`.
+    pub fn scale(self, k: f64) -> Rgbft {
+        Rgbft {
+            rgb: self.rgb * k,
+            filter: self.filter * k,
+            transmit: self.transmit * k,
+        }
+    }
+
     pub fn lerp(self, other: Rgbft, t: f64) -> Rgbft {
         Rgbft {
             rgb: self.rgb.lerp(other.rgb, t),
             filter: self.filter + (other.filter - self.filter) * t,
             transmit: self.transmit + (other.transmit - self.transmit) * t,
+        }
+    }
+}
+
+impl std::ops::Add for Rgbft {
+    type Output = Rgbft;
+
+    /// Channel by channel.
+    fn add(self, o: Rgbft) -> Rgbft {
+        Rgbft {
+            rgb: self.rgb + o.rgb,
+            filter: self.filter + o.filter,
+            transmit: self.transmit + o.transmit,
         }
     }
 }

@@ -10,7 +10,7 @@ use super::colour::Rgbft;
 use super::image::ImageMap;
 use super::material::Finish;
 use super::normal::Normal;
-use super::pattern::{ColourMap, Pattern, Pick, Warp, Warps, blend};
+use super::pattern::{ColourMap, Kind, Pattern, Pick, Warp, Warps, blend};
 use crate::geometry::transform::Transform;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -42,6 +42,22 @@ impl PigmentMap {
                 Pick::Between { lo, hi, t } => e[lo].1.eval(q).lerp(e[hi].1.eval(q), t),
             },
         }
+    }
+
+    /// `average`: every entry, weighted by its value.
+    fn average(&self, q: DVec3) -> Rgbft {
+        let (sum, weight) = match self {
+            PigmentMap::Colours(m) => m
+                .entries
+                .iter()
+                .fold((Rgbft::BLACK, 0.0), |(s, w), (v, c)| {
+                    (s + c.scale(*v), w + v)
+                }),
+            PigmentMap::Pigments(e) => e.iter().fold((Rgbft::BLACK, 0.0), |(s, w), (v, p)| {
+                (s + p.eval(q).scale(*v), w + v)
+            }),
+        };
+        sum.scale(1.0 / weight)
     }
 
     fn is_opaque(&self) -> bool {
@@ -129,6 +145,9 @@ impl Pigment {
             // Entries read their own warps on from the point this pattern read.
             PigmentKind::Pattern { pattern, map } => {
                 let inner = pattern.inner(local);
+                if pattern.kind == Kind::Average {
+                    return map.average(inner);
+                }
                 map.colour(pattern.value_inner(inner), inner)
             }
             PigmentKind::Image(im) => im.colour(local),
@@ -221,7 +240,7 @@ impl Texture {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::pattern::{Block, Kind};
+    use crate::scene::pattern::Block;
 
     fn checker() -> Pigment {
         Pigment {

@@ -9,7 +9,7 @@
 //!
 //! One file per family: `block.rs`, `geometric.rs` (gradient, radial, onion, boxed, ...),
 //! `noisy.rs` (bozo, granite, agate, marble, wood, ...), `cells.rs` (cells, crackle),
-//! `sources.rs` (ripples, waves).
+//! `sources.rs` (ripples, waves), `fractal.rs` (mandel, julia, magnet).
 
 use glam::DVec3;
 
@@ -18,6 +18,7 @@ use super::colour::Rgbft;
 pub mod blend;
 pub mod block;
 pub mod cells;
+pub mod fractal;
 pub mod geometric;
 pub mod noise;
 mod noise_table;
@@ -29,6 +30,7 @@ pub mod wave;
 pub use blend::{ColourMap, MAX_MAP_ENTRIES, Pick};
 pub use block::Block;
 pub use cells::Crackle;
+pub use fractal::Fractal;
 pub use noise::Generator;
 pub use warp::{Repeat, Turbulence, Warp, Warps};
 pub use wave::{Shaping, Wave};
@@ -69,6 +71,11 @@ pub enum Kind {
     Waves,
     Cells,
     Crackle(Crackle),
+    /// `mandel`, `julia`, `magnet`.
+    Fractal(Fractal),
+    /// `average`: no value of its own; the map's entries are averaged, weighted by their
+    /// values.
+    Average,
 }
 
 impl Kind {
@@ -126,6 +133,13 @@ impl Kind {
                 (0.6, rgb(0.9, 0.7, 0.4)),
                 (0.6, rgb(1.0, 0.7, 0.4)),
                 (1.0, rgb(0.6, 0.3, 0.0)),
+            ],
+            Kind::Fractal(f) if f.set == fractal::Set::Mandel && f.exponent == 2 => vec![
+                (0.001, rgb(0.0, 0.0, 0.0)),
+                (0.001, rgb(0.0, 1.0, 1.0)),
+                (0.012, rgb(1.0, 1.0, 0.0)),
+                (0.015, rgb(1.0, 0.0, 1.0)),
+                (0.1, rgb(0.0, 1.0, 1.0)),
             ],
             Kind::Bozo => vec![
                 (0.4, rgb(1.0, 1.0, 1.0)),
@@ -218,6 +232,8 @@ impl Pattern {
             Kind::Waves => sources::waves(q, self.shaping.frequency, self.shaping.phase),
             Kind::Cells => cells::cells(q),
             Kind::Crackle(c) => c.value(q, g),
+            Kind::Fractal(f) => f.value(q),
+            Kind::Average => 0.0,
         }
     }
 

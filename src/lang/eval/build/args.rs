@@ -68,6 +68,19 @@ impl Evaluator<'_> {
         Ok(default)
     }
 
+    /// A float if one comes next (`[2, gradient x]`), else `default` (`[gradient x]`); what
+    /// follows may be any other value, which is left to be read.
+    pub(super) fn optional_weight(&mut self, default: f64) -> EResult<f64> {
+        if let Some(Element::Expr(e)) = self.peek()?
+            && let Value::Float(f) = self.eval(&e)?
+        {
+            self.advance();
+            self.skip_comma()?;
+            return Ok(f);
+        }
+        Ok(default)
+    }
+
     pub(super) fn expect_end(&mut self, block: &str) -> EResult<()> {
         match self.peek()? {
             None => Ok(()),

@@ -65,7 +65,9 @@ impl Evaluator<'_> {
                                         return Ok(None);
                                     }
                                 }
-                                // The bump size may follow the pattern.
+                                // The bump size may follow the pattern, after a comma
+                                // or not.
+                                ev.skip_comma()?;
                                 if let Some(Element::Expr(_)) = ev.peek()? {
                                     bump_size = Some(ev.expect_float("the bump size")?);
                                 }

@@ -8,7 +8,8 @@ use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use crate::diag::{Code, Diagnostic, Span};
-use crate::lang::ast::Keyword;
+use crate::lang::ast::{Element, Keyword};
+use crate::scene::pattern::fractal::{self, Colouring, Fractal, Set};
 use crate::scene::pattern::noise::Octaves;
 use crate::scene::pattern::{Block, Crackle, Generator, Kind, Pattern, Wave};
 
@@ -20,7 +21,13 @@ enum Entry {
     /// `gradient V`.
     Gradient,
     /// `spiral1 N`, `spiral2 N`.
-    Spiral { second: bool },
+    Spiral {
+        second: bool,
+    },
+    /// `mandel N`, `julia <c>, N`, `magnet 1|2 mandel N`, `magnet 1|2 julia <c>, N`.
+    Mandel,
+    Julia,
+    Magnet,
     /// A pattern POV-Ray has and Prism does not.
     Unsupported,
 }
@@ -82,11 +89,11 @@ const PATTERNS: &[(&str, Entry)] = &[
             solid: false,
         })),
     ),
-    ("mandel", Entry::Unsupported),
-    ("julia", Entry::Unsupported),
-    ("magnet", Entry::Unsupported),
+    ("mandel", Entry::Mandel),
+    ("julia", Entry::Julia),
+    ("magnet", Entry::Magnet),
     ("facets", Entry::Unsupported),
-    ("average", Entry::Unsupported),
+    ("average", Entry::Plain(Kind::Average)),
     ("object", Entry::Unsupported),
     ("tiling", Entry::Unsupported),
     ("pavement", Entry::Unsupported),
@@ -150,6 +157,9 @@ pub(super) struct Mods {
     metric: Option<f64>,
     offset: Option<f64>,
     solid: bool,
+    exponent: Option<u32>,
+    exterior: Option<Colouring>,
+    interior: Option<Colouring>,
 }
 
 /// The words `Mods` reads, for the lists of what a block takes.
@@ -176,6 +186,9 @@ pub(super) const MODIFIERS: &[&str] = &[
     "metric",
     "offset",
     "solid",
+    "exponent",
+    "exterior",
+    "interior",
 ];
 
 impl Mods {
@@ -248,6 +261,17 @@ impl Mods {
                 }
                 c.solid |= self.solid;
             }
+            Kind::Fractal(f) => {
+                if let Some(e) = self.exponent {
+                    f.exponent = e;
+                }
+                if let Some(c) = self.exterior {
+                    f.exterior = c;
+                }
+                if let Some(c) = self.interior {
+                    f.interior = c;
+                }
+            }
             _ => {}
         }
     }
@@ -291,6 +315,42 @@ impl Evaluator<'_> {
                     arms: (arms as i16) as f64,
                     second,
                 }
+            }
+            Entry::Mandel => Kind::Fractal(Fractal::new(Set::Mandel, self.iterations_arg()?)),
+            Entry::Julia => {
+                let c = self.julia_constant()?;
+                Kind::Fractal(Fractal::new(Set::Julia(c), self.iterations_arg()?))
+            }
+            Entry::Magnet => {
+                let which = self.expect_float("the magnet type (1 or 2)")? as i64;
+                let next = self.next()?;
+                let julia = match &next {
+                    Some(Element::Keyword(m)) if m.name == "mandel" => None,
+                    Some(Element::Keyword(m)) if m.name == "julia" => Some(self.julia_constant()?),
+                    _ => {
+                        return Err(Diagnostic::error(
+                            Code::EvalFractal,
+                            "`magnet` is followed by its type and `mandel` or `julia`",
+                        )
+                        .at(
+                            next.as_ref().map_or(k.span, |e| e.span()),
+                            "expected `mandel` or `julia` here",
+                        )
+                        .help("write `magnet 1 mandel 30` or `magnet 2 julia <0.3, 0.2>, 30`"));
+                    }
+                };
+                if !(1..=2).contains(&which) {
+                    return Err(Diagnostic::error(
+                        Code::EvalFractal,
+                        format!("magnet {which} does not exist: its types are 1 and 2"),
+                    )
+                    .at(k.span, "this magnet"));
+                }
+                let set = Set::Magnet {
+                    second: which == 2,
+                    julia,
+                };
+                Kind::Fractal(Fractal::new(set, self.iterations_arg()?))
             }
             Entry::Unsupported => {
                 self.report(
@@ -360,9 +420,60 @@ impl Evaluator<'_> {
             "metric" => mods.metric = Some(self.float_or_vector("crackle's metric")?.x),
             "offset" => mods.offset = Some(self.expect_float("crackle's offset")?),
             "solid" => mods.solid = true,
+            "exponent" => {
+                let e = self.expect_float("the exponent")? as i64;
+                let mut e = e.clamp(0, i64::from(u32::MAX)) as u32;
+                if !(2..=fractal::MAX_EXPONENT).contains(&e) {
+                    self.report(
+                        Diagnostic::warning(
+                            Code::EvalFractal,
+                            format!(
+                                "a fractal's exponent runs from 2 to {}; POV-Ray uses 2 instead",
+                                fractal::MAX_EXPONENT
+                            ),
+                        )
+                        .at(k.span, "this exponent"),
+                    );
+                    e = 2;
+                }
+                mods.exponent = Some(e);
+            }
+            "exterior" => mods.exterior = Some(self.colouring(k.span, fractal::MAX_EXTERIOR)?),
+            "interior" => mods.interior = Some(self.colouring(k.span, fractal::MAX_INTERIOR)?),
             _ => return Ok(false),
         }
         Ok(true)
+    }
+
+    /// A fractal's most iterations.
+    fn iterations_arg(&mut self) -> EResult<u32> {
+        let n = self.expect_float("the most iterations")?;
+        Ok((n as i64).clamp(0, 1 << 24) as u32)
+    }
+
+    /// `julia`'s constant: `<re, im>`, then a comma before the iterations.
+    fn julia_constant(&mut self) -> EResult<glam::DVec2> {
+        let v = self.expect_vector("the julia constant <re, im>")?;
+        self.skip_comma()?;
+        Ok(glam::DVec2::new(v.x, v.y))
+    }
+
+    /// `exterior T, F` or `interior T, F`.
+    fn colouring(&mut self, at: Span, max: u8) -> EResult<Colouring> {
+        let t = self.expect_float("the type")? as i64;
+        if !(0..=max as i64).contains(&t) {
+            return Err(Diagnostic::error(
+                Code::EvalFractal,
+                format!("a fractal's colouring type runs from 0 to {max}; {t} is none of them"),
+            )
+            .at(at, "this type"));
+        }
+        self.skip_comma()?;
+        let factor = self.expect_float("the factor")?;
+        Ok(Colouring {
+            kind: t as u8,
+            factor,
+        })
     }
 
     /// A float (every component) or a vector: `turbulence 0.5`, `brick_size <1, 2, 3>`.

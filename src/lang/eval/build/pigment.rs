@@ -17,7 +17,9 @@ use crate::lang::ast::{Block, Element};
 use crate::scene::Pigment;
 use crate::scene::image::{Decode, Image, ImageFormat, ImageMap, Interpolation, MapType};
 use crate::scene::pattern::warp::{BlackHole, Mapping};
-use crate::scene::pattern::{ColourMap, MAX_MAP_ENTRIES, Repeat, Turbulence, Warp, noise::Octaves};
+use crate::scene::pattern::{
+    ColourMap, Kind, MAX_MAP_ENTRIES, Repeat, Turbulence, Warp, noise::Octaves,
+};
 use crate::scene::texture::{PigmentKind, PigmentMap};
 
 /// What `pigment { ... }` takes besides its patterns, their modifiers and transforms.
@@ -63,6 +65,8 @@ impl Evaluator<'_> {
         let mut map: Option<(MapGiven, Span)> = None;
         // The list after an index pattern (`checker rgb 1 rgb 0`).
         let mut list: Option<Vec<Pigment>> = None;
+        // Where the pattern was named, for what its map lacks.
+        let mut pattern_at = Span::default();
         let mut first = true;
         while let Some(el) = ev.next()? {
             let was_first = std::mem::replace(&mut first, false);
@@ -99,6 +103,7 @@ impl Evaluator<'_> {
                     }
                     _ => match ev.read_pattern(k)? {
                         Read::Pattern(pat) => {
+                            pattern_at = k.span;
                             list = match pat.entries() {
                                 Some(n) => Some(ev.pattern_entries(n)?),
                                 None => None,
@@ -137,8 +142,9 @@ impl Evaluator<'_> {
                         map = Some((MapGiven::Colours(ev.colour_map_block(bb)?), bb.keyword.span));
                     }
                     "pigment_map" => {
+                        let average = matches!(&p.kind, PigmentKind::Pattern { pattern, .. } if pattern.kind == Kind::Average);
                         map = Some((
-                            MapGiven::Pigments(ev.pigment_map_block(bb)?),
+                            MapGiven::Pigments(ev.pigment_map_block(bb, average)?),
                             bb.keyword.span,
                         ));
                     }
@@ -162,12 +168,13 @@ impl Evaluator<'_> {
             // its map has nothing to follow.
             return Ok(p);
         }
-        finish_pigment(&mut p, mods, map, list)?;
+        finish_pigment(&mut p, mods, map, list, pattern_at)?;
         Ok(p)
     }
 
     /// `pigment_map { [v pigment] ... }`, or a declared one.
-    fn pigment_map_block(&mut self, b: &Block) -> EResult<Arc<Vec<(f64, Pigment)>>> {
+    /// For `average` an entry's value is its weight, 1 unless written.
+    fn pigment_map_block(&mut self, b: &Block, average: bool) -> EResult<Arc<Vec<(f64, Pigment)>>> {
         self.in_block(b, |ev| {
             let mut entries = Vec::new();
             while let Some(el) = ev.next()? {
@@ -175,7 +182,11 @@ impl Evaluator<'_> {
                     Element::Bracket(br) => {
                         let span = br.span;
                         ev.in_bracket(br, |ev| {
-                            let v = ev.expect_float("the entry's value")?;
+                            let v = if average {
+                                ev.optional_weight(1.0)?
+                            } else {
+                                ev.expect_float("the entry's value")?
+                            };
                             ev.skip_comma()?;
                             // A pigment's body, as between a pigment's braces.
                             let pg = ev.pigment_body()?;
@@ -656,11 +667,42 @@ fn finish_pigment(
     mods: Mods,
     map: Option<(MapGiven, Span)>,
     list: Option<Vec<Pigment>>,
+    pattern_at: Span,
 ) -> EResult<()> {
     match &mut p.kind {
         PigmentKind::Pattern { pattern, map: m } => {
+            // A pattern with POV-Ray's map for it gets the map for what the modifiers made of
+            // it (`mandel` has its own map, `mandel exponent 3` the grey one).
+            let had_default =
+                matches!(&*m, PigmentMap::Colours(c) if **c == pattern.kind.default_map());
             mods.apply(pattern);
-            if let crate::scene::pattern::Kind::Block(b) = pattern.kind {
+            if had_default && map.is_none() {
+                *m = PigmentMap::Colours(Arc::new(pattern.kind.default_map()));
+            }
+            if pattern.kind == Kind::Average {
+                match map {
+                    Some((MapGiven::Pigments(e), _)) => *m = PigmentMap::Pigments(e),
+                    Some((MapGiven::Colours(_), span)) => {
+                        return Err(Diagnostic::error(
+                            Code::EvalMapWithBlockPattern,
+                            "`average` takes a pigment_map, not a color_map",
+                        )
+                        .at(span, "this map")
+                        .help("write `average pigment_map { [1 rgb <1, 0, 0>] [1 gradient x] }`"));
+                    }
+                    None if had_default => {
+                        return Err(Diagnostic::error(
+                            Code::EvalMapWithoutPattern,
+                            "`average` needs a pigment_map to average",
+                        )
+                        .at(pattern_at, "this average has no map")
+                        .help("write `average pigment_map { [1 rgb <1, 0, 0>] [1 gradient x] }`"));
+                    }
+                    None => {}
+                }
+                return Ok(());
+            }
+            if let Kind::Block(b) = pattern.kind {
                 if let Some((_, span)) = map {
                     return Err(Diagnostic::error(
                         Code::EvalMapWithBlockPattern,

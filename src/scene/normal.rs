@@ -8,10 +8,12 @@
 //! point (no sample at the point itself) and adds each corner's direction weighted by its value,
 //! which is `-(2/15) bump_size ∇v` in pattern space.
 
+use std::sync::Arc;
+
 use glam::{DVec2, DVec3};
 
 use super::pattern::geometric::{cube_offset, quilt_cubic};
-use super::pattern::{Kind, Pattern, Warps, noise, sources};
+use super::pattern::{Kind, Pattern, Pick, Warps, blend, noise, sources};
 use crate::geometry::transform::Transform;
 
 /// POV-Ray's default `bump_size` and `accuracy`.
@@ -30,12 +32,27 @@ const PYRAMID: [DVec3; 4] = [
 pub struct Normal {
     pub pattern: Pattern,
     pub warps: Warps,
-    /// How far the normal tilts (single precision, as POV-Ray keeps it).
+    /// How far the normal tilts (single precision, as POV-Ray keeps it). A normal with a map
+    /// of normals does not use its own: each entry tilts by its own.
     pub bump_size: f64,
     /// The size of the tetrahedron a slope is sampled on.
     pub accuracy: f64,
     /// `uv_mapping`: read at (u, v, 0).
     pub uv: bool,
+    pub map: Option<NormalMap>,
+}
+
+/// What a normal's pattern value picks.
+#[derive(Clone, Debug, PartialEq)]
+pub enum NormalMap {
+    /// `normal_map { [v normal] ... }`, or the list after an index pattern (entries at 0, 1,
+    /// 2, ...): the entries' tilts, blended between the two the value falls between; for
+    /// `average` all of them, weighted by their values. An entry reads the point and the normal
+    /// as they are in this normal's space. None: an entry that tilts nothing.
+    Normals(Arc<Vec<(f64, Option<Normal>)>>),
+    /// `slope_map { [v <height, slope>] ... }`: the value goes through the heights and slopes
+    /// before the slope is sampled.
+    Slopes(Arc<Vec<(f64, DVec2)>>),
 }
 
 impl Normal {
@@ -46,6 +63,7 @@ impl Normal {
             bump_size: DEFAULT_BUMP_SIZE,
             accuracy: DEFAULT_ACCURACY,
             uv: false,
+            map: None,
         }
     }
 
@@ -68,8 +86,32 @@ impl Normal {
         } else {
             p
         };
-        let mut m = self.warps.normal_in(n).normalize_or(n);
+        let m = self.warps.normal_in(n).normalize_or(n);
         let q = self.pattern.inner(self.warps.apply(at));
+        let m = match &self.map {
+            Some(NormalMap::Normals(e)) => {
+                let tilt = |e: &Option<Normal>| e.as_ref().map_or(m, |e| e.perturb(m, q, uv));
+                if self.pattern.kind == Kind::Average {
+                    let (sum, weight) = e.iter().fold((DVec3::ZERO, 0.0), |(s, w), (v, e)| {
+                        (s + *v * tilt(e), w + v)
+                    });
+                    sum / weight
+                } else {
+                    match blend::pick(e.iter().map(|x| x.0), self.pattern.value_inner(q)) {
+                        Pick::One(i) => e.get(i).map_or(m, |x| tilt(&x.1)),
+                        Pick::Between { lo, hi, t } => tilt(&e[lo].1).lerp(tilt(&e[hi].1), t),
+                    }
+                }
+            }
+            Some(NormalMap::Slopes(s)) => self.sampled(m, q, |v| slope_height(s, v)),
+            None => self.own(m, q),
+        };
+        let out = self.warps.normal_out(m.normalize_or(n));
+        out.normalize_or(n)
+    }
+
+    /// The pattern's own tilt of `m` (in pattern space) at the inner point `q`.
+    fn own(&self, mut m: DVec3, q: DVec3) -> DVec3 {
         let a = self.bump_size;
         let shaping = &self.pattern.shaping;
         let g = self.pattern.generator;
@@ -93,15 +135,35 @@ impl Normal {
                 let v = cube_offset(q);
                 m += a * quilt_cubic(v.length(), control0, control1) * v;
             }
-            _ => {
-                let k = a * -5.0 * (0.02 / self.accuracy);
-                for c in PYRAMID {
-                    m += self.pattern.value_inner(q + self.accuracy * c) * k * c;
-                }
-            }
+            _ => return self.sampled(m, q, |v| v),
         }
-        let out = self.warps.normal_out(m.normalize_or(n));
-        out.normalize_or(n)
+        m
+    }
+
+    /// `m` tilted by the slope of the pattern's value through `height`, sampled around `q`.
+    fn sampled(&self, mut m: DVec3, q: DVec3, height: impl Fn(f64) -> f64) -> DVec3 {
+        let k = self.bump_size * -5.0 * (0.02 / self.accuracy);
+        for c in PYRAMID {
+            m += height(self.pattern.value_inner(q + self.accuracy * c)) * k * c;
+        }
+        m
+    }
+}
+
+/// A value through a slope map: between two entries the cubic with their heights and slopes
+/// (the slopes per unit of the stretch between them, as POV-Ray has it); outside the map, or
+/// at an entry, that entry's height.
+fn slope_height(map: &[(f64, DVec2)], v: f64) -> f64 {
+    match blend::pick(map.iter().map(|x| x.0), v) {
+        Pick::One(i) => map.get(i).map_or(v, |x| x.1.x),
+        Pick::Between { lo, hi, t } => {
+            let (h1, s1) = (map[lo].1.x, map[lo].1.y);
+            let (h2, s2) = (map[hi].1.x, map[hi].1.y);
+            let t2 = t * t;
+            t2 * t * (s1 + s2 + 2.0 * (h1 - h2)) - t2 * (2.0 * s1 + s2 + 3.0 * (h1 - h2))
+                + t * s1
+                + h1
+        }
     }
 }
 

@@ -2,6 +2,7 @@
 //! normal's own words, `bump_size`, `accuracy`, `no_bump_scale`, `uv_mapping`.
 
 use std::rc::Rc;
+use std::sync::Arc;
 
 use super::super::expr::type_error;
 use super::super::value::Value;
@@ -9,8 +10,9 @@ use super::super::{EResult, Evaluator};
 use super::pattern::{self, MODIFIERS, Mods, Read};
 use super::transform::transform_names;
 use super::unsupported::unsupported;
+use crate::diag::{Code, Diagnostic, Span};
 use crate::lang::ast::{Block, Element};
-use crate::scene::normal::Normal;
+use crate::scene::normal::{Normal, NormalMap};
 use crate::scene::pattern::{Kind, Pattern};
 
 /// What `normal { ... }` takes besides its patterns, their modifiers and transforms.
@@ -28,8 +30,17 @@ fn normal_takes() -> Vec<&'static str> {
 impl Evaluator<'_> {
     /// A `normal { ... }`; None when it uses what Prism lacks (reported).
     pub(in crate::lang::eval) fn normal_block(&mut self, b: &Block) -> EResult<Option<Normal>> {
-        self.in_block(b, |ev| {
+        self.in_block(b, |ev| ev.normal_body())
+    }
+
+    /// What a normal's braces hold (a normal map's entries hold the same, without braces).
+    fn normal_body(&mut self) -> EResult<Option<Normal>> {
+        {
+            let ev = self;
             let unsupported_before = ev.unsupported_uses;
+            let mut map: Option<(NormalMap, Span)> = None;
+            let mut list: Option<Vec<Option<Normal>>> = None;
+            let mut average_at = Span::default();
             let mut n: Option<Normal> = None;
             let mut mods = Mods::default();
             let mut bump_size: Option<f64> = None;
@@ -53,18 +64,13 @@ impl Evaluator<'_> {
                         }
                         _ => match ev.read_pattern(k)? {
                             Read::Pattern(p) => {
-                                if p.entries().is_some() {
-                                    // A list of normals after an index pattern is a map of
-                                    // normals, which Prism lacks; without one the pattern's
-                                    // slope tilts the normal.
-                                    if let Some(Element::Block(bb)) = ev.peek()?
-                                        && bb.keyword.name == "normal"
-                                    {
-                                        ev.report(unsupported(&bb.keyword).feature("normal_map"));
-                                        while ev.next()?.is_some() {}
-                                        return Ok(None);
-                                    }
-                                }
+                                average_at = k.span;
+                                // A list of normals after an index pattern is a map of them;
+                                // without one the pattern's slope tilts the normal.
+                                list = match p.entries() {
+                                    Some(n) => ev.normal_entries(n)?,
+                                    None => None,
+                                };
                                 // The bump size may follow the pattern, after a comma
                                 // or not.
                                 ev.skip_comma()?;
@@ -111,7 +117,13 @@ impl Evaluator<'_> {
                                 nn.warps.push(w);
                             }
                         }
-                        "normal_map" | "slope_map" | "bump_map" | "function" => {
+                        "normal_map" => {
+                            let average =
+                                n.as_ref().is_some_and(|n| n.pattern.kind == Kind::Average);
+                            map = Some((ev.normal_map_block(bb, average)?, bb.keyword.span));
+                        }
+                        "slope_map" => map = Some((ev.slope_map_block(bb)?, bb.keyword.span)),
+                        "bump_map" | "function" => {
                             ev.report(unsupported(&bb.keyword));
                             while ev.next()?.is_some() {}
                             return Ok(None);
@@ -129,6 +141,40 @@ impl Evaluator<'_> {
                 return Ok(None);
             };
             mods.apply(&mut nn.pattern);
+            if let Some(l) = list {
+                nn.map = Some(NormalMap::Normals(Arc::new(
+                    l.into_iter()
+                        .enumerate()
+                        .map(|(i, e)| (i as f64, e))
+                        .collect(),
+                )));
+            }
+            if let Some((m, span)) = map {
+                if nn.pattern.entries().is_some() {
+                    return Err(Diagnostic::error(
+                        Code::EvalMapWithBlockPattern,
+                        "a map cannot be used with this pattern",
+                    )
+                    .at(span, "this map")
+                    .help("checker, hexagon, brick and the other index patterns take their normals as a list: `checker normal { bumps } normal { dents }`"));
+                }
+                if nn.pattern.kind == Kind::Average && matches!(m, NormalMap::Slopes(_)) {
+                    return Err(Diagnostic::error(
+                        Code::EvalMapWithBlockPattern,
+                        "`average` takes a normal_map, not a slope_map",
+                    )
+                    .at(span, "this map"));
+                }
+                nn.map = Some(m);
+            }
+            if nn.pattern.kind == Kind::Average && !matches!(nn.map, Some(NormalMap::Normals(_))) {
+                return Err(Diagnostic::error(
+                    Code::EvalMapWithoutPattern,
+                    "`average` needs a normal_map to average",
+                )
+                .at(average_at, "this average has no map")
+                .help("write `normal { average normal_map { [1 bumps] [1 dents] } }`"));
+            }
             // POV-Ray keeps both in single precision.
             if let Some(b) = bump_size {
                 nn.bump_size = b as f32 as f64;
@@ -137,7 +183,55 @@ impl Evaluator<'_> {
                 nn.accuracy = a as f32 as f64;
             }
             Ok(Some(nn))
-        })
+        }
+    }
+
+    /// The normals after an index pattern (`checker normal { A } normal { B }`), commas
+    /// optional; None if there are none. The entries not given tilt nothing (POV-Ray 3.7 fails
+    /// on them).
+    fn normal_entries(&mut self, n: usize) -> EResult<Option<Vec<Option<Normal>>>> {
+        let mut out = Vec::new();
+        while out.len() < n {
+            match self.peek()? {
+                Some(Element::Comma(_)) if !out.is_empty() => self.advance(),
+                Some(Element::Block(b)) if b.keyword.name == "normal" => {
+                    self.advance();
+                    out.push(self.normal_block(&b)?);
+                }
+                _ => break,
+            }
+        }
+        if out.is_empty() {
+            return Ok(None);
+        }
+        out.resize(n, None);
+        Ok(Some(out))
+    }
+
+    /// `normal_map { [v normal] ... }`; for `average` the value is a weight, 1 unless written.
+    fn normal_map_block(&mut self, b: &Block, average: bool) -> EResult<NormalMap> {
+        let entries = self.map_entries(b, "normal_map", "[0.5 bumps 0.4]", |ev| {
+            let v = if average {
+                ev.optional_weight(1.0)?
+            } else {
+                ev.expect_float("the entry's value")?
+            };
+            ev.skip_comma()?;
+            Ok((v as f32 as f64, ev.normal_body()?))
+        })?;
+        Ok(NormalMap::Normals(Arc::new(entries)))
+    }
+
+    /// `slope_map { [v <height, slope>] ... }` (a float is both).
+    fn slope_map_block(&mut self, b: &Block) -> EResult<NormalMap> {
+        let entries = self.map_entries(b, "slope_map", "[0.5 <0.5, 1>]", |ev| {
+            let v = ev.expect_float("the entry's value")?;
+            ev.skip_comma()?;
+            let hs = ev.float_or_vector("the height and slope <h, s>")?;
+            ev.expect_end("slope_map entry")?;
+            Ok((v as f32 as f64, glam::DVec2::new(hs.x, hs.y)))
+        })?;
+        Ok(NormalMap::Slopes(Arc::new(entries)))
     }
 
     /// A `normal { }` as a value (`#declare N = normal { ... }`).

@@ -8,10 +8,12 @@ use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use crate::diag::{Code, Diagnostic, Span};
-use crate::lang::ast::{Element, Keyword};
+use crate::lang::ast::{Block, Element, Keyword};
 use crate::scene::pattern::fractal::{self, Colouring, Fractal, Set};
 use crate::scene::pattern::noise::Octaves;
-use crate::scene::pattern::{Block, Crackle, Generator, Kind, Pattern, Wave};
+use crate::scene::pattern::{
+    Block as Blocks, Crackle, Generator, Kind, MAX_MAP_ENTRIES, Pattern, Wave,
+};
 
 /// What a pattern keyword makes.
 #[derive(Clone, Copy)]
@@ -32,25 +34,25 @@ enum Entry {
     Unsupported,
 }
 
-const fn block(b: Block) -> Entry {
+const fn block(b: Blocks) -> Entry {
     Entry::Plain(Kind::Block(b))
 }
 
 /// Every pattern keyword of POV-Ray 3.7, and what Prism makes of it. Pigments, normals, the
 /// unsupported report and the errors all go by this list.
 const PATTERNS: &[(&str, Entry)] = &[
-    ("checker", block(Block::Checker)),
-    ("hexagon", block(Block::Hexagon)),
+    ("checker", block(Blocks::Checker)),
+    ("hexagon", block(Blocks::Hexagon)),
     (
         "brick",
-        block(Block::Brick {
+        block(Blocks::Brick {
             size: DVec3::new(8.0, 3.0, 4.5),
             mortar: 0.5,
         }),
     ),
-    ("square", block(Block::Square)),
-    ("triangular", block(Block::Triangular)),
-    ("cubic", block(Block::Cubic)),
+    ("square", block(Blocks::Square)),
+    ("triangular", block(Blocks::Triangular)),
+    ("cubic", block(Blocks::Cubic)),
     ("gradient", Entry::Gradient),
     ("radial", Entry::Plain(Kind::Radial)),
     ("onion", Entry::Plain(Kind::Onion)),
@@ -228,7 +230,7 @@ impl Mods {
             p.turbulence = Some(t);
         }
         match &mut p.kind {
-            Kind::Block(Block::Brick { size, mortar }) => {
+            Kind::Block(Blocks::Brick { size, mortar }) => {
                 if let Some(s) = self.brick_size {
                     *size = s;
                 }
@@ -443,6 +445,49 @@ impl Evaluator<'_> {
             _ => return Ok(false),
         }
         Ok(true)
+    }
+
+    /// The `[ ... ]` entries of a map block (`pigment_map`, `normal_map`, `slope_map`), each
+    /// read by `entry` inside its brackets; at least one, at most `MAX_MAP_ENTRIES`.
+    pub(super) fn map_entries<T>(
+        &mut self,
+        b: &Block,
+        name: &str,
+        example: &str,
+        mut entry: impl FnMut(&mut Self) -> EResult<T>,
+    ) -> EResult<Vec<T>> {
+        self.in_block(b, |ev| {
+            let mut out = Vec::new();
+            while let Some(el) = ev.next()? {
+                let Element::Bracket(br) = &el else {
+                    return Err(Diagnostic::error(
+                        Code::EvalMapEntry,
+                        format!(
+                            "expected a `[value ...]` entry, found {}",
+                            super::args::describe(&el)
+                        ),
+                    )
+                    .at(el.span(), format!("not a {name} entry"))
+                    .help(format!("write `{name} {{ {example} }}`")));
+                };
+                out.push(ev.in_bracket(br, &mut entry)?);
+                if out.len() > MAX_MAP_ENTRIES {
+                    return Err(Diagnostic::error(
+                        Code::EvalMapTooLong,
+                        format!("a {name} holds at most {MAX_MAP_ENTRIES} entries"),
+                    )
+                    .at(br.span, "one too many"));
+                }
+            }
+            if out.is_empty() {
+                return Err(
+                    Diagnostic::error(Code::EvalMapEmpty, format!("an empty {name}"))
+                        .at(b.span, "no entries")
+                        .help(format!("write `{name} {{ {example} }}`")),
+                );
+            }
+            Ok(out)
+        })
     }
 
     /// A fractal's most iterations.

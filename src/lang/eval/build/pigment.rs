@@ -172,58 +172,20 @@ impl Evaluator<'_> {
         Ok(p)
     }
 
-    /// `pigment_map { [v pigment] ... }`, or a declared one.
-    /// For `average` an entry's value is its weight, 1 unless written.
+    /// `pigment_map { [v pigment] ... }`. For `average` an entry's value is its weight, 1
+    /// unless written.
     fn pigment_map_block(&mut self, b: &Block, average: bool) -> EResult<Arc<Vec<(f64, Pigment)>>> {
-        self.in_block(b, |ev| {
-            let mut entries = Vec::new();
-            while let Some(el) = ev.next()? {
-                match &el {
-                    Element::Bracket(br) => {
-                        let span = br.span;
-                        ev.in_bracket(br, |ev| {
-                            let v = if average {
-                                ev.optional_weight(1.0)?
-                            } else {
-                                ev.expect_float("the entry's value")?
-                            };
-                            ev.skip_comma()?;
-                            // A pigment's body, as between a pigment's braces.
-                            let pg = ev.pigment_body()?;
-                            entries.push((v as f32 as f64, pg));
-                            Ok(())
-                        })?;
-                        if entries.len() > MAX_MAP_ENTRIES {
-                            return Err(Diagnostic::error(
-                                Code::EvalMapTooLong,
-                                format!("a pigment_map holds at most {MAX_MAP_ENTRIES} entries"),
-                            )
-                            .at(span, "one too many"));
-                        }
-                    }
-                    _ => {
-                        return Err(Diagnostic::error(
-                            Code::EvalMapEntry,
-                            format!(
-                                "expected a `[value pigment]` entry, found {}",
-                                super::args::describe(&el)
-                            ),
-                        )
-                        .at(el.span(), "not a pigment_map entry")
-                        .help(
-                            "write `pigment_map { [0 pigment { rgb 0 }] [1 pigment { rgb 1 }] }`",
-                        ));
-                    }
-                }
-            }
-            if entries.is_empty() {
-                return Err(
-                    Diagnostic::error(Code::EvalMapEmpty, "an empty pigment_map")
-                        .at(b.span, "no entries"),
-                );
-            }
-            Ok(Arc::new(entries))
-        })
+        let entries = self.map_entries(b, "pigment_map", "[0 rgb 0] [1 gradient x]", |ev| {
+            let v = if average {
+                ev.optional_weight(1.0)?
+            } else {
+                ev.expect_float("the entry's value")?
+            };
+            ev.skip_comma()?;
+            // A pigment's body, as between a pigment's braces.
+            Ok((v as f32 as f64, ev.pigment_body()?))
+        })?;
+        Ok(Arc::new(entries))
     }
 
     /// The list after a block pattern keyword: colours or pigments, commas optional; missing

@@ -136,6 +136,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
         Aa::Off,
     ),
     ("43_normal_maps", "43_normal_maps", 320, 240, Aa::Off),
+    ("44_texture_maps", "44_texture_maps", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

@@ -7,6 +7,24 @@ pub fn reflect(d: DVec3, n: DVec3) -> DVec3 {
     d - n * (2.0 * d.dot(n))
 }
 
+/// The mirror direction of `d` about the shading normal `n`, kept on the viewer's side of the
+/// surface whose untilted normal is `raw` (both facing the viewer), as POV-Ray keeps it: a
+/// direction that a tilted normal sends under the surface is, if it is also under the tilted
+/// normal's plane, the mirror about `raw` instead, else mirrored back up about `raw`.
+pub fn reflect_above(d: DVec3, n: DVec3, raw: DVec3) -> DVec3 {
+    let r = reflect(d, n);
+    let below = r.dot(raw);
+    if below >= 0.0 {
+        return r;
+    }
+    let fixed = if r.dot(n) < 0.0 {
+        reflect(d, raw)
+    } else {
+        r - raw * (2.0 * below)
+    };
+    fixed.normalize_or(r)
+}
+
 /// Snell's law for unit `d` arriving at a surface with unit normal `n` facing it
 /// (`d . n < 0`), with `eta` = n_from / n_to. `None` on total internal reflection.
 /// (Heckbert's form, as POV-Ray uses.)
@@ -75,5 +93,26 @@ mod tests {
         assert!((fresnel(0.5, 1.5) - 0.0892).abs() < 5e-4);
         // Grazing: everything reflects.
         assert!(fresnel(1e-9, 1.5) > 0.999);
+    }
+
+    #[test]
+    fn a_tilted_reflection_stays_above_the_surface() {
+        let raw = DVec3::Y;
+        // Untilted, or tilted a little: the plain mirror direction.
+        let d = DVec3::new(1.0, -1.0, 0.0).normalize();
+        assert_eq!(reflect_above(d, raw, raw), reflect(d, raw));
+        // Tilted so far that the mirror direction dives under the surface while staying above
+        // the tilted plane: mirrored back up about the untilted normal.
+        let d = DVec3::new(1.0, -0.2, 0.0).normalize();
+        let n = DVec3::new(0.0, 0.05, 1.0).normalize();
+        let r = reflect(d, n);
+        assert!(r.dot(raw) < 0.0 && r.dot(n) >= 0.0);
+        let up = reflect_above(d, n, raw);
+        assert!(up.dot(raw) > 0.0 && (up.length() - 1.0).abs() < 1e-12);
+        assert!((up - DVec3::new(r.x, -r.y, r.z).normalize()).length() < 1e-12);
+        // Under the tilted plane too: the mirror about the untilted normal.
+        let n = DVec3::new(0.3, 1.0, 0.0).normalize();
+        assert!(reflect(d, n).dot(raw) < 0.0 && reflect(d, n).dot(n) < 0.0);
+        assert!((reflect_above(d, n, raw) - reflect(d, raw)).length() < 1e-12);
     }
 }

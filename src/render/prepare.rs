@@ -80,7 +80,7 @@ impl Builder {
         self.materials.push(Material {
             texture: t.clone(),
             opaque: t.is_opaque(),
-            see_through: !t.pigment.is_opaque(),
+            see_through: t.is_see_through(),
         });
         self.material_ids.insert(key, id);
         id
@@ -156,8 +156,7 @@ impl Builder {
                     None => self.interior(Interior::default()),
                 };
                 let slot_materials = obj.mesh_textures.iter().map(|t| self.material(t)).collect();
-                let needs_uv = texture.pigment.uses_uv()
-                    || obj.mesh_textures.iter().any(|t| t.pigment.uses_uv());
+                let needs_uv = texture.uses_uv() || obj.mesh_textures.iter().any(|t| t.uses_uv());
                 Part::Leaf(Leaf {
                     shape: shape.clone(),
                     xform: (!obj.transform.is_identity()).then_some(obj.transform),
@@ -270,10 +269,12 @@ fn make_plan(scene: &Scene, b: &Builder, aa: &Antialias) -> Plan {
         .map(|l| !l.shadowless && casters > 0)
         .collect();
     let transparent_shadows = b.prims.iter().any(|p| !p.flags.no_shadow && !p.opaque);
-    let reflection = b
-        .materials
-        .iter()
-        .any(|m| m.texture.layers().any(|l| !l.finish.reflection.is_none()));
+    let reflection = b.materials.iter().any(|m| {
+        m.texture
+            .all_layers()
+            .iter()
+            .any(|l| !l.finish.reflection.is_none())
+    });
     let transmission = b.materials.iter().any(|m| m.see_through);
     let mut refraction = false;
     for p in &b.prims {
@@ -284,7 +285,8 @@ fn make_plan(scene: &Scene, b: &Builder, aa: &Antialias) -> Plan {
     }
     let highlights = b.materials.iter().any(|m| {
         m.texture
-            .layers()
+            .all_layers()
+            .iter()
             .any(|l| l.finish.phong != 0.0 || l.finish.specular != 0.0)
     });
     let area_lights = scene

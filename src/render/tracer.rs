@@ -5,7 +5,7 @@
 use glam::DVec3;
 
 use super::intersect::Hit;
-use super::optics::{fresnel, reflect, refract};
+use super::optics::{fresnel, reflect_above, refract};
 use super::prepare::{Prepared, Prim};
 use super::shading;
 use super::stats::Stats;
@@ -13,6 +13,7 @@ use crate::accel::bvh::Visit;
 use crate::math::{Ray, offset_distance, offset_point};
 use crate::scene::colour::grey;
 use crate::scene::light::LightKind;
+use crate::scene::texture::Seen;
 use crate::scene::{Light, Reflection, Rgbft};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -284,6 +285,38 @@ impl<'a> Tracer<'a> {
     ) -> DVec3 {
         let p = self.p;
         let tex = &p.materials[hit.material as usize].texture;
+        if tex.map.is_none() {
+            let seen = Seen {
+                weight: 1.0,
+                texture: tex,
+                point: hit.point,
+                spaces: Vec::new(),
+            };
+            return self.shade_seen::<FX>(ray, hit, level, weight, inside, &seen);
+        }
+        // A patterned texture: each texture it picks is shaded on its own, and the colours
+        // blended, as POV-Ray does.
+        let mut col = DVec3::ZERO;
+        for seen in tex.seen(hit.point) {
+            if seen.weight != 0.0 {
+                col += seen.weight * self.shade_seen::<FX>(ray, hit, level, weight, inside, &seen);
+            }
+        }
+        col
+    }
+
+    /// The colour of one plain texture at a hit.
+    fn shade_seen<const FX: bool>(
+        &mut self,
+        ray: &Ray,
+        hit: &Hit,
+        level: u32,
+        weight: f64,
+        inside: Interiors,
+        seen: &Seen<'a>,
+    ) -> DVec3 {
+        let p = self.p;
+        let tex = seen.texture;
         let plan = &p.plan;
         // POV-Ray turns the normal to face the incoming ray: the shading normal by its own side
         // (as POV-Ray does with a smooth triangle's), the geometric one (which places spawned
@@ -292,6 +325,7 @@ impl<'a> Tracer<'a> {
         if n.dot(ray.dir) > 0.0 {
             n = -n;
         }
+        let raw = n;
         let mut ng = hit.normal;
         if ng.dot(ray.dir) > 0.0 {
             ng = -ng;
@@ -306,7 +340,7 @@ impl<'a> Tracer<'a> {
         let mut filter = DVec3::ONE;
         let mut through = 1.0;
         for layer in tex.layers() {
-            let c = layer.pigment.colour_at(hit.point, hit.uv);
+            let c = layer.pigment.colour_at(seen.point, hit.uv);
             let att = if transmission {
                 shading::opacity(&c, p.legacy_opacity)
             } else {
@@ -317,7 +351,7 @@ impl<'a> Tracer<'a> {
                 c,
                 att,
                 above: filter,
-                n: layer.shading_normal(n, hit.point, hit.uv),
+                n: seen.normal(layer, n, hit.uv),
             });
             if !transmission {
                 break;
@@ -471,7 +505,7 @@ impl<'a> Tracer<'a> {
                             // Total internal reflection: POV-Ray adds the reflected light at
                             // full strength (not filtered) and skips the finish's reflection.
                             tir = true;
-                            let r = reflect(ray.dir, n);
+                            let r = reflect_above(ray.dir, n, raw);
                             let o = offset_point(hit.point, ng, r, ray.origin);
                             self.stats.reflected_rays += 1;
                             let (rc, d) = self.trace::<true>(
@@ -491,7 +525,7 @@ impl<'a> Tracer<'a> {
 
         // Mirror reflection.
         if !tir && reflec != DVec3::ZERO {
-            let r = reflect(ray.dir, n);
+            let r = reflect_above(ray.dir, n, raw);
             let o = offset_point(hit.point, ng, r, ray.origin);
             self.stats.reflected_rays += 1;
             let (rc, _) = self.trace::<true>(

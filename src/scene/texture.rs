@@ -178,11 +178,86 @@ pub struct Texture {
     /// The layers under this one, top first (`texture { A } texture { B }` puts B over A: the
     /// last written is the top).
     pub below: Vec<Texture>,
+    /// A patterned texture (`texture_map`, a list of textures after an index pattern, `average`,
+    /// `tiles`): its pigment, normal and finish are unused, and it has no layers.
+    pub map: Option<Arc<TextureMap>>,
+}
+
+/// What a patterned texture's value picks: whole textures, each shaded on its own and the
+/// results blended (POV-Ray does not blend the textures' parts).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureMap {
+    pub pattern: Pattern,
+    /// The space the pattern and the entries read: the entries' own transforms come on top.
+    pub warps: Warps,
+    pub entries: Vec<(f64, Texture)>,
+}
+
+impl TextureMap {
+    /// The entries at `p` (a point in the space around the map), each with its share, and the
+    /// point the entries read.
+    fn pick<'a>(&'a self, p: DVec3, mut each: impl FnMut(f64, &'a Texture)) -> DVec3 {
+        let q = self.pattern.inner(self.warps.apply(p));
+        let e = &self.entries;
+        if self.pattern.kind == Kind::Average {
+            let total: f64 = e.iter().map(|x| x.0).sum();
+            for (w, t) in e {
+                each(w / total, t);
+            }
+        } else {
+            match blend::pick(e.iter().map(|x| x.0), self.pattern.value_inner(q)) {
+                Pick::One(i) => {
+                    if let Some(x) = e.get(i) {
+                        each(1.0, &x.1);
+                    }
+                }
+                Pick::Between { lo, hi, t } => {
+                    each(1.0 - t, &e[lo].1);
+                    each(t, &e[hi].1);
+                }
+            }
+        }
+        q
+    }
+}
+
+/// A plain texture a point shows: how much of the point's colour it makes, the point its
+/// pigments and normals read, and the map spaces it was reached through, outermost first.
+#[derive(Clone, Debug)]
+pub struct Seen<'a> {
+    pub weight: f64,
+    pub texture: &'a Texture,
+    pub point: DVec3,
+    pub spaces: Vec<&'a Warps>,
+}
+
+impl Seen<'_> {
+    /// The shading normal of `layer` (one of this texture's layers) for the world normal `n`:
+    /// tilted in the space the layer reads, and back in the world.
+    pub fn normal(&self, layer: &Texture, n: DVec3, uv: DVec2) -> DVec3 {
+        if self.spaces.is_empty() {
+            return layer.shading_normal(n, self.point, uv);
+        }
+        let inside = self
+            .spaces
+            .iter()
+            .fold(n, |m, w| w.normal_in(m).normalize_or(m));
+        let tilted = layer.shading_normal(inside, self.point, uv);
+        self.spaces
+            .iter()
+            .rev()
+            .fold(tilted, |m, w| w.normal_out(m).normalize_or(m))
+    }
 }
 
 impl Texture {
-    /// A transform written in the texture: its layers move with it.
+    /// A transform written in the texture: its layers move with it, and a patterned texture's
+    /// entries (which read the space of its pattern).
     pub fn transform(&mut self, t: &Transform) {
+        if let Some(m) = &mut self.map {
+            Arc::make_mut(m).warps.transform(t);
+            return;
+        }
         self.pigment.transform(t);
         if let Some(n) = &mut self.normal {
             Arc::make_mut(n).transform(t);
@@ -194,6 +269,10 @@ impl Texture {
 
     /// A transform of the object the texture is on.
     pub fn follow(&mut self, t: &Transform) {
+        if let Some(m) = &mut self.map {
+            Arc::make_mut(m).warps.transform(t);
+            return;
+        }
         self.pigment.follow(t);
         if let Some(n) = &mut self.normal {
             Arc::make_mut(n).follow(t);
@@ -203,8 +282,12 @@ impl Texture {
         }
     }
 
-    /// This texture laid over `under` (and the layers under it).
+    /// This texture laid over `under` (and the layers under it). A patterned texture neither
+    /// lies over nor under another (POV-Ray refuses both): it takes the other's place.
     pub fn over(mut self, mut under: Texture) -> Texture {
+        if self.map.is_some() || under.map.is_some() {
+            return self;
+        }
         let rest = std::mem::take(&mut under.below);
         self.below.push(under);
         self.below.extend(rest);
@@ -224,16 +307,98 @@ impl Texture {
         std::iter::once(self).chain(self.below.iter())
     }
 
-    /// True if no light passes: some layer is opaque everywhere.
+    /// True if no light passes: some layer is opaque everywhere (every entry, for a patterned
+    /// texture).
     pub fn is_opaque(&self) -> bool {
-        self.layers().any(|l| l.pigment.is_opaque())
+        match &self.map {
+            Some(m) => m.entries.iter().all(|(_, t)| t.is_opaque()),
+            None => self.layers().any(|l| l.pigment.is_opaque()),
+        }
     }
 
-    /// What light passing through the surface at `p` keeps: each layer's filter and transmit.
+    /// Whether the top layer may let what is under it show (some entry's, for a patterned
+    /// texture).
+    pub fn is_see_through(&self) -> bool {
+        match &self.map {
+            Some(m) => m.entries.iter().any(|(_, t)| t.is_see_through()),
+            None => !self.pigment.is_opaque(),
+        }
+    }
+
+    /// Every plain texture in it: itself, or a patterned texture's entries, all the way down.
+    pub fn plain(&self) -> Vec<&Texture> {
+        let mut out = Vec::new();
+        self.collect_plain(&mut out);
+        out
+    }
+
+    fn collect_plain<'a>(&'a self, out: &mut Vec<&'a Texture>) {
+        match &self.map {
+            Some(m) => m.entries.iter().for_each(|(_, t)| t.collect_plain(out)),
+            None => out.push(self),
+        }
+    }
+
+    /// Every layer of every plain texture in it.
+    pub fn all_layers(&self) -> Vec<&Texture> {
+        self.plain().into_iter().flat_map(|t| t.layers()).collect()
+    }
+
+    /// Whether reading it needs surface coordinates.
+    pub fn uses_uv(&self) -> bool {
+        self.all_layers().iter().any(|l| l.pigment.uses_uv())
+    }
+
+    /// The plain textures world point `p` shows, with their shares (one, unless a patterned
+    /// texture blends two or averages several).
+    pub fn seen(&self, p: DVec3) -> Vec<Seen<'_>> {
+        let mut out = Vec::new();
+        self.seen_into(p, 1.0, &mut Vec::new(), &mut out);
+        out
+    }
+
+    fn seen_into<'a>(
+        &'a self,
+        p: DVec3,
+        weight: f64,
+        spaces: &mut Vec<&'a Warps>,
+        out: &mut Vec<Seen<'a>>,
+    ) {
+        let Some(m) = &self.map else {
+            out.push(Seen {
+                weight,
+                texture: self,
+                point: p,
+                spaces: spaces.clone(),
+            });
+            return;
+        };
+        let mut picked: Vec<(f64, &Texture)> = Vec::new();
+        let q = m.pick(p, |w, t| picked.push((w, t)));
+        spaces.push(&m.warps);
+        for (w, t) in picked {
+            t.seen_into(q, weight * w, spaces, out);
+        }
+        spaces.pop();
+    }
+
+    /// What light passing through the surface at `p` keeps: each layer's filter and transmit
+    /// (a patterned texture's entries' blended as their colours are).
     pub fn transmitted(&self, p: DVec3, uv: DVec2) -> DVec3 {
-        self.layers()
-            .map(|l| l.pigment.colour_at(p, uv).transmitted())
-            .product()
+        match &self.map {
+            Some(m) => {
+                let mut picked: Vec<(f64, &Texture)> = Vec::new();
+                let q = m.pick(p, |w, t| picked.push((w, t)));
+                picked
+                    .into_iter()
+                    .map(|(w, t)| w * t.transmitted(q, uv))
+                    .sum()
+            }
+            None => self
+                .layers()
+                .map(|l| l.pigment.colour_at(p, uv).transmitted())
+                .product(),
+        }
     }
 }
 

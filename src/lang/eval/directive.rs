@@ -1013,6 +1013,7 @@ impl Evaluator<'_> {
                 finish: ev.defaults.finish,
                 normal: None,
                 below: Vec::new(),
+                map: None,
             }));
             Ok(())
         })

@@ -302,6 +302,7 @@ impl Evaluator<'_> {
                 finish: defaults.finish,
                 normal: None,
                 below: Vec::new(),
+                map: None,
             })
         }))
     }

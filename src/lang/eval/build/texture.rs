@@ -5,13 +5,17 @@ use std::sync::Arc;
 use super::super::expr::type_error;
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
+use super::pattern::{MODIFIERS, Mods, Read};
 use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
+use crate::diag::{Code, Diagnostic, Span};
 use crate::lang::ast::{Block, Element};
 use crate::scene::Texture;
+use crate::scene::pattern::{Kind, Pattern, Warps};
+use crate::scene::texture::TextureMap;
 
 /// What `texture { ... }` takes besides the transforms: its two blocks and `uv_mapping`.
-pub(super) const TEXTURE_WORDS: &[&str] = &["pigment", "normal", "uv_mapping", "finish"];
+pub(super) const TEXTURE_WORDS: &[&str] = &["pigment", "normal", "uv_mapping", "finish", "tiles"];
 
 /// Everything `texture { ... }` takes, for its errors.
 fn texture_takes() -> Vec<&'static str> {
@@ -28,12 +32,19 @@ impl Evaluator<'_> {
         b: &Block,
         base: Option<Texture>,
     ) -> EResult<Texture> {
-        self.in_block(b, |ev| {
+        self.in_block(b, |ev| ev.texture_body(base))
+    }
+
+    /// What a texture's braces hold (a texture map's entries hold the same, without braces).
+    fn texture_body(&mut self, base: Option<Texture>) -> EResult<Texture> {
+        {
+            let ev = self;
             let mut t = base.unwrap_or_else(|| Texture {
                 pigment: ev.defaults.pigment.clone().unwrap_or_default(),
                 finish: ev.defaults.finish,
                 normal: None,
                 below: Vec::new(),
+                map: None,
             });
             let mut first = true;
             let mut uv = false;
@@ -48,6 +59,10 @@ impl Evaluator<'_> {
                         Value::Texture(tex) => t = (*tex).clone(),
                         other => return Err(type_error("a texture", &other, e.span())),
                     },
+                    Element::Block(bb) if was_first && bb.keyword.name == "tiles" => {
+                        let tiles = ev.tiles_block(bb)?;
+                        return ev.patterned_rest(tiles, Mods::default(), None);
+                    }
                     Element::Block(bb) => match bb.keyword.name {
                         "transform" => {
                             let m = ev.transform_block(bb)?;
@@ -66,24 +81,17 @@ impl Evaluator<'_> {
                         }
                     },
                     // A patterned texture (`texture { gradient x texture_map { ... } }`)
-                    // starts with its pattern: reported as the texture_map it leads to, with
-                    // the rest of the block skipped.
+                    // starts with its pattern; the rest of the block is its.
                     Element::Keyword(k)
                         if was_first && super::pattern::is_pattern_keyword(k.name) =>
                     {
-                        let mut map = None;
-                        while let Some(el) = ev.next()? {
-                            if let Element::Block(bb) = &el
-                                && bb.keyword.name == "texture_map"
-                            {
-                                map.get_or_insert(bb.keyword);
+                        return match ev.read_pattern(k)? {
+                            Read::Pattern(p) => ev.patterned_texture(p, k.span),
+                            _ => {
+                                while ev.next()?.is_some() {}
+                                Ok(t)
                             }
-                        }
-                        ev.report(match map {
-                            Some(m) => unsupported(&m),
-                            None => unsupported(k).feature("texture_map"),
-                        });
-                        return Ok(t);
+                        };
                     }
                     Element::Keyword(k) => match ev.transform_modifier(k)? {
                         Some(m) => t.transform(&m),
@@ -103,6 +111,170 @@ impl Evaluator<'_> {
                 }
             }
             Ok(t)
+        }
+    }
+
+    /// The rest of a patterned texture's block after its pattern: the list of textures after an
+    /// index pattern, `texture_map`, the pattern's modifiers, transforms and warps.
+    fn patterned_texture(&mut self, pattern: Pattern, at: Span) -> EResult<Texture> {
+        let mut list = Vec::new();
+        if let Some(n) = pattern.entries() {
+            while list.len() < n {
+                match self.peek()? {
+                    Some(Element::Comma(_)) if !list.is_empty() => self.advance(),
+                    Some(Element::Block(b)) if b.keyword.name == "texture" => {
+                        self.advance();
+                        list.push(self.texture_block(&b, None)?);
+                    }
+                    _ => break,
+                }
+            }
+        }
+        let mut map = TextureMap {
+            pattern,
+            warps: Warps::default(),
+            entries: list
+                .into_iter()
+                .enumerate()
+                .map(|(i, t)| (i as f64, t))
+                .collect(),
+        };
+        let given = !map.entries.is_empty();
+        if given {
+            // The entries a list leaves out are the default texture.
+            let n = map.pattern.entries().unwrap_or(0);
+            while map.entries.len() < n {
+                let i = map.entries.len() as f64;
+                map.entries.push((i, self.default_texture()));
+            }
+        }
+        self.patterned_rest(map, Mods::default(), Some(at))
+    }
+
+    /// A patterned texture's modifiers, up to the end of its block; `at` is where its pattern
+    /// was named, for the error when it has no entries.
+    fn patterned_rest(
+        &mut self,
+        mut map: TextureMap,
+        mut mods: Mods,
+        at: Option<Span>,
+    ) -> EResult<Texture> {
+        let takes = || {
+            ["texture_map"]
+                .into_iter()
+                .chain(MODIFIERS.iter().copied())
+                .chain(transform_names())
+                .chain(["warp"])
+                .collect::<Vec<_>>()
+        };
+        while let Some(el) = self.next()? {
+            match &el {
+                Element::Block(bb) => match bb.keyword.name {
+                    "texture_map" => {
+                        if map.pattern.entries().is_some() {
+                            return Err(Diagnostic::error(
+                                Code::EvalMapWithBlockPattern,
+                                "a map cannot be used with this pattern",
+                            )
+                            .at(bb.keyword.span, "this map")
+                            .help("checker, hexagon, brick and the other index patterns take their textures as a list: `checker texture { A } texture { B }`"));
+                        }
+                        let average = map.pattern.kind == Kind::Average;
+                        map.entries = self.map_entries(
+                            bb,
+                            "texture_map",
+                            "[0 T_Stone1] [1 T_Wood2]",
+                            |ev| {
+                                let v = if average {
+                                    ev.optional_weight(1.0)?
+                                } else {
+                                    ev.expect_float("the entry's value")?
+                                };
+                                ev.skip_comma()?;
+                                Ok((v as f32 as f64, ev.texture_body(None)?))
+                            },
+                        )?;
+                    }
+                    "transform" => {
+                        let t = self.transform_block(bb)?;
+                        map.warps.transform(&t);
+                    }
+                    "warp" => {
+                        if let Some(w) = self.warp_block(bb)? {
+                            map.warps.push(w);
+                        }
+                    }
+                    _ => return Err(self.unexpected(&el, "texture", &takes())),
+                },
+                Element::Keyword(k) => {
+                    if k.name == "no_bump_scale" || self.read_pattern_modifier(k, &mut mods)? {
+                        continue;
+                    }
+                    match self.transform_modifier(k)? {
+                        Some(t) => map.warps.transform(&t),
+                        None => return Err(self.unexpected(&el, "texture", &takes())),
+                    }
+                }
+                _ => return Err(self.unexpected(&el, "texture", &takes())),
+            }
+        }
+        mods.apply(&mut map.pattern);
+        if map.entries.is_empty() {
+            return Err(Diagnostic::error(
+                Code::EvalMapWithoutPattern,
+                "a patterned texture needs a texture_map",
+            )
+            .at(at.unwrap_or_default(), "this pattern picks no textures")
+            .help("write `texture { gradient x texture_map { [0 T1] [1 T2] } }`"));
+        }
+        Ok(Texture {
+            map: Some(Arc::new(map)),
+            ..Texture::default()
         })
+    }
+
+    /// `tiles { texture { A } ... tile2 texture { B } ... }`: a checker of two textures, A
+    /// where the checker is 1 (several textures in a tile are its layers).
+    fn tiles_block(&mut self, b: &Block) -> EResult<TextureMap> {
+        self.in_block(b, |ev| {
+            let mut tiles: [Option<Texture>; 2] = [None, None];
+            let mut second = false;
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Keyword(k) if k.name == "tile2" && !second => second = true,
+                    Element::Block(bb) if bb.keyword.name == "texture" => {
+                        let t = ev.texture_block(bb, None)?;
+                        let slot = &mut tiles[second as usize];
+                        *slot = Some(match slot.take() {
+                            Some(under) => t.over(under),
+                            None => t,
+                        });
+                    }
+                    _ => return Err(ev.unexpected(&el, "tiles", &["texture", "tile2"])),
+                }
+            }
+            let [Some(first), Some(other)] = tiles else {
+                return Err(Diagnostic::error(
+                    Code::EvalMapEntry,
+                    "tiles needs a texture for each tile",
+                )
+                .at(b.span, "a tile has no texture")
+                .help("write `tiles { texture { A } tile2 texture { B } }`"));
+            };
+            Ok(TextureMap {
+                pattern: Pattern::new(Kind::Block(crate::scene::pattern::Block::Checker)),
+                warps: Warps::default(),
+                entries: vec![(0.0, other), (1.0, first)],
+            })
+        })
+    }
+
+    /// The texture an object without one has, from `#default`.
+    fn default_texture(&self) -> Texture {
+        Texture {
+            pigment: self.defaults.pigment.clone().unwrap_or_default(),
+            finish: self.defaults.finish,
+            ..Texture::default()
+        }
     }
 }

@@ -41,11 +41,7 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "density",
     "looks_like",
     "projected_through",
-    "texture_map",
-    "normal_map",
-    "slope_map",
     "ovus",
-    "tiles",
     "lemon",
 ];
 

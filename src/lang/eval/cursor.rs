@@ -108,6 +108,10 @@ pub(crate) struct Level {
     pub abandoned: bool,
 }
 
+/// The most blocks and brackets open at once. Real scenes nest a few dozen deep; each level
+/// costs stack, and a loop whose body opens a block it never closes nests one deeper per pass.
+const MAX_OPEN_LEVELS: usize = 1000;
+
 impl Evaluator<'_> {
     // -----------------------------------------------------------------------------------------
     // Raw tokens: no directive runs
@@ -548,6 +552,14 @@ impl Evaluator<'_> {
         f: impl FnOnce(&mut Self) -> EResult<T>,
     ) -> EResult<T> {
         let depth = self.blocks.len();
+        if depth > MAX_OPEN_LEVELS {
+            return Err(Diagnostic::error(
+                Code::ParseTooDeep,
+                format!("blocks and brackets nested more than {MAX_OPEN_LEVELS} deep"),
+            )
+            .at(open, "one too many")
+            .help("a loop or macro probably opens a block on each pass that it never closes"));
+        }
         match self.blocks.last_mut() {
             Some(l) if l.key == open && !l.entered => l.entered = true,
             _ => {

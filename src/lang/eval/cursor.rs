@@ -553,11 +553,13 @@ impl Evaluator<'_> {
     ) -> EResult<T> {
         let depth = self.blocks.len();
         if depth > MAX_OPEN_LEVELS {
+            // At its opening token: the block may run on for pages.
+            let at = self.blocks.last().map_or(open, |l| l.open);
             return Err(Diagnostic::error(
                 Code::ParseTooDeep,
                 format!("blocks and brackets nested more than {MAX_OPEN_LEVELS} deep"),
             )
-            .at(open, "one too many")
+            .at(at, "one too many")
             .help("a loop or macro probably opens a block on each pass that it never closes"));
         }
         match self.blocks.last_mut() {

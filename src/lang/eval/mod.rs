@@ -378,14 +378,21 @@ impl<'s> Evaluator<'s> {
                 }
                 Ok(Some(el)) => {
                     if let Err(d) = self.statement(el) {
+                        let fatal = d.code == Code::ParseTooDeep;
                         self.report(d);
+                        if fatal {
+                            break;
+                        }
                         self.recover(sources, scope_depth);
                     }
                 }
                 Err(d) => {
+                    // What follows these would only repeat them (or, for `#error`, is not
+                    // to be read).
                     let fatal = d.code == Code::LimitIterations
                         || d.code == Code::LimitTokens
                         || d.code == Code::LimitDepth
+                        || d.code == Code::ParseTooDeep
                         || d.code == Code::DirectiveErrorDirective;
                     self.report(d);
                     if fatal {

@@ -4,7 +4,9 @@
 
 use glam::DVec3;
 
-use crate::scene::{Finish, Rgbft};
+use crate::scene::material::Irid;
+use crate::scene::pattern::noise::Octaves;
+use crate::scene::{Finish, Rgbft, Settings};
 
 /// How much of the surface's own colour shows: POV-Ray 3.7 uses `1 - filter - transmit`;
 /// legacy scenes `1 - (filter * max(colour) + transmit)`.
@@ -70,6 +72,24 @@ pub fn specular(f: &Finish, d: DVec3, n: DVec3, l: DVec3) -> f64 {
         return 0.0;
     }
     f.specular * c.powf(1.0 / f.roughness)
+}
+
+/// The thin film's factor on one light's diffuse and highlights, per channel: the film's
+/// thickness (varied by POV-Ray's turbulence of 5 octaves at the world point `p`) over the
+/// light's and the viewer's paths through it, against each channel's wavelength.
+pub fn iridescence(irid: &Irid, n: DVec3, l: DVec3, d: DVec3, p: DVec3, s: &Settings) -> DVec3 {
+    let mut thickness = irid.thickness;
+    if irid.turbulence != 0.0 {
+        let t = Octaves::new(5.0, 0.5, 2.0).scalar(p, s.noise_generator);
+        thickness *= 1.0 + (2.0 * t - 1.0) * irid.turbulence;
+    }
+    let phase = std::f64::consts::TAU * thickness * (n.dot(l).abs() + n.dot(d).abs());
+    let w = s.irid_wavelength;
+    DVec3::new(
+        1.0 + irid.amount * (phase / w.x).cos(),
+        1.0 + irid.amount * (phase / w.y).cos(),
+        1.0 + irid.amount * (phase / w.z).cos(),
+    )
 }
 
 #[cfg(test)]

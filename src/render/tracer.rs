@@ -424,6 +424,9 @@ impl<'a> Tracer<'a> {
                             lit += lc * shading::metallic_tint(fin.metallic, s.c.rgb, cos_l) * h;
                         }
                     }
+                    if let Some(irid) = &fin.irid {
+                        lit *= shading::iridescence(irid, s.n, l, ray.dir, hit.point, &p.settings);
+                    }
                     col += s.above * lit;
                 }
             }

@@ -46,6 +46,18 @@ pub struct Finish {
     pub metallic: f64,
     pub reflection: Reflection,
     pub conserve_energy: bool,
+    /// `irid { }`: a thin film's interference colours on the lit parts.
+    pub irid: Option<Irid>,
+}
+
+/// `irid { amount thickness T turbulence V }`: each light's diffuse and highlights are scaled
+/// per channel by `1 + amount cos(2 pi d (|N.L| + |N.E|) / wavelength)`, with the film's
+/// thickness `d` varied by turbulence over the surface (POV-Ray's, at the world point).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Irid {
+    pub amount: f64,
+    pub thickness: f64,
+    pub turbulence: f64,
 }
 
 impl Default for Finish {
@@ -63,6 +75,7 @@ impl Default for Finish {
             metallic: 0.0,
             reflection: Reflection::default(),
             conserve_energy: false,
+            irid: None,
         }
     }
 }

@@ -31,6 +31,11 @@ pub struct Settings {
     pub adc_bailout: f64,
     /// The `#version` in force at the end of the scene; `None` if it never says.
     pub language_version: Option<f64>,
+    /// `irid_wavelength`: the film's wavelengths for red, green and blue.
+    pub irid_wavelength: DVec3,
+    /// The noise generator of `global_settings`, for what reads noise outside a pattern (an
+    /// iridescent film's turbulence).
+    pub noise_generator: pattern::Generator,
 }
 
 impl Default for Settings {
@@ -41,6 +46,9 @@ impl Default for Settings {
             max_trace_level: 5,
             adc_bailout: 1.0 / 255.0,
             language_version: None,
+            // POV-Ray 3.7's (its manual's table gives other numbers).
+            irid_wavelength: DVec3::new(0.70, 0.52, 0.48),
+            noise_generator: pattern::Generator::RangeCorrected,
         }
     }
 }

@@ -9,6 +9,7 @@ use super::table::{Declared, Entry, Table};
 use super::unsupported::{UNSUPPORTED, unsupported};
 use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element};
+use crate::scene::material::Irid;
 use crate::scene::{Finish, Reflection};
 
 /// The finish's keywords.
@@ -145,6 +146,9 @@ impl Evaluator<'_> {
                     Element::Block(bb) if bb.keyword.name == "reflection" => {
                         f.reflection = ev.reflection_block(bb, f.reflection)?;
                     }
+                    Element::Block(bb) if bb.keyword.name == "irid" => {
+                        f.irid = Some(ev.irid_block(bb)?);
+                    }
                     Element::Block(bb) if UNSUPPORTED.contains(&bb.keyword.name) => {
                         ev.report(unsupported(&bb.keyword));
                     }
@@ -153,6 +157,33 @@ impl Evaluator<'_> {
                 Ok(true)
             })?;
             Ok(f)
+        })
+    }
+
+    /// `irid { amount [thickness T] [turbulence V] }` (the amount first; of a vector
+    /// turbulence only x counts, as in POV-Ray).
+    fn irid_block(&mut self, b: &Block) -> EResult<Irid> {
+        self.in_block(b, |ev| {
+            let mut irid = Irid {
+                amount: ev.expect_float("the iridescence's amount")? as f32 as f64,
+                thickness: 0.0,
+                turbulence: 0.0,
+            };
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Keyword(k) if k.name == "thickness" => {
+                        irid.thickness = ev.expect_float("the film's thickness")? as f32 as f64;
+                    }
+                    Element::Keyword(k) if k.name == "turbulence" => {
+                        irid.turbulence =
+                            ev.float_or_vector("the film's turbulence")?.x as f32 as f64;
+                    }
+                    _ => {
+                        return Err(ev.unexpected(&el, "irid", &["thickness", "turbulence"]));
+                    }
+                }
+            }
+            Ok(irid)
         })
     }
 

@@ -55,7 +55,12 @@ pub(super) const GLOBAL_SETTINGS: Table<()> = Table {
             ignored(ev, k, &mut ())
         }),
         Entry::takes("hf_gray_16", ignored),
-        Entry::takes("irid_wavelength", ignored),
+        Entry::takes("irid_wavelength", |ev, _, _| {
+            let e = ev.expect_expr("the wavelengths", "rgb <0.70, 0.52, 0.48>")?;
+            ev.scene.settings.irid_wavelength =
+                super::super::expr::colour_of(ev.eval(&e)?, e.span())?.rgb;
+            Ok(())
+        }),
         Entry::takes("max_intersections", ignored),
         Entry::takes("number_of_waves", ignored),
         Entry::takes("noise_generator", |ev, k, _| {

@@ -534,6 +534,7 @@ impl Evaluator<'_> {
     /// `global_settings { noise_generator N }`.
     pub(super) fn set_noise_generator(&mut self, n: f64, span: Span) -> EResult<()> {
         self.noise_generator = generator(n, span)?;
+        self.scene.settings.noise_generator = self.noise_generator.unwrap_or_default();
         Ok(())
     }
 }

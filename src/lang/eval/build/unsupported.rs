@@ -36,7 +36,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "material_map",
     "light_group",
     "subsurface",
-    "irid",
     "scattering",
     "density",
     "looks_like",

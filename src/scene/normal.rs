@@ -90,18 +90,12 @@ impl Normal {
         let q = self.pattern.inner(self.warps.apply(at));
         let m = match &self.map {
             Some(NormalMap::Normals(e)) => {
-                let tilt = |e: &Option<Normal>| e.as_ref().map_or(m, |e| e.perturb(m, q, uv));
-                if self.pattern.kind == Kind::Average {
-                    let (sum, weight) = e.iter().fold((DVec3::ZERO, 0.0), |(s, w), (v, e)| {
-                        (s + *v * tilt(e), w + v)
-                    });
-                    sum / weight
-                } else {
-                    match blend::pick(e.iter().map(|x| x.0), self.pattern.value_inner(q)) {
-                        Pick::One(i) => e.get(i).map_or(m, |x| tilt(&x.1)),
-                        Pick::Between { lo, hi, t } => tilt(&e[lo].1).lerp(tilt(&e[hi].1), t),
-                    }
-                }
+                let by = (self.pattern.kind != Kind::Average).then(|| self.pattern.value_inner(q));
+                let mut sum = DVec3::ZERO;
+                blend::for_each_share(e, by, |w, e| {
+                    sum += w * e.as_ref().map_or(m, |e| e.perturb(m, q, uv));
+                });
+                sum
             }
             Some(NormalMap::Slopes(s)) => self.sampled(m, q, |v| slope_height(s, v)),
             None => self.own(m, q),

@@ -46,18 +46,16 @@ impl PigmentMap {
 
     /// `average`: every entry, weighted by its value.
     fn average(&self, q: DVec3) -> Rgbft {
-        let (sum, weight) = match self {
-            PigmentMap::Colours(m) => m
-                .entries
-                .iter()
-                .fold((Rgbft::BLACK, 0.0), |(s, w), (v, c)| {
-                    (s + c.scale(*v), w + v)
-                }),
-            PigmentMap::Pigments(e) => e.iter().fold((Rgbft::BLACK, 0.0), |(s, w), (v, p)| {
-                (s + p.eval(q).scale(*v), w + v)
-            }),
-        };
-        sum.scale(1.0 / weight)
+        let mut sum = Rgbft::BLACK;
+        match self {
+            PigmentMap::Colours(m) => {
+                blend::for_each_share(&m.entries, None, |w, c| sum = sum + c.scale(w));
+            }
+            PigmentMap::Pigments(e) => {
+                blend::for_each_share(e, None, |w, p| sum = sum + p.eval(q).scale(w));
+            }
+        }
+        sum
     }
 
     fn is_opaque(&self) -> bool {
@@ -194,30 +192,15 @@ pub struct TextureMap {
 }
 
 impl TextureMap {
-    /// The entries at `p` (a point in the space around the map), each with its share, and the
-    /// point the entries read.
-    fn pick<'a>(&'a self, p: DVec3, mut each: impl FnMut(f64, &'a Texture)) -> DVec3 {
-        let q = self.pattern.inner(self.warps.apply(p));
-        let e = &self.entries;
-        if self.pattern.kind == Kind::Average {
-            let total: f64 = e.iter().map(|x| x.0).sum();
-            for (w, t) in e {
-                each(w / total, t);
-            }
-        } else {
-            match blend::pick(e.iter().map(|x| x.0), self.pattern.value_inner(q)) {
-                Pick::One(i) => {
-                    if let Some(x) = e.get(i) {
-                        each(1.0, &x.1);
-                    }
-                }
-                Pick::Between { lo, hi, t } => {
-                    each(1.0 - t, &e[lo].1);
-                    each(t, &e[hi].1);
-                }
-            }
-        }
-        q
+    /// The point the pattern and the entries read, for `p` in the space around the map.
+    fn inner(&self, p: DVec3) -> DVec3 {
+        self.pattern.inner(self.warps.apply(p))
+    }
+
+    /// What picks the entries at the inner point `q`: the pattern's value, or None for
+    /// `average` (all of them).
+    fn by(&self, q: DVec3) -> Option<f64> {
+        (self.pattern.kind != Kind::Average).then(|| self.pattern.value_inner(q))
     }
 }
 
@@ -373,12 +356,11 @@ impl Texture {
             });
             return;
         };
-        let mut picked: Vec<(f64, &Texture)> = Vec::new();
-        let q = m.pick(p, |w, t| picked.push((w, t)));
+        let q = m.inner(p);
         spaces.push(&m.warps);
-        for (w, t) in picked {
+        blend::for_each_share(&m.entries, m.by(q), |w, t| {
             t.seen_into(q, weight * w, spaces, out);
-        }
+        });
         spaces.pop();
     }
 
@@ -387,12 +369,10 @@ impl Texture {
     pub fn transmitted(&self, p: DVec3, uv: DVec2) -> DVec3 {
         match &self.map {
             Some(m) => {
-                let mut picked: Vec<(f64, &Texture)> = Vec::new();
-                let q = m.pick(p, |w, t| picked.push((w, t)));
-                picked
-                    .into_iter()
-                    .map(|(w, t)| w * t.transmitted(q, uv))
-                    .sum()
+                let q = m.inner(p);
+                let mut sum = DVec3::ZERO;
+                blend::for_each_share(&m.entries, m.by(q), |w, t| sum += w * t.transmitted(q, uv));
+                sum
             }
             None => self
                 .layers()

@@ -47,6 +47,30 @@ pub fn pick(positions: impl ExactSizeIterator<Item = f64> + Clone, v: f64) -> Pi
     Pick::One(n - 1)
 }
 
+/// Each entry of `map` that a value picks, with its share of the result: with `by` a value,
+/// the entry at it or the two around it (blended as `pick` says); with `by` None (`average`),
+/// every entry, weighted by its value over their sum.
+pub fn for_each_share<'a, T>(map: &'a [(f64, T)], by: Option<f64>, mut f: impl FnMut(f64, &'a T)) {
+    let Some(v) = by else {
+        let total: f64 = map.iter().map(|e| e.0).sum();
+        for (w, e) in map {
+            f(w / total, e);
+        }
+        return;
+    };
+    match pick(map.iter().map(|e| e.0), v) {
+        Pick::One(i) => {
+            if let Some(e) = map.get(i) {
+                f(1.0, &e.1);
+            }
+        }
+        Pick::Between { lo, hi, t } => {
+            f(1.0 - t, &map[lo].1);
+            f(t, &map[hi].1);
+        }
+    }
+}
+
 /// `color_map { [v colour] ... }`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ColourMap {

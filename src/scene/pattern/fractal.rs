@@ -3,6 +3,8 @@
 //! (by default how many steps it took, as a fraction of the most allowed), one that does not its
 //! interior value (by default 1).
 
+use std::sync::OnceLock;
+
 use glam::{DVec2, DVec3};
 
 /// Which set, and for `julia` its constant.
@@ -79,7 +81,6 @@ impl Fractal {
         let (mut a, mut b) = (z0.x, z0.y);
         let (mut a2, mut b2) = (a * a, b * b);
         let mut nearest = a2 + b2;
-        let binomials = (self.exponent > 4).then(|| signed_binomials(self.exponent));
         for step in 0..self.iterations {
             match self.exponent {
                 3 => {
@@ -93,8 +94,7 @@ impl Fractal {
                     b = nb;
                 }
                 e if e > 4 => {
-                    let k = binomials.as_deref().unwrap_or(&[]);
-                    let (re, im) = power_sum(a, b, e, k);
+                    let (re, im) = power_sum(a, b, e, signed_binomials(e));
                     a = re + c.x;
                     b = im + c.y;
                 }
@@ -191,18 +191,27 @@ fn div(x: DVec2, y: DVec2) -> DVec2 {
 }
 
 /// The binomial coefficients of `(a + ib)^e` with the sign of `i^k`'s real or imaginary part:
-/// entry k is C(e, k) times -1 for k = 2, 3 (mod 4).
-fn signed_binomials(e: u32) -> Vec<f64> {
-    let mut k = vec![1.0f64; e as usize + 1];
-    for i in 1..=e as usize {
-        k[i] = k[i - 1] * (e as usize + 1 - i) as f64 / i as f64;
-    }
-    for (i, v) in k.iter_mut().enumerate() {
-        if (i / 2) % 2 == 1 {
-            *v = -*v;
-        }
-    }
-    k
+/// entry k is C(e, k) times -1 for k = 2, 3 (mod 4). Made once for every exponent.
+fn signed_binomials(e: u32) -> &'static [f64] {
+    const ROWS: usize = MAX_EXPONENT as usize + 1;
+    static TABLE: OnceLock<Vec<Vec<f64>>> = OnceLock::new();
+    let table = TABLE.get_or_init(|| {
+        (0..ROWS)
+            .map(|e| {
+                let mut k = vec![1.0f64; e + 1];
+                for i in 1..=e {
+                    k[i] = k[i - 1] * (e + 1 - i) as f64 / i as f64;
+                }
+                for (i, v) in k.iter_mut().enumerate() {
+                    if (i / 2) % 2 == 1 {
+                        *v = -*v;
+                    }
+                }
+                k
+            })
+            .collect()
+    });
+    table.get(e as usize).map_or(&[], |row| row.as_slice())
 }
 
 /// `(a + ib)^e` from its binomial expansion.
@@ -228,8 +237,7 @@ mod tests {
     fn the_binomial_form_agrees_with_complex_powers() {
         let (a, b) = (0.3, -0.7);
         for e in 5..=9u32 {
-            let k = signed_binomials(e);
-            let (re, im) = power_sum(a, b, e, &k);
+            let (re, im) = power_sum(a, b, e, signed_binomials(e));
             let mut z = DVec2::new(1.0, 0.0);
             for _ in 0..e {
                 z = mul(z, DVec2::new(a, b));

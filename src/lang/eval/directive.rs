@@ -1008,13 +1008,7 @@ impl Evaluator<'_> {
                     }
                 }
             }
-            ev.defaults.texture = Some(Arc::new(crate::scene::Texture {
-                pigment: ev.defaults.pigment.clone().unwrap_or_default(),
-                finish: ev.defaults.finish,
-                normal: None,
-                below: Vec::new(),
-                map: None,
-            }));
+            ev.defaults.texture = Some(Arc::new(ev.defaults.plain_texture()));
             Ok(())
         })
     }

@@ -239,6 +239,17 @@ pub(crate) struct Defaults {
     pub texture: Option<Arc<crate::scene::Texture>>,
 }
 
+impl Defaults {
+    /// A texture of the default pigment and finish: where a texture not written starts.
+    pub fn plain_texture(&self) -> crate::scene::Texture {
+        crate::scene::Texture {
+            pigment: self.pigment.clone().unwrap_or_default(),
+            finish: self.finish,
+            ..Default::default()
+        }
+    }
+}
+
 /// A file's size and modification time when it was read, and its tokens.
 type IncludeStamp = ((u64, Option<std::time::SystemTime>), Rc<[Token]>);
 

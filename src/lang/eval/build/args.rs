@@ -75,7 +75,6 @@ impl Evaluator<'_> {
             && let Value::Float(f) = self.eval(&e)?
         {
             self.advance();
-            self.skip_comma()?;
             return Ok(f);
         }
         Ok(default)

@@ -295,16 +295,10 @@ impl Evaluator<'_> {
 
     /// The object's own texture, made from the defaults if it has none yet.
     pub(super) fn texture_mut<'o>(&self, obj: &'o mut Object) -> &'o mut Texture {
-        let defaults = &self.defaults;
-        Arc::make_mut(obj.texture.get_or_insert_with(|| {
-            Arc::new(Texture {
-                pigment: defaults.pigment.clone().unwrap_or_default(),
-                finish: defaults.finish,
-                normal: None,
-                below: Vec::new(),
-                map: None,
-            })
-        }))
+        Arc::make_mut(
+            obj.texture
+                .get_or_insert_with(|| Arc::new(self.defaults.plain_texture())),
+        )
     }
 }
 

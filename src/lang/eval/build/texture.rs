@@ -39,13 +39,7 @@ impl Evaluator<'_> {
     fn texture_body(&mut self, base: Option<Texture>) -> EResult<Texture> {
         {
             let ev = self;
-            let mut t = base.unwrap_or_else(|| Texture {
-                pigment: ev.defaults.pigment.clone().unwrap_or_default(),
-                finish: ev.defaults.finish,
-                normal: None,
-                below: Vec::new(),
-                map: None,
-            });
+            let mut t = base.unwrap_or_else(|| ev.defaults.plain_texture());
             let mut first = true;
             let mut uv = false;
             while let Some(el) = ev.next()? {
@@ -61,7 +55,7 @@ impl Evaluator<'_> {
                     },
                     Element::Block(bb) if was_first && bb.keyword.name == "tiles" => {
                         let tiles = ev.tiles_block(bb)?;
-                        return ev.patterned_rest(tiles, Mods::default(), None);
+                        return ev.patterned_rest(tiles, bb.keyword.span);
                     }
                     Element::Block(bb) => match bb.keyword.name {
                         "transform" => {
@@ -145,20 +139,16 @@ impl Evaluator<'_> {
             let n = map.pattern.entries().unwrap_or(0);
             while map.entries.len() < n {
                 let i = map.entries.len() as f64;
-                map.entries.push((i, self.default_texture()));
+                map.entries.push((i, self.defaults.plain_texture()));
             }
         }
-        self.patterned_rest(map, Mods::default(), Some(at))
+        self.patterned_rest(map, at)
     }
 
     /// A patterned texture's modifiers, up to the end of its block; `at` is where its pattern
     /// was named, for the error when it has no entries.
-    fn patterned_rest(
-        &mut self,
-        mut map: TextureMap,
-        mut mods: Mods,
-        at: Option<Span>,
-    ) -> EResult<Texture> {
+    fn patterned_rest(&mut self, mut map: TextureMap, at: Span) -> EResult<Texture> {
+        let mut mods = Mods::default();
         let takes = || {
             ["texture_map"]
                 .into_iter()
@@ -224,7 +214,7 @@ impl Evaluator<'_> {
                 Code::EvalMapWithoutPattern,
                 "a patterned texture needs a texture_map",
             )
-            .at(at.unwrap_or_default(), "this pattern picks no textures")
+            .at(at, "this pattern picks no textures")
             .help("write `texture { gradient x texture_map { [0 T1] [1 T2] } }`"));
         }
         Ok(Texture {
@@ -267,14 +257,5 @@ impl Evaluator<'_> {
                 entries: vec![(0.0, other), (1.0, first)],
             })
         })
-    }
-
-    /// The texture an object without one has, from `#default`.
-    fn default_texture(&self) -> Texture {
-        Texture {
-            pigment: self.defaults.pigment.clone().unwrap_or_default(),
-            finish: self.defaults.finish,
-            ..Texture::default()
-        }
     }
 }

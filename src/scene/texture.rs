@@ -133,7 +133,7 @@ impl Pigment {
     }
 
     /// The colour at `q` in the space around this pigment.
-    fn eval(&self, q: DVec3) -> Rgbft {
+    pub(crate) fn eval(&self, q: DVec3) -> Rgbft {
         if let PigmentKind::Solid(c) = &self.kind {
             return *c;
         }

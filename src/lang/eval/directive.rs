@@ -8,6 +8,7 @@
 use std::rc::Rc;
 use std::sync::Arc;
 
+use super::build::NormalStart;
 use super::cursor::{Cond, OpenCond, SourceKind, describe_token, unclosed};
 use super::read::MacroArg;
 use super::value::{Array, Value, truthy};
@@ -990,19 +991,23 @@ impl Evaluator<'_> {
                         let p = ev.pigment_block(b)?;
                         ev.defaults.pigment = Some(p);
                     }
+                    Element::Block(b) if b.keyword.name == "normal" => {
+                        let start = ev.defaults.normal.clone();
+                        ev.defaults.normal = ev.normal_block_over(b, start)?;
+                    }
                     Element::Block(b) if b.keyword.name == "texture" => {
                         let t = ev.texture_block(b, None)?;
                         ev.defaults.finish = t.finish;
                         ev.defaults.pigment = Some(t.pigment.clone());
+                        ev.defaults.normal = NormalStart::of(t.normal.as_deref().cloned());
                     }
-                    // `#default { normal { .. } }`: named, and read on.
                     Element::Block(b) if super::build::UNSUPPORTED.contains(&b.keyword.name) => {
                         ev.report(super::build::unsupported(&b.keyword));
                     }
                     other => {
                         return Err(Diagnostic::error(
                             Code::EvalUnexpected,
-                            "`#default` takes `texture`, `pigment` or `finish` blocks",
+                            "`#default` takes `texture`, `pigment`, `normal` or `finish` blocks",
                         )
                         .at(other.span(), "not one of those"));
                     }

@@ -233,17 +233,20 @@ pub(crate) type EResult<T> = Result<T, Diagnostic>;
 pub(crate) struct Defaults {
     pub finish: crate::scene::Finish,
     pub pigment: Option<crate::scene::Pigment>,
-    /// The two as one texture, made once for each `#default`: what a scene-level object
+    /// What every `normal { }` starts from.
+    pub normal: build::NormalStart,
+    /// The three as one texture, made once for each `#default`: what a scene-level object
     /// without a texture wears (POV-Ray gives it the default in force when the object is
     /// finished, untransformed), shared so that its objects share one material.
     pub texture: Option<Arc<crate::scene::Texture>>,
 }
 
 impl Defaults {
-    /// A texture of the default pigment and finish: where a texture not written starts.
+    /// A texture of the default pigment, normal and finish: where a texture not written starts.
     pub fn plain_texture(&self) -> crate::scene::Texture {
         crate::scene::Texture {
             pigment: self.pigment.clone().unwrap_or_default(),
+            normal: self.normal.normal.clone().map(Arc::new),
             finish: self.finish,
             ..Default::default()
         }

@@ -9,11 +9,15 @@
 //!
 //! One file per family: `block.rs`, `geometric.rs` (gradient, radial, onion, boxed, ...),
 //! `noisy.rs` (bozo, granite, agate, marble, wood, ...), `cells.rs` (cells, crackle),
-//! `sources.rs` (ripples, waves), `fractal.rs` (mandel, julia, magnet).
+//! `sources.rs` (ripples, waves), `fractal.rs` (mandel, julia, magnet), `pigmented.rs`
+//! (pigment_pattern).
+
+use std::sync::Arc;
 
 use glam::DVec3;
 
 use super::colour::Rgbft;
+use super::texture::Pigment;
 
 pub mod blend;
 pub mod block;
@@ -23,6 +27,7 @@ pub mod geometric;
 pub mod noise;
 mod noise_table;
 pub mod noisy;
+pub mod pigmented;
 pub mod sources;
 pub mod warp;
 pub mod wave;
@@ -36,7 +41,7 @@ pub use warp::{Repeat, Turbulence, Warp, Warps};
 pub use wave::{Shaping, Wave};
 
 /// Which pattern, with the parameters it is written with.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Kind {
     Block(Block),
     /// `gradient V`, V a unit vector.
@@ -76,6 +81,8 @@ pub enum Kind {
     /// `average`: no value of its own; the map's entries are averaged, weighted by their
     /// values.
     Average,
+    /// `pigment_pattern { }`: a pigment's grey value.
+    PigmentPattern(Arc<Pigment>),
 }
 
 impl Kind {
@@ -161,7 +168,7 @@ impl Kind {
 }
 
 /// A pattern with its modifiers.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Pattern {
     pub kind: Kind,
     pub shaping: Shaping,
@@ -177,11 +184,12 @@ impl Pattern {
         if matches!(kind, Kind::Block(_) | Kind::Quilted { .. }) {
             shaping.frequency = 0.0;
         }
+        // Agate always has a turbulence: its octaves drive its value.
+        let turbulence = matches!(kind, Kind::Agate { .. }).then(Turbulence::default);
         Pattern {
             kind,
             shaping,
-            // Agate always has a turbulence: its octaves drive its value.
-            turbulence: matches!(kind, Kind::Agate { .. }).then(Turbulence::default),
+            turbulence,
             generator: Generator::default(),
         }
     }
@@ -234,6 +242,7 @@ impl Pattern {
             Kind::Crackle(c) => c.value(q, g),
             Kind::Fractal(f) => f.value(q),
             Kind::Average => 0.0,
+            Kind::PigmentPattern(ref p) => pigmented::pigment_pattern(p, q),
         }
     }
 

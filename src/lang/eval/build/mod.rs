@@ -23,6 +23,8 @@ mod texture;
 mod transform;
 mod unsupported;
 
+pub(super) use normal::NormalStart;
+
 use super::value::Value;
 use super::{EResult, Evaluator};
 use crate::diag::{Code, Diagnostic};

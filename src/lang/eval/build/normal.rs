@@ -27,27 +27,103 @@ fn normal_takes() -> Vec<&'static str> {
         .collect()
 }
 
+/// A normal as far as it is written. POV-Ray reads a `normal { }` on top of the one before it:
+/// a texture's own, or else `#default`'s, which may be no more than a bump size
+/// (`#default { normal { bump_size 1.5 } }`) that every normal written after it starts with.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct NormalStart {
+    /// The normal, once it has a pattern.
+    pub normal: Option<Normal>,
+    /// Without a pattern: the bump size and accuracy written, for the pattern that comes.
+    pub bump_size: Option<f64>,
+    pub accuracy: Option<f64>,
+}
+
+impl NormalStart {
+    pub fn of(normal: Option<Normal>) -> NormalStart {
+        NormalStart {
+            normal,
+            ..Default::default()
+        }
+    }
+}
+
 impl Evaluator<'_> {
-    /// A `normal { ... }`; None when it uses what Prism lacks (reported).
+    /// A `normal { ... }` on top of `#default`'s; None when it has no pattern or uses what
+    /// Prism lacks (reported).
     pub(in crate::lang::eval) fn normal_block(&mut self, b: &Block) -> EResult<Option<Normal>> {
-        self.in_block(b, |ev| ev.normal_body())
+        let start = self.defaults.normal.clone();
+        Ok(self.normal_block_over(b, start)?.normal)
+    }
+
+    /// A texture's `normal { ... }`, on top of the normal it has (or else `#default`'s).
+    pub(super) fn normal_over(
+        &mut self,
+        b: &Block,
+        under: Option<&Normal>,
+    ) -> EResult<Option<Arc<Normal>>> {
+        let start = match under {
+            Some(n) => NormalStart::of(Some(n.clone())),
+            None => self.defaults.normal.clone(),
+        };
+        Ok(self.normal_block_over(b, start)?.normal.map(Arc::new))
+    }
+
+    /// A `normal { ... }` read on top of `start`.
+    pub(in crate::lang::eval) fn normal_block_over(
+        &mut self,
+        b: &Block,
+        start: NormalStart,
+    ) -> EResult<NormalStart> {
+        self.in_block(b, |ev| ev.normal_body(start))
     }
 
     /// What a normal's braces hold (a normal map's entries hold the same, without braces).
-    fn normal_body(&mut self) -> EResult<Option<Normal>> {
+    fn normal_body(&mut self, start: NormalStart) -> EResult<NormalStart> {
         {
             let ev = self;
             let unsupported_before = ev.unsupported_uses;
             let mut map: Option<(NormalMap, Span)> = None;
             let mut list: Option<Vec<Option<Normal>>> = None;
             let mut average_at = Span::default();
-            let mut n: Option<Normal> = None;
+            let mut n: Option<Normal> = start.normal;
             let mut mods = Mods::default();
-            let mut bump_size: Option<f64> = None;
-            let mut accuracy: Option<f64> = None;
+            let mut bump_size: Option<f64> = start.bump_size;
+            let mut accuracy: Option<f64> = start.accuracy;
             let mut first = true;
             while let Some(el) = ev.next()? {
                 let was_first = std::mem::replace(&mut first, false);
+                match ev.read_pattern_at(&el)? {
+                    Read::Pattern(p) => {
+                        average_at = el.span();
+                        // A list of normals after an index pattern is a map of them; without
+                        // one the pattern's slope tilts the normal.
+                        list = match p.entries() {
+                            Some(n) => ev.normal_entries(n)?,
+                            None => None,
+                        };
+                        // The bump size may follow the pattern, after a comma or not.
+                        ev.skip_comma()?;
+                        if let Some(Element::Expr(_)) = ev.peek()? {
+                            bump_size = Some(ev.expect_float("the bump size")?);
+                        }
+                        // A new pattern keeps what was written before it.
+                        let mut nn = Normal::new(p);
+                        if let Some(old) = n.take() {
+                            nn.warps = old.warps;
+                            nn.bump_size = old.bump_size;
+                            nn.accuracy = old.accuracy;
+                            nn.uv = old.uv;
+                        }
+                        n = Some(nn);
+                        continue;
+                    }
+                    Read::Unsupported => {
+                        while ev.next()?.is_some() {}
+                        return Ok(NormalStart::default());
+                    }
+                    Read::No => {}
+                }
                 match &el {
                     Element::Expr(e) if was_first && !ev.is_undeclared(e) => match ev.eval(e)? {
                         Value::Normal(d) => n = Some((*d).clone()),
@@ -62,46 +138,21 @@ impl Evaluator<'_> {
                                 nn.uv = true;
                             }
                         }
-                        _ => match ev.read_pattern(k)? {
-                            Read::Pattern(p) => {
-                                average_at = k.span;
-                                // A list of normals after an index pattern is a map of them;
-                                // without one the pattern's slope tilts the normal.
-                                list = match p.entries() {
-                                    Some(n) => ev.normal_entries(n)?,
-                                    None => None,
-                                };
-                                // The bump size may follow the pattern, after a comma
-                                // or not.
-                                ev.skip_comma()?;
-                                if let Some(Element::Expr(_)) = ev.peek()? {
-                                    bump_size = Some(ev.expect_float("the bump size")?);
-                                }
-                                let warps = n.take().map(|o| o.warps).unwrap_or_default();
-                                let mut nn = Normal::new(p);
-                                nn.warps = warps;
-                                n = Some(nn);
+                        _ => {
+                            if ev.read_pattern_modifier(k, &mut mods)? {
+                                continue;
                             }
-                            Read::Unsupported => {
-                                while ev.next()?.is_some() {}
-                                return Ok(None);
-                            }
-                            Read::No => {
-                                if ev.read_pattern_modifier(k, &mut mods)? {
-                                    continue;
-                                }
-                                match ev.transform_modifier(k)? {
-                                    Some(t) => {
-                                        if let Some(nn) = &mut n {
-                                            nn.transform(&t);
-                                        }
-                                    }
-                                    None => {
-                                        return Err(ev.unexpected(&el, "normal", &normal_takes()));
+                            match ev.transform_modifier(k)? {
+                                Some(t) => {
+                                    if let Some(nn) = &mut n {
+                                        nn.transform(&t);
                                     }
                                 }
+                                None => {
+                                    return Err(ev.unexpected(&el, "normal", &normal_takes()));
+                                }
                             }
-                        },
+                        }
                     },
                     Element::Block(bb) => match bb.keyword.name {
                         "transform" => {
@@ -126,7 +177,7 @@ impl Evaluator<'_> {
                         "bump_map" | "function" => {
                             ev.report(unsupported(&bb.keyword));
                             while ev.next()?.is_some() {}
-                            return Ok(None);
+                            return Ok(NormalStart::default());
                         }
                         _ => return Err(ev.unexpected(&el, "normal", &normal_takes())),
                     },
@@ -134,11 +185,15 @@ impl Evaluator<'_> {
                 }
             }
             if ev.unsupported_uses > unsupported_before {
-                return Ok(None);
+                return Ok(NormalStart::default());
             }
             let Some(mut nn) = n else {
-                // `normal { }` with no pattern tilts nothing.
-                return Ok(None);
+                // `normal { }` with no pattern tilts nothing, but what it sets waits for one.
+                return Ok(NormalStart {
+                    normal: None,
+                    bump_size,
+                    accuracy,
+                });
             };
             mods.apply(&mut nn.pattern);
             if let Some(l) = list {
@@ -182,7 +237,7 @@ impl Evaluator<'_> {
             if let Some(a) = accuracy.filter(|a| *a > 0.0) {
                 nn.accuracy = a as f32 as f64;
             }
-            Ok(Some(nn))
+            Ok(NormalStart::of(Some(nn)))
         }
     }
 
@@ -217,7 +272,8 @@ impl Evaluator<'_> {
                 ev.expect_float("the entry's value")?
             };
             ev.skip_comma()?;
-            Ok((v as f32 as f64, ev.normal_body()?))
+            let start = ev.defaults.normal.clone();
+            Ok((v as f32 as f64, ev.normal_body(start)?.normal))
         })?;
         Ok(NormalMap::Normals(Arc::new(entries)))
     }

@@ -174,7 +174,8 @@ impl Evaluator<'_> {
                             self.texture_mut(obj).pigment = p;
                         }
                         "normal" => {
-                            let n = self.normal_block(b)?.map(Arc::new);
+                            let under = obj.texture.as_ref().and_then(|t| t.normal.clone());
+                            let n = self.normal_over(b, under.as_deref())?;
                             self.texture_mut(obj).normal = n;
                         }
                         "finish" => {

@@ -2,6 +2,8 @@
 //! of POV-Ray's pattern keywords, each pattern's own arguments, and the modifiers that shape a
 //! pattern wherever it is (`frequency`, waves, turbulence, `noise_generator`, `brick_size`, ...).
 
+use std::sync::Arc;
+
 use glam::DVec3;
 
 use super::super::expr::type_error;
@@ -16,7 +18,7 @@ use crate::scene::pattern::{
 };
 
 /// What a pattern keyword makes.
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 enum Entry {
     /// A pattern with no arguments of its own.
     Plain(Kind),
@@ -30,6 +32,9 @@ enum Entry {
     Mandel,
     Julia,
     Magnet,
+    /// A pattern written as a block (`pigment_pattern { ... }`): read by
+    /// `read_pattern_at`; the bare word is an error.
+    InBraces,
     /// A pattern POV-Ray has and Prism does not.
     Unsupported,
 }
@@ -104,16 +109,28 @@ const PATTERNS: &[(&str, Entry)] = &[
     ("slope", Entry::Unsupported),
     ("aoi", Entry::Unsupported),
     ("image_pattern", Entry::Unsupported),
-    ("pigment_pattern", Entry::Unsupported),
+    ("pigment_pattern", Entry::InBraces),
 ];
 
 fn entry(word: &str) -> Option<Entry> {
-    PATTERNS.iter().find(|(w, _)| *w == word).map(|(_, p)| *p)
+    PATTERNS
+        .iter()
+        .find(|(w, _)| *w == word)
+        .map(|(_, p)| p.clone())
 }
 
 /// Whether `word` names a pattern (one Prism has, or one it knows it lacks).
 pub(in crate::lang::eval) fn is_pattern_keyword(word: &str) -> bool {
     entry(word).is_some()
+}
+
+/// Whether `el` starts a pattern: a pattern keyword, or a pattern written as a block.
+pub(super) fn starts_pattern(el: &Element) -> bool {
+    match el {
+        Element::Keyword(k) => is_pattern_keyword(k.name),
+        Element::Block(b) => matches!(entry(b.keyword.name), Some(Entry::InBraces)),
+        _ => false,
+    }
 }
 
 /// The patterns Prism has, in the registry's order.
@@ -292,6 +309,21 @@ impl Evaluator<'_> {
         }
     }
 
+    /// The pattern `el` starts, if it starts one: a pattern keyword and its own arguments, or a
+    /// pattern written as a block (`pigment_pattern { ... }`).
+    pub(super) fn read_pattern_at(&mut self, el: &Element) -> EResult<Read> {
+        match el {
+            Element::Keyword(k) => self.read_pattern(k),
+            Element::Block(b) if b.keyword.name == "pigment_pattern" => {
+                let pigment = self.pigment_block(b)?;
+                let mut p = Pattern::new(Kind::PigmentPattern(Arc::new(pigment)));
+                p.generator = self.default_generator();
+                Ok(Read::Pattern(p))
+            }
+            _ => Ok(Read::No),
+        }
+    }
+
     /// A pattern keyword and its own arguments (`gradient <0, 1, 0>`, `spiral1 5`).
     pub(super) fn read_pattern(&mut self, k: &Keyword) -> EResult<Read> {
         let Some(e) = entry(k.name) else {
@@ -353,6 +385,14 @@ impl Evaluator<'_> {
                     julia,
                 };
                 Kind::Fractal(Fractal::new(set, self.iterations_arg()?))
+            }
+            Entry::InBraces => {
+                return Err(Diagnostic::error(
+                    Code::EvalUnexpected,
+                    format!("`{}` takes what it reads in braces", k.name),
+                )
+                .at(k.span, "no `{` after this")
+                .help(format!("write `{} {{ checker rgb 1 rgb 0 }}`", k.name)));
             }
             Entry::Unsupported => {
                 self.report(

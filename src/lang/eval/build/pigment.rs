@@ -70,6 +70,28 @@ impl Evaluator<'_> {
         let mut first = true;
         while let Some(el) = ev.next()? {
             let was_first = std::mem::replace(&mut first, false);
+            match ev.read_pattern_at(&el)? {
+                Read::Pattern(pat) => {
+                    pattern_at = el.span();
+                    list = match pat.entries() {
+                        Some(n) => Some(ev.pattern_entries(n)?),
+                        None => None,
+                    };
+                    p.kind = PigmentKind::Pattern {
+                        map: PigmentMap::Colours(Arc::new(pat.kind.default_map())),
+                        pattern: Box::new(pat),
+                    };
+                    continue;
+                }
+                Read::Unsupported => {
+                    // The pattern's own modifiers would only add errors of their own: the
+                    // rest of the block is skipped, and the statement reads on so that check
+                    // names every feature.
+                    while ev.next()?.is_some() {}
+                    return Ok(p);
+                }
+                Read::No => {}
+            }
             match &el {
                 Element::Expr(e) if ev.is_undeclared(e) => {
                     return Err(ev.unexpected(&el, "pigment", &pigment_takes()));
@@ -101,37 +123,17 @@ impl Evaluator<'_> {
                     "quick_color" | "quick_colour" => {
                         ev.expect_colour("the quick colour")?;
                     }
-                    _ => match ev.read_pattern(k)? {
-                        Read::Pattern(pat) => {
-                            pattern_at = k.span;
-                            list = match pat.entries() {
-                                Some(n) => Some(ev.pattern_entries(n)?),
-                                None => None,
-                            };
-                            p.kind = PigmentKind::Pattern {
-                                pattern: Box::new(pat),
-                                map: PigmentMap::Colours(Arc::new(pat.kind.default_map())),
-                            };
+                    _ => {
+                        if ev.read_pattern_modifier(k, &mut mods)? {
+                            continue;
                         }
-                        Read::Unsupported => {
-                            // The pattern's own modifiers would only add errors of their
-                            // own: the rest of the block is skipped, and the statement
-                            // reads on so that check names every feature.
-                            while ev.next()?.is_some() {}
-                            return Ok(p);
-                        }
-                        Read::No => {
-                            if ev.read_pattern_modifier(k, &mut mods)? {
-                                continue;
-                            }
-                            match ev.transform_modifier(k)? {
-                                Some(t) => p.transform(&t),
-                                None => {
-                                    return Err(ev.unexpected(&el, "pigment", &pigment_takes()));
-                                }
+                        match ev.transform_modifier(k)? {
+                            Some(t) => p.transform(&t),
+                            None => {
+                                return Err(ev.unexpected(&el, "pigment", &pigment_takes()));
                             }
                         }
-                    },
+                    }
                 },
                 Element::Block(bb) => match bb.keyword.name {
                     "transform" => {

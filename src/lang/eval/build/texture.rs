@@ -57,13 +57,26 @@ impl Evaluator<'_> {
                         let tiles = ev.tiles_block(bb)?;
                         return ev.patterned_rest(tiles, bb.keyword.span);
                     }
+                    // A patterned texture (`texture { gradient x texture_map { ... } }`)
+                    // starts with its pattern; the rest of the block is its.
+                    Element::Keyword(_) | Element::Block(_)
+                        if was_first && super::pattern::starts_pattern(&el) =>
+                    {
+                        return match ev.read_pattern_at(&el)? {
+                            Read::Pattern(p) => ev.patterned_texture(p, el.span()),
+                            _ => {
+                                while ev.next()?.is_some() {}
+                                Ok(t)
+                            }
+                        };
+                    }
                     Element::Block(bb) => match bb.keyword.name {
                         "transform" => {
                             let m = ev.transform_block(bb)?;
                             t.transform(&m);
                         }
                         "pigment" => t.pigment = ev.pigment_block(bb)?,
-                        "normal" => t.normal = ev.normal_block(bb)?.map(Arc::new),
+                        "normal" => t.normal = ev.normal_over(bb, t.normal.as_deref())?,
                         "finish" => t.finish = ev.finish_block(bb, t.finish)?,
                         k if UNSUPPORTED.contains(&k) => ev.report(unsupported(&bb.keyword)),
                         _ => {
@@ -74,19 +87,6 @@ impl Evaluator<'_> {
                             ));
                         }
                     },
-                    // A patterned texture (`texture { gradient x texture_map { ... } }`)
-                    // starts with its pattern; the rest of the block is its.
-                    Element::Keyword(k)
-                        if was_first && super::pattern::is_pattern_keyword(k.name) =>
-                    {
-                        return match ev.read_pattern(k)? {
-                            Read::Pattern(p) => ev.patterned_texture(p, k.span),
-                            _ => {
-                                while ev.next()?.is_some() {}
-                                Ok(t)
-                            }
-                        };
-                    }
                     Element::Keyword(k) => match ev.transform_modifier(k)? {
                         Some(m) => t.transform(&m),
                         None => {

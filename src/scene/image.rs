@@ -69,6 +69,9 @@ pub struct Image {
     /// Whether any texel lets light through.
     pub has_transparency: bool,
     texels: Vec<[f32; 4]>,
+    /// A palette image's colour indices, in the texels' order: what `bump_map`,
+    /// `image_pattern` and `material_map` read from it unless told to read the colours.
+    indices: Option<Vec<u8>>,
 }
 
 /// What went wrong reading an image.
@@ -186,18 +189,67 @@ impl Image {
             }
         }
         let has_transparency = texels.iter().any(|t| t[3] != 0.0);
+        let indices = match format {
+            ImageFormat::Png => png_indices(&bytes, w, h)?,
+            _ => None,
+        };
         Ok(Image {
             width: w,
             height: h,
             has_transparency,
             texels,
+            indices,
         })
+    }
+
+    /// Whether the image is a palette image (its texels have indices).
+    pub fn is_indexed(&self) -> bool {
+        self.indices.is_some()
     }
 
     /// A texel by column and row from the bottom.
     fn at(&self, col: i64, row: i64) -> [f32; 4] {
         self.texels[row as usize * self.width as usize + col as usize]
     }
+
+    /// A texel's palette index (0 for an image without a palette).
+    fn index_at(&self, col: i64, row: i64) -> f64 {
+        self.indices.as_ref().map_or(0.0, |ix| {
+            f64::from(ix[row as usize * self.width as usize + col as usize])
+        })
+    }
+}
+
+/// A palette PNG's indices, rows from the bottom; None for a PNG of another colour type.
+fn png_indices(bytes: &[u8], w: u32, h: u32) -> Result<Option<Vec<u8>>, ImageError> {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    decoder.set_transformations(png::Transformations::IDENTITY);
+    let mut reader = decoder.read_info().map_err(|e| ImageError(e.to_string()))?;
+    let info = reader.info();
+    if info.color_type != png::ColorType::Indexed || (info.width, info.height) != (w, h) {
+        return Ok(None);
+    }
+    let bits = info.bit_depth as usize;
+    let size = reader
+        .output_buffer_size()
+        .ok_or_else(|| ImageError("the image is too large".into()))?;
+    let mut buf = vec![0; size];
+    let frame = reader
+        .next_frame(&mut buf)
+        .map_err(|e| ImageError(e.to_string()))?;
+    let (w, h) = (w as usize, h as usize);
+    let mut out = Vec::with_capacity(w * h);
+    let per_byte = 8 / bits;
+    let mask = ((1u16 << bits) - 1) as u8;
+    for row in (0..h).rev() {
+        let line = &buf[row * frame.line_size..(row + 1) * frame.line_size];
+        for col in 0..w {
+            let byte = line[col / per_byte];
+            let shift = 8 - bits * (col % per_byte + 1);
+            out.push((byte >> shift) & mask);
+        }
+    }
+    Ok(Some(out))
 }
 
 /// POV-Ray's reading of a PNG's gAMA and sRGB chunks: sRGB wins, a gamma g decodes as c^(1/g),
@@ -310,23 +362,37 @@ impl ImageMap {
     }
 
     pub fn colour(&self, p: DVec3) -> Rgbft {
-        let Some((u, v)) = self.uv(p) else {
-            return OUTSIDE;
-        };
+        match self.on_image(p) {
+            Some((u, v)) => self.finish(self.sample(u, v).0),
+            None => OUTSIDE,
+        }
+    }
+
+    /// The image's (u, v) at pattern point `p`, where the map covers it (with `once`, only the
+    /// unit square).
+    pub fn on_image(&self, p: DVec3) -> Option<(f64, f64)> {
+        let (u, v) = self.uv(p)?;
         if !(u.is_finite() && v.is_finite()) {
-            return OUTSIDE;
+            return None;
         }
         if self.once && !((0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&v)) {
-            return OUTSIDE;
+            return None;
         }
+        Some((u, v))
+    }
+
+    /// The texel (rgb and transmit) and the palette index at image coordinates (u, v), by the
+    /// map's interpolation; u and v wrap. The index is interpolated as the colour is and then
+    /// truncated, as POV-Ray does.
+    pub fn sample(&self, u: f64, v: f64) -> ([f64; 4], f64) {
         let (fu, fv) = (u - u.floor(), v - v.floor());
         let img = &*self.image;
         let (w, h) = (img.width as i64, img.height as i64);
-        let t = match self.interpolation {
+        match self.interpolation {
             Interpolation::Nearest => {
                 let c = ((fu * w as f64) as i64).clamp(0, w - 1);
                 let r = ((fv * h as f64) as i64).clamp(0, h - 1);
-                img.at(c, r).map(f64::from)
+                (img.at(c, r).map(f64::from), img.index_at(c, r))
             }
             interp => {
                 let x = fu * w as f64 - 0.5;
@@ -342,7 +408,7 @@ impl ImageMap {
                     }
                 };
                 let corners = [(0, 0), (1, 0), (0, 1), (1, 1)];
-                let texel = |(dx, dy): (i64, i64)| img.at(idx(x0 + dx, w), idx(y0 + dy, h));
+                let at = |(dx, dy): (i64, i64)| (idx(x0 + dx, w), idx(y0 + dy, h));
                 let weights: [f64; 4] = match interp {
                     Interpolation::Bilinear => {
                         [(1.0 - a) * (1.0 - b), a * (1.0 - b), (1.0 - a) * b, a * b]
@@ -352,8 +418,8 @@ impl ImageMap {
                             (a - dx as f64).powi(2) + (b - dy as f64).powi(2)
                         };
                         if let Some(&k) = corners.iter().find(|&&k| d2(k) == 0.0) {
-                            let t = texel(k);
-                            return self.finish(t.map(f64::from));
+                            let (c, r) = at(k);
+                            return (img.at(c, r).map(f64::from), img.index_at(c, r));
                         }
                         let w = corners.map(|k| 1.0 / d2(k));
                         let s: f64 = w.iter().sum();
@@ -361,16 +427,18 @@ impl ImageMap {
                     }
                 };
                 let mut acc = [0.0f64; 4];
+                let mut index = 0.0;
                 for (k, wt) in corners.iter().zip(weights) {
-                    let t = texel(*k);
-                    for c in 0..4 {
-                        acc[c] += wt * t[c] as f64;
+                    let (c, r) = at(*k);
+                    let t = img.at(c, r);
+                    for ch in 0..4 {
+                        acc[ch] += wt * t[ch] as f64;
                     }
+                    index += wt * img.index_at(c, r);
                 }
-                acc
+                (acc, index.trunc())
             }
-        };
-        self.finish(t)
+        }
     }
 
     fn finish(&self, t: [f64; 4]) -> Rgbft {
@@ -400,6 +468,7 @@ mod tests {
                 height: 2,
                 has_transparency: false,
                 texels,
+                indices: None,
             }),
             map_type: MapType::Planar,
             interpolation,

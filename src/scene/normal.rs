@@ -129,6 +129,7 @@ impl Normal {
                 let v = cube_offset(q);
                 m += a * quilt_cubic(v.length(), control0, control1) * v;
             }
+            Kind::BumpMap(ref image) => return image.bump(q, m, a),
             _ => return self.sampled(m, q, |v| v),
         }
         m

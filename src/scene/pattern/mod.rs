@@ -10,7 +10,7 @@
 //! One file per family: `block.rs`, `geometric.rs` (gradient, radial, onion, boxed, ...),
 //! `noisy.rs` (bozo, granite, agate, marble, wood, ...), `cells.rs` (cells, crackle),
 //! `sources.rs` (ripples, waves), `fractal.rs` (mandel, julia, magnet), `pigmented.rs`
-//! (pigment_pattern).
+//! (pigment_pattern), `image_pattern.rs` (image_pattern, bump_map).
 
 use std::sync::Arc;
 
@@ -18,12 +18,14 @@ use glam::DVec3;
 
 use super::colour::Rgbft;
 use super::texture::Pigment;
+use image_pattern::ImagePattern;
 
 pub mod blend;
 pub mod block;
 pub mod cells;
 pub mod fractal;
 pub mod geometric;
+pub mod image_pattern;
 pub mod noise;
 mod noise_table;
 pub mod noisy;
@@ -83,6 +85,10 @@ pub enum Kind {
     Average,
     /// `pigment_pattern { }`: a pigment's grey value.
     PigmentPattern(Arc<Pigment>),
+    /// `image_pattern { }`: an image's index or grey value.
+    ImagePattern(Arc<ImagePattern>),
+    /// A normal's `bump_map { }`: tilts by the image's heights; as a value, the image's.
+    BumpMap(Arc<ImagePattern>),
 }
 
 impl Kind {
@@ -243,6 +249,7 @@ impl Pattern {
             Kind::Fractal(f) => f.value(q),
             Kind::Average => 0.0,
             Kind::PigmentPattern(ref p) => pigmented::pigment_pattern(p, q),
+            Kind::ImagePattern(ref p) | Kind::BumpMap(ref p) => p.value(q),
         }
     }
 

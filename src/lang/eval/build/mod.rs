@@ -10,6 +10,7 @@ mod camera;
 mod csg;
 mod finish;
 mod global_settings;
+mod image;
 mod interior;
 mod light;
 mod material;

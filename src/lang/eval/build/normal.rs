@@ -16,7 +16,15 @@ use crate::scene::normal::{Normal, NormalMap};
 use crate::scene::pattern::{Kind, Pattern};
 
 /// What `normal { ... }` takes besides its patterns, their modifiers and transforms.
-pub(super) const NORMAL_WORDS: &[&str] = &["bump_size", "accuracy", "no_bump_scale", "uv_mapping"];
+pub(super) const NORMAL_WORDS: &[&str] = &[
+    "bump_size",
+    "accuracy",
+    "no_bump_scale",
+    "uv_mapping",
+    "bump_map",
+    "normal_map",
+    "slope_map",
+];
 
 fn normal_takes() -> Vec<&'static str> {
     pattern::supported_patterns()
@@ -46,6 +54,18 @@ impl NormalStart {
             ..Default::default()
         }
     }
+}
+
+/// `n` from here on has pattern `p`, and keeps what was written before it.
+fn start_pattern(n: &mut Option<Normal>, p: Pattern) {
+    let mut nn = Normal::new(p);
+    if let Some(old) = n.take() {
+        nn.warps = old.warps;
+        nn.bump_size = old.bump_size;
+        nn.accuracy = old.accuracy;
+        nn.uv = old.uv;
+    }
+    *n = Some(nn);
 }
 
 impl Evaluator<'_> {
@@ -107,15 +127,7 @@ impl Evaluator<'_> {
                         if let Some(Element::Expr(_)) = ev.peek()? {
                             bump_size = Some(ev.expect_float("the bump size")?);
                         }
-                        // A new pattern keeps what was written before it.
-                        let mut nn = Normal::new(p);
-                        if let Some(old) = n.take() {
-                            nn.warps = old.warps;
-                            nn.bump_size = old.bump_size;
-                            nn.accuracy = old.accuracy;
-                            nn.uv = old.uv;
-                        }
-                        n = Some(nn);
+                        start_pattern(&mut n, p);
                         continue;
                     }
                     Read::Unsupported => {
@@ -174,7 +186,14 @@ impl Evaluator<'_> {
                             map = Some((ev.normal_map_block(bb, average)?, bb.keyword.span));
                         }
                         "slope_map" => map = Some((ev.slope_map_block(bb)?, bb.keyword.span)),
-                        "bump_map" | "function" => {
+                        "bump_map" => {
+                            let (image, size) = ev.image_pattern_block(bb)?;
+                            start_pattern(&mut n, Pattern::new(Kind::BumpMap(Arc::new(image))));
+                            if size.is_some() {
+                                bump_size = size;
+                            }
+                        }
+                        "function" => {
                             ev.report(unsupported(&bb.keyword));
                             while ev.next()?.is_some() {}
                             return Ok(NormalStart::default());

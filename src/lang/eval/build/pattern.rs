@@ -108,7 +108,7 @@ const PATTERNS: &[(&str, Entry)] = &[
     ("density_file", Entry::Unsupported),
     ("slope", Entry::Unsupported),
     ("aoi", Entry::Unsupported),
-    ("image_pattern", Entry::Unsupported),
+    ("image_pattern", Entry::InBraces),
     ("pigment_pattern", Entry::InBraces),
 ];
 
@@ -316,9 +316,15 @@ impl Evaluator<'_> {
             Element::Keyword(k) => self.read_pattern(k),
             Element::Block(b) if b.keyword.name == "pigment_pattern" => {
                 let pigment = self.pigment_block(b)?;
-                let mut p = Pattern::new(Kind::PigmentPattern(Arc::new(pigment)));
-                p.generator = self.default_generator();
-                Ok(Read::Pattern(p))
+                Ok(Read::Pattern(Pattern::new(Kind::PigmentPattern(Arc::new(
+                    pigment,
+                )))))
+            }
+            Element::Block(b) if b.keyword.name == "image_pattern" => {
+                let (image, _) = self.image_pattern_block(b)?;
+                Ok(Read::Pattern(Pattern::new(Kind::ImagePattern(Arc::new(
+                    image,
+                )))))
             }
             _ => Ok(Read::No),
         }

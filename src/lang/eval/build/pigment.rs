@@ -1,21 +1,19 @@
 //! `pigment { ... }`: solid colours, block patterns with their pigment lists, value patterns
 //! with colour maps, waves and turbulence, image maps, warps, `uv_mapping`.
 
-use std::path::PathBuf;
 use std::sync::Arc;
 
 use glam::DVec3;
 
 use super::super::expr::{colour_of, type_error};
 use super::super::value::Value;
-use super::super::{EResult, Evaluator, Resolved};
+use super::super::{EResult, Evaluator};
 use super::pattern::{self, MODIFIERS, Mods, Read};
 use super::transform::transform_names;
 use crate::diag::Span;
 use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element};
 use crate::scene::Pigment;
-use crate::scene::image::{Decode, Image, ImageFormat, ImageMap, Interpolation, MapType};
 use crate::scene::pattern::warp::{BlackHole, Mapping};
 use crate::scene::pattern::{
     ColourMap, Kind, MAX_MAP_ENTRIES, Repeat, Turbulence, Warp, noise::Octaves,
@@ -150,7 +148,9 @@ impl Evaluator<'_> {
                             bb.keyword.span,
                         ));
                     }
-                    "image_map" => p.kind = PigmentKind::Image(ev.image_map_block(bb)?),
+                    "image_map" => {
+                        p.kind = PigmentKind::Image(ev.image_block(bb, &[], |_, _| Ok(false))?)
+                    }
                     "warp" => {
                         if let Some(w) = ev.warp_block(bb)? {
                             p.warp(w);
@@ -427,199 +427,6 @@ impl Evaluator<'_> {
                 _ => Warp::Cubic,
             }))
         })
-    }
-
-    /// `image_map { png "file" map_type N interpolate N once filter all F transmit all T }`.
-    fn image_map_block(&mut self, b: &Block) -> EResult<ImageMap> {
-        self.in_block(b, |ev| {
-            let mut format: Option<ImageFormat> = None;
-            let mut file: Option<(String, Span)> = None;
-            let mut map_type = MapType::Planar;
-            let mut interpolation = Interpolation::Nearest;
-            let mut once = false;
-            let mut filter_all = 0.0;
-            let mut transmit_all = 0.0;
-            let mut gamma: Option<Decode> = None;
-            const VALID: &[&str] = &[
-                "png", "jpeg", "tga", "ppm", "exr", "map_type", "interpolate", "once", "filter",
-                "transmit", "gamma",
-            ];
-            while let Some(el) = ev.next()? {
-                match &el {
-                    Element::Keyword(k) => match k.name {
-                        name if file.is_none() && ImageFormat::from_keyword(name).is_some() => {
-                            format = ImageFormat::from_keyword(name);
-                            let e = ev.expect_expr("the image's file name", "\"image.png\"")?;
-                            file = Some((ev.string(&e, "the image's file name")?, e.span()));
-                        }
-                        "gif" | "tiff" | "iff" | "sys" | "hdr" | "bmp" | "pgm" => {
-                            return Err(Diagnostic::error(
-                                Code::UnsupportedImageFormat,
-                                format!("`{}` images are not supported by this build of Prism", k.name),
-                            )
-                            .at(k.span, "not supported")
-                            .feature(format!("{} images", k.name))
-                            .help("Prism reads png, jpeg, tga, ppm and exr"));
-                        }
-                        "map_type" => {
-                            let e = ev.expect_expr("the map type", "0")?;
-                            let n = ev.float(&e, "the map type")?;
-                            map_type = MapType::from_number(n).ok_or_else(|| {
-                                Diagnostic::error(
-                                    Code::UnsupportedMapType,
-                                    format!("map_type {n} is not supported"),
-                                )
-                                .at(e.span(), "this map type")
-                                .feature(format!("map_type {n}"))
-                                .help("0 planar, 1 spherical, 2 cylindrical, 5 toroidal")
-                            })?;
-                        }
-                        "interpolate" => {
-                            let e = ev.expect_expr("the interpolation", "2")?;
-                            let n = ev.float(&e, "the interpolation")?;
-                            interpolation = match n as i64 {
-                                0 => Interpolation::Nearest,
-                                2 => Interpolation::Bilinear,
-                                4 => Interpolation::NormalizedDistance,
-                                _ => {
-                                    return Err(Diagnostic::error(
-                                        Code::UnsupportedInterpolate,
-                                        format!("interpolate {n} is not supported"),
-                                    )
-                                    .at(e.span(), "this interpolation")
-                                    .feature(format!("interpolate {n}"))
-                                    .help("0 none, 2 bilinear, 4 normalized distance"));
-                                }
-                            };
-                        }
-                        "once" => once = true,
-                        "filter" | "transmit" => {
-                            let is_filter = k.name == "filter";
-                            if ev.take_flag("all")? {
-                                let v = ev.expect_float("the amount")?;
-                                if is_filter {
-                                    filter_all = v;
-                                } else {
-                                    transmit_all = v;
-                                }
-                            } else {
-                                return Err(Diagnostic::error(
-                                    Code::UnsupportedPalette,
-                                    format!("`{} N, amount` needs a palette image, which Prism does not read", k.name),
-                                )
-                                .at(k.span, "for one palette index")
-                                .feature(format!("{} N (a palette index)", k.name))
-                                .help(format!("write `{} all amount` for the whole image", k.name)));
-                            }
-                        }
-                        "gamma" => {
-                            let g = ev.expect_float("the image's gamma")?;
-                            if g <= 0.0 || !g.is_finite() {
-                                return Err(Diagnostic::error(
-                                    Code::EvalGamma,
-                                    "an image gamma must be positive",
-                                )
-                                .at(k.span, "this gamma"));
-                            }
-                            gamma = Some(Decode::Power(g));
-                        }
-                        _ => return Err(ev.unexpected(&el, "image_map", VALID)),
-                    },
-                    Element::Expr(e) if file.is_none() => {
-                        // No format keyword: POV-Ray takes it from the file name's extension.
-                        let name = ev.string(e, "the image's file name")?;
-                        let ext = name.rsplit('.').next().unwrap_or("").to_ascii_lowercase();
-                        format = match ext.as_str() {
-                            "png" => Some(ImageFormat::Png),
-                            "jpg" | "jpeg" => Some(ImageFormat::Jpeg),
-                            "tga" => Some(ImageFormat::Tga),
-                            "ppm" | "pnm" => Some(ImageFormat::Ppm),
-                            "exr" => Some(ImageFormat::Exr),
-                            _ => {
-                                return Err(Diagnostic::error(
-                                    Code::EvalImageFormat,
-                                    format!("cannot tell the format of `{name}`"),
-                                )
-                                .at(e.span(), "this file")
-                                .help("name it: `image_map { png \"file\" }`"));
-                            }
-                        };
-                        file = Some((name, e.span()));
-                    }
-                    _ => return Err(ev.unexpected(&el, "image_map", VALID)),
-                }
-            }
-            let (Some(format), Some((name, span))) = (format, file) else {
-                return Err(Diagnostic::error(Code::EvalImageFile, "an image_map without a file")
-                    .at(b.keyword.span, "this image_map")
-                    .help("write `image_map { png \"image.png\" }`"));
-            };
-            let image = ev.load_image(&name, span, format, gamma)?;
-            Ok(ImageMap {
-                image,
-                map_type,
-                interpolation,
-                once,
-                filter_all,
-                transmit_all,
-            })
-        })
-    }
-
-    /// Finds, reads and decodes an image once per file and decoding.
-    fn load_image(
-        &mut self,
-        name: &str,
-        span: Span,
-        format: ImageFormat,
-        gamma: Option<Decode>,
-    ) -> EResult<Arc<Image>> {
-        let path: PathBuf = match self.resolve_file(name, span)? {
-            Resolved::File(p) => p,
-            Resolved::Library(_) => {
-                return Err(Diagnostic::error(
-                    Code::IoNotFound,
-                    format!("cannot find the image `{name}`"),
-                )
-                .at(span, "this file")
-                .help("put the image beside the scene or in an --include-path folder"));
-            }
-        };
-        let assumed = self.scene.settings.assumed_gamma.unwrap_or(1.0);
-        let legacy = self.language_version().is_some_and(|v| v < 3.7);
-        let key = (
-            std::fs::canonicalize(&path).unwrap_or_else(|_| path.clone()),
-            format!("{format:?} {gamma:?} {assumed} {legacy}"),
-        );
-        if let Some(img) = self.images.get(&key) {
-            return Ok(img.clone());
-        }
-        let img = Image::load(&path, format, gamma, assumed, legacy).map_err(|e| {
-            // The name as the scene wrote it, and where it was found if not beside the scene.
-            let beside = self
-                .sources
-                .file(span.file)
-                .path
-                .parent()
-                .map(|d| d.join(name));
-            let found = if beside.as_deref() == Some(path.as_path()) {
-                String::new()
-            } else {
-                format!(" (found as {})", path.display())
-            };
-            Diagnostic::error(
-                Code::IoImage,
-                format!("cannot read the image `{name}`{found}: {}", e.0),
-            )
-            .at(span, "this image")
-            .help(format!(
-                "the file must be a readable {} image",
-                format!("{format:?}").to_ascii_uppercase()
-            ))
-        })?;
-        let img = Arc::new(img);
-        self.images.insert(key, img.clone());
-        Ok(img)
     }
 }
 

@@ -138,6 +138,13 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("43_normal_maps", "43_normal_maps", 320, 240, Aa::Off),
     ("44_texture_maps", "44_texture_maps", 320, 240, Aa::Off),
     ("45_iridescence", "45_iridescence", 320, 240, Aa::Off),
+    (
+        "46_images_and_insides",
+        "46_images_and_insides",
+        320,
+        240,
+        Aa::Off,
+    ),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

@@ -18,6 +18,9 @@ pub struct Leaf {
     /// `None` when the shape is already in world space.
     pub xform: Option<Transform>,
     pub material: u32,
+    /// `interior_texture`: the material of the surface seen from inside (the ray leaving
+    /// through it), where it differs.
+    pub inside_material: Option<u32>,
     /// The materials of a mesh's own textures (mesh2 `texture_list`, per-triangle textures).
     pub slot_materials: Vec<u32>,
     pub interior: u32,
@@ -85,7 +88,8 @@ impl Leaf {
         }
     }
 
-    fn to_world(&self, h: LocalHit, scale: f64) -> Hit {
+    /// The hit in world space, for a ray along `dir`.
+    fn to_world(&self, h: LocalHit, scale: f64, dir: DVec3) -> Hit {
         let sign = if self.inverse { -1.0 } else { 1.0 };
         let (point, normal, shading) = match &self.xform {
             None => (h.point, h.normal, h.shading),
@@ -99,12 +103,18 @@ impl Leaf {
                 },
             ),
         };
+        let normal = normal * sign;
+        // POV-Ray's interior texture: where the ray meets the surface from behind.
+        let material = match self.inside_material {
+            Some(m) if dir.dot(normal) > 0.0 => m,
+            _ => self.material_of(h.texture),
+        };
         Hit {
             t: h.t / scale,
             point,
-            normal: normal * sign,
+            normal,
             shading: shading * sign,
-            material: self.material_of(h.texture),
+            material,
             interior: self.interior,
             prim: 0,
             uv: if !self.needs_uv {
@@ -129,7 +139,7 @@ impl Leaf {
             }
             shape => shape.intersect(&local, 0.0, tmax * scale),
         }?;
-        Some(self.to_world(h, scale))
+        Some(self.to_world(h, scale, ray.dir))
     }
 
     /// Whether the shape lies on the ray before `tmax` (shadow rays: any hit will do).
@@ -150,11 +160,11 @@ impl Leaf {
         match &self.shape {
             // Every crossing: a mesh in solid geometry may have many.
             Shape::Mesh(m) => m.all(&local, f64::NEG_INFINITY, |h| {
-                out.push(self.to_world(m.local_hit(&local, h), scale));
+                out.push(self.to_world(m.local_hit(&local, h), scale, ray.dir));
             }),
             shape => {
                 for h in shape.crossings(&local).iter() {
-                    out.push(self.to_world(h, scale));
+                    out.push(self.to_world(h, scale, ray.dir));
                 }
             }
         }
@@ -279,6 +289,7 @@ mod tests {
             shape,
             xform: None,
             material: 0,
+            inside_material: None,
             slot_materials: Vec::new(),
             interior: 0,
             inverse,

@@ -99,12 +99,12 @@ impl Builder {
     fn add(
         &mut self,
         obj: &Object,
-        inherited_texture: Option<&Arc<Texture>>,
+        inherited: Textures,
         inherited_interior: Option<u32>,
         flags: ObjectFlags,
     ) {
         let flags = merge_flags(flags, obj.flags);
-        let texture = obj.texture.as_ref().or(inherited_texture);
+        let texture = inherited.under(obj);
         let interior = match (obj.interior, inherited_interior) {
             (Some(i), _) => Some(self.interior(i)),
             (None, inherited) => inherited,
@@ -117,7 +117,7 @@ impl Builder {
             }
             return;
         }
-        let part = self.part(obj, texture, interior, false);
+        let part = self.part(obj, inherited, interior, false);
         let bounds = obj.bounds();
         let mut opaque = true;
         part.for_each_leaf(&mut |l| opaque &= self.materials[l.material as usize].opaque);
@@ -137,11 +137,11 @@ impl Builder {
     fn part(
         &mut self,
         obj: &Object,
-        inherited_texture: Option<&Arc<Texture>>,
+        inherited: Textures,
         inherited_interior: Option<u32>,
         flip: bool,
     ) -> Part {
-        let texture = obj.texture.as_ref().or(inherited_texture);
+        let textures = inherited.under(obj);
         let interior = match (obj.interior, inherited_interior) {
             (Some(i), _) => Some(self.interior(i)),
             (None, inherited) => inherited,
@@ -149,18 +149,22 @@ impl Builder {
         let inverse = obj.flags.inverse != flip;
         match &obj.geometry {
             Geometry::Shape(shape) => {
-                let texture = texture.unwrap_or(&self.default_texture).clone();
+                let texture = textures.outer.unwrap_or(&self.default_texture).clone();
                 let material = self.material(&texture);
+                let inside_material = textures.inner.map(|t| self.material(t));
                 let interior = match interior {
                     Some(i) => i,
                     None => self.interior(Interior::default()),
                 };
                 let slot_materials = obj.mesh_textures.iter().map(|t| self.material(t)).collect();
-                let needs_uv = texture.uses_uv() || obj.mesh_textures.iter().any(|t| t.uses_uv());
+                let needs_uv = texture.uses_uv()
+                    || textures.inner.is_some_and(|t| t.uses_uv())
+                    || obj.mesh_textures.iter().any(|t| t.uses_uv());
                 Part::Leaf(Leaf {
                     shape: shape.clone(),
                     xform: (!obj.transform.is_identity()).then_some(obj.transform),
                     material,
+                    inside_material,
                     slot_materials,
                     interior,
                     inverse,
@@ -179,14 +183,14 @@ impl Builder {
                         children
                             .iter()
                             .enumerate()
-                            .map(|(i, c)| self.part(c, texture, interior, (i > 0) != inverse))
+                            .map(|(i, c)| self.part(c, textures, interior, (i > 0) != inverse))
                             .collect(),
                     ),
                     _ => (
                         *op,
                         children
                             .iter()
-                            .map(|c| self.part(c, texture, interior, inverse))
+                            .map(|c| self.part(c, textures, interior, inverse))
                             .collect(),
                     ),
                 };
@@ -197,6 +201,24 @@ impl Builder {
                 };
                 Part::Csg(Csg { op, parts })
             }
+        }
+    }
+}
+
+/// The textures a part takes from the objects around it where it has none of its own: POV-Ray
+/// fills in a CSG's or a declared object's parts' missing textures, and interior textures alike.
+#[derive(Clone, Copy, Default)]
+struct Textures<'a> {
+    outer: Option<&'a Arc<Texture>>,
+    inner: Option<&'a Arc<Texture>>,
+}
+
+impl<'a> Textures<'a> {
+    /// The textures of `obj`, inside these.
+    fn under(self, obj: &'a Object) -> Textures<'a> {
+        Textures {
+            outer: obj.texture.as_ref().or(self.outer),
+            inner: obj.interior_texture.as_ref().or(self.inner),
         }
     }
 }
@@ -222,7 +244,7 @@ pub fn prepare(scene: &Scene, aa: &Antialias) -> Result<Prepared, PrepareError> 
         default_texture: Arc::new(Texture::default()),
     };
     for obj in &scene.objects {
-        b.add(obj, None, None, ObjectFlags::default());
+        b.add(obj, Textures::default(), None, ObjectFlags::default());
     }
     let mut finite = Vec::new();
     let mut infinite = Vec::new();

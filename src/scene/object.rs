@@ -44,6 +44,9 @@ pub struct Object {
     pub transform: Transform,
     /// `None`: inherit from the enclosing CSG, or the default texture.
     pub texture: Option<Arc<Texture>>,
+    /// `interior_texture { }`: the texture of the surface's inner side; `None`: inherit, or the
+    /// texture itself.
+    pub interior_texture: Option<Arc<Texture>>,
     pub interior: Option<Interior>,
     pub flags: ObjectFlags,
     pub source: SourceRef,
@@ -61,6 +64,7 @@ impl Object {
             geometry,
             transform: Transform::IDENTITY,
             texture: None,
+            interior_texture: None,
             interior: None,
             flags: ObjectFlags::default(),
             source,
@@ -73,7 +77,7 @@ impl Object {
     /// (POV-Ray: a pattern follows the transforms written after it) and to CSG children.
     pub fn transform(&mut self, t: &Transform) {
         self.transform = self.transform.then(t);
-        if let Some(tex) = &mut self.texture {
+        for tex in self.texture.iter_mut().chain(&mut self.interior_texture) {
             Arc::make_mut(tex).follow(t);
         }
         for l in &mut self.lights {

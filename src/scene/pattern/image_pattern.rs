@@ -1,6 +1,7 @@
-//! Patterns read from an image, as POV-Ray reads them: `image_pattern { }`, a value, and a
-//! normal's `bump_map { }`, a tilt. Both look the image up as `image_map` does (its map types,
-//! `once` and interpolations) and read a palette image's indices unless told to read colours.
+//! Patterns read from an image, as POV-Ray reads them: `image_pattern { }`, a value, a
+//! normal's `bump_map { }`, a tilt, and a texture's `material_map { }`, a pick. Both look the image up as `image_map` does (its map types,
+//! `once` and interpolations); a bump map reads a palette image's indices when told
+//! `use_index`, a material map always does.
 
 use glam::DVec3;
 
@@ -10,9 +11,9 @@ use crate::scene::image::ImageMap;
 /// What an image pattern reads from a texel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ImageUse {
-    /// `use_index` (the default): a palette image's index; other images' grey.
+    /// `use_index`: a palette image's index (a bump map's); other images' grey.
     Index,
-    /// `use_color`: the grey of the colour, palette or not.
+    /// `use_color` (the default): the grey of the colour, palette or not.
     Colour,
     /// `use_alpha`: the transparency where the image has any, else the red channel.
     Alpha,
@@ -29,29 +30,54 @@ pub struct ImagePattern {
 const EPSILON: f64 = 1e-10;
 
 impl ImagePattern {
-    /// Whether a texel's palette index is read rather than its colour.
+    /// Whether a bump map reads a texel's palette index rather than its colour.
     fn reads_index(&self) -> bool {
         self.use_ == ImageUse::Index && self.map.image.is_indexed()
     }
 
-    /// `image_pattern`'s value at the inner point `q`, in 0..1; 0 off a `once` image.
+    /// `image_pattern`'s value at the inner point `q`, in 0..1; 0 off a `once` image. It reads
+    /// the grey of the colour whatever the image (POV-Ray 3.7 takes `use_index` and ignores
+    /// it); with `use_alpha`, the transparency of an image that has an alpha channel or a
+    /// palette, the red of one that has neither.
     pub fn value(&self, q: DVec3) -> f64 {
         let Some((u, v)) = self.map.on_image(q) else {
             return 0.0;
         };
-        let (t, index) = self.map.sample(u, v);
-        let value = if self.reads_index() {
-            index / 255.0
-        } else if self.use_ == ImageUse::Alpha {
-            if self.map.image.has_transparency {
-                t[3]
-            } else {
-                t[0]
-            }
-        } else {
+        let (t, _) = self.map.sample(u, v);
+        let image = &self.map.image;
+        let value = if self.use_ != ImageUse::Alpha {
             grey(DVec3::new(t[0], t[1], t[2]))
+        } else if image.has_transparency || image.is_indexed() {
+            t[3]
+        } else {
+            t[0]
         };
         value.clamp(0.0, 1.0)
+    }
+
+    /// `material_map`'s pick at the inner point `q`, of `count` textures: a palette image's
+    /// index, or else the texel's red times 255, wrapped to the textures there are (a number
+    /// equal to the count picks the last); off a `once` image, the first.
+    pub fn material(&self, q: DVec3, count: usize) -> f64 {
+        let Some((u, v)) = self.map.on_image(q) else {
+            return 0.0;
+        };
+        let (t, index) = self.map.sample(u, v);
+        let number = if self.map.image.is_indexed() {
+            index
+        } else {
+            (t[0] * 255.0).trunc()
+        };
+        // POV-Ray 3.7.0 wraps a number past the count, and gives a number equal to it the last
+        // texture (measured).
+        let count = count.max(1);
+        let number = number.max(0.0) as usize;
+        let pick = if number > count {
+            number % count
+        } else {
+            number.min(count - 1)
+        };
+        pick as f64
     }
 
     /// The height a texel gives a bump map: its index, or the grey of its colour, times the
@@ -129,7 +155,7 @@ mod tests {
                 filter_all: 0.0,
                 transmit_all: 0.0,
             },
-            use_: ImageUse::Index,
+            use_: ImageUse::Colour,
         }
     }
 

@@ -89,6 +89,11 @@ pub enum Kind {
     ImagePattern(Arc<ImagePattern>),
     /// A normal's `bump_map { }`: tilts by the image's heights; as a value, the image's.
     BumpMap(Arc<ImagePattern>),
+    /// A texture's `material_map { }`: the number of the texture the image picks, of `count`.
+    MaterialMap {
+        image: Arc<ImagePattern>,
+        count: usize,
+    },
 }
 
 impl Kind {
@@ -187,7 +192,10 @@ pub struct Pattern {
 impl Pattern {
     pub fn new(kind: Kind) -> Pattern {
         let mut shaping = Shaping::with_wave(kind.default_wave());
-        if matches!(kind, Kind::Block(_) | Kind::Quilted { .. }) {
+        if matches!(
+            kind,
+            Kind::Block(_) | Kind::Quilted { .. } | Kind::MaterialMap { .. }
+        ) {
             shaping.frequency = 0.0;
         }
         // Agate always has a turbulence: its octaves drive its value.
@@ -204,6 +212,7 @@ impl Pattern {
     pub fn entries(&self) -> Option<usize> {
         match self.kind {
             Kind::Block(b) => Some(b.entries()),
+            Kind::MaterialMap { count, .. } => Some(count),
             _ => None,
         }
     }
@@ -250,6 +259,7 @@ impl Pattern {
             Kind::Average => 0.0,
             Kind::PigmentPattern(ref p) => pigmented::pigment_pattern(p, q),
             Kind::ImagePattern(ref p) | Kind::BumpMap(ref p) => p.value(q),
+            Kind::MaterialMap { ref image, count } => image.material(q, count),
         }
     }
 

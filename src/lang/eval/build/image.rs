@@ -7,20 +7,20 @@ use std::sync::Arc;
 use super::super::{EResult, Evaluator, Resolved};
 use crate::diag::Span;
 use crate::diag::{Code, Diagnostic};
-use crate::lang::ast::{Block, Element, Keyword};
+use crate::lang::ast::{Block, Element};
 use crate::scene::image::{Decode, Image, ImageFormat, ImageMap, Interpolation, MapType};
 use crate::scene::pattern::image_pattern::{ImagePattern, ImageUse};
 
 impl Evaluator<'_> {
     /// `image_map { png "file" map_type N interpolate N once filter all F transmit all T }`,
     /// and the blocks that read an image the same way (`bump_map`, `image_pattern`,
-    /// `material_map`): `extra` takes the words of their own, named in `extra_words`, and says
+    /// `material_map`): `extra` takes the words and blocks of their own, named in `extra_words`, and says
     /// whether it took one.
     pub(super) fn image_block(
         &mut self,
         b: &Block,
         extra_words: &[&'static str],
-        mut extra: impl FnMut(&mut Self, &Keyword) -> EResult<bool>,
+        mut extra: impl FnMut(&mut Self, &Element) -> EResult<bool>,
     ) -> EResult<ImageMap> {
         let what = b.keyword.name;
         self.in_block(b, |ev| {
@@ -119,7 +119,7 @@ impl Evaluator<'_> {
                             gamma = Some(Decode::Power(g));
                         }
                         _ => {
-                            if !extra(ev, k)? {
+                            if !extra(ev, &el)? {
                                 return Err(ev.unexpected(&el, what, &valid));
                             }
                         }
@@ -145,7 +145,11 @@ impl Evaluator<'_> {
                         };
                         file = Some((name, e.span()));
                     }
-                    _ => return Err(ev.unexpected(&el, what, &valid)),
+                    _ => {
+                        if !extra(ev, &el)? {
+                            return Err(ev.unexpected(&el, what, &valid));
+                        }
+                    }
                 }
             }
             let (Some(format), Some((name, span))) = (format, file) else {
@@ -241,13 +245,9 @@ impl Evaluator<'_> {
         b: &Block,
     ) -> EResult<(ImagePattern, Option<f64>)> {
         let bump = b.keyword.name == "bump_map";
-        // A bump map reads colours unless told `use_index`; an image pattern reads a palette
-        // image's indices unless told `use_color` (POV-Ray's defaults, measured).
-        let mut use_ = if bump {
-            ImageUse::Colour
-        } else {
-            ImageUse::Index
-        };
+        // Colours unless told otherwise (POV-Ray's default, measured; an image pattern reads
+        // colours even when told `use_index`).
+        let mut use_ = ImageUse::Colour;
         let mut bump_size = None;
         let words: &[&str] = if bump {
             &[
@@ -260,7 +260,10 @@ impl Evaluator<'_> {
         } else {
             &["use_color", "use_colour", "use_index", "use_alpha"]
         };
-        let map = self.image_block(b, words, |ev, k| {
+        let map = self.image_block(b, words, |ev, el| {
+            let Element::Keyword(k) = el else {
+                return Ok(false);
+            };
             match k.name {
                 "use_color" | "use_colour" => use_ = ImageUse::Colour,
                 "use_index" => use_ = ImageUse::Index,
@@ -271,5 +274,38 @@ impl Evaluator<'_> {
             Ok(true)
         })?;
         Ok((ImagePattern { map, use_ }, bump_size))
+    }
+}
+
+impl Evaluator<'_> {
+    /// `material_map { png "file" [map_type, once, interpolate] texture { } ... }`: the
+    /// textures, and the image that picks them.
+    pub(super) fn material_map_block(
+        &mut self,
+        b: &Block,
+    ) -> EResult<(ImagePattern, Vec<crate::scene::Texture>)> {
+        let mut textures = Vec::new();
+        let map = self.image_block(b, &["texture"], |ev, el| match el {
+            Element::Block(t) if t.keyword.name == "texture" => {
+                textures.push(ev.texture_block(t, None)?);
+                Ok(true)
+            }
+            _ => Ok(false),
+        })?;
+        if textures.is_empty() {
+            return Err(Diagnostic::error(
+                Code::EvalMapEntry,
+                "a material_map needs textures to pick from",
+            )
+            .at(b.keyword.span, "this material_map has none")
+            .help("write `material_map { png \"map.png\" texture { T0 } texture { T1 } }`"));
+        }
+        Ok((
+            ImagePattern {
+                map,
+                use_: ImageUse::Index,
+            },
+            textures,
+        ))
     }
 }

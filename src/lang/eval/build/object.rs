@@ -20,6 +20,7 @@ pub(super) const OBJECT_MODIFIERS: &[&str] = &[
     "normal",
     "finish",
     "texture",
+    "interior_texture",
     "interior",
     "material",
     "no_shadow",
@@ -196,6 +197,15 @@ impl Evaluator<'_> {
                             };
                             obj.texture = Some(Arc::new(t));
                         }
+                        "interior_texture" => {
+                            // Layers, as for `texture`.
+                            let t = self.texture_block(b, None)?;
+                            let t = match obj.interior_texture.take() {
+                                Some(under) => t.over((*under).clone()),
+                                None => t,
+                            };
+                            obj.interior_texture = Some(Arc::new(t));
+                        }
                         "interior" => {
                             let base = obj.interior.unwrap_or_default();
                             obj.interior = Some(self.interior_block(b, base)?);
@@ -255,6 +265,7 @@ impl Evaluator<'_> {
                     }
                 }
                 Element::Keyword(k) => match k.name {
+                    "cutaway_textures" => self.report(unsupported(k)),
                     "no_shadow" => obj.flags.no_shadow = true,
                     "no_image" => obj.flags.no_image = true,
                     "no_reflection" => obj.flags.no_reflection = true,

@@ -57,6 +57,23 @@ impl Evaluator<'_> {
                         let tiles = ev.tiles_block(bb)?;
                         return ev.patterned_rest(tiles, bb.keyword.span);
                     }
+                    Element::Block(bb) if was_first && bb.keyword.name == "material_map" => {
+                        let (image, textures) = ev.material_map_block(bb)?;
+                        let count = textures.len();
+                        let map = TextureMap {
+                            pattern: Pattern::new(Kind::MaterialMap {
+                                image: Arc::new(image),
+                                count,
+                            }),
+                            warps: Warps::default(),
+                            entries: textures
+                                .into_iter()
+                                .enumerate()
+                                .map(|(i, t)| (i as f64, t))
+                                .collect(),
+                        };
+                        return ev.patterned_rest(map, bb.keyword.span);
+                    }
                     // A patterned texture (`texture { gradient x texture_map { ... } }`)
                     // starts with its pattern; the rest of the block is its.
                     Element::Keyword(_) | Element::Block(_)

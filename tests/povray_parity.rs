@@ -145,6 +145,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
         240,
         Aa::Off,
     ),
+    ("47_sky_sphere", "47_sky_sphere", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

@@ -12,6 +12,7 @@ use super::plan::Plan;
 use super::sampling::Antialias;
 use crate::accel::bvh::Bvh;
 use crate::math::Aabb;
+use crate::scene::sky::{Sky, background_seen};
 use crate::scene::{
     Camera, CsgOp, Geometry, Interior, Light, Object, ObjectFlags, Scene, Settings, Texture,
 };
@@ -46,8 +47,10 @@ pub struct Prepared {
     pub bvh: Bvh,
     pub finite: Vec<u32>,
     pub infinite: Vec<u32>,
-    /// The background as a miss sees it: POV-Ray composites its transmit over black.
+    /// The background as a miss sees it without a sky (`sky::background_seen`).
     pub background: DVec3,
+    /// The sky sphere over the background, when the scene has one.
+    pub sky: Option<Sky>,
     pub settings: Settings,
     pub plan: Plan,
     /// Interiors of the objects that contain the camera, outermost first.
@@ -269,7 +272,12 @@ pub fn prepare(scene: &Scene, aa: &Antialias) -> Result<Prepared, PrepareError> 
     Ok(Prepared {
         camera: scene.camera,
         lights: scene.lights.clone(),
-        background: bg.rgb * (1.0 - bg.transmit),
+        background: background_seen(bg, scene.settings.legacy_opacity()),
+        sky: scene.sky_sphere.as_ref().map(|s| Sky {
+            sphere: s.clone(),
+            background: bg,
+            legacy: scene.settings.legacy_opacity(),
+        }),
         prims: b.prims,
         materials: b.materials,
         interiors: b.interiors,

@@ -268,11 +268,19 @@ impl<'a> Tracer<'a> {
         self.stats.deepest = self.stats.deepest.max(level);
         self.straight += continued as u32;
         let out = match self.closest(ray, f64::INFINITY, kind) {
-            None => (self.p.background, f64::INFINITY),
+            None => (self.sky(ray.dir), f64::INFINITY),
             Some(h) => (self.shade::<FX>(ray, &h, level, weight, inside), h.t),
         };
         self.straight -= continued as u32;
         out
+    }
+
+    /// What a ray along `dir` that meets nothing sees.
+    fn sky(&self, dir: DVec3) -> DVec3 {
+        match &self.p.sky {
+            None => self.p.background,
+            Some(s) => s.colour(dir),
+        }
     }
 
     fn shade<const FX: bool>(

@@ -10,6 +10,7 @@ pub mod material;
 pub mod normal;
 pub mod object;
 pub mod pattern;
+pub mod sky;
 pub mod texture;
 
 pub use camera::Camera;
@@ -86,5 +87,7 @@ pub struct Scene {
     pub lights: Vec<Light>,
     pub objects: Vec<Object>,
     pub background: Rgbft,
+    /// `sky_sphere { }`: None for the background alone.
+    pub sky_sphere: Option<sky::SkySphere>,
     pub settings: Settings,
 }

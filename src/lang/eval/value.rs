@@ -100,6 +100,7 @@ pub enum Value {
     Function(Rc<FunctionDef>),
     /// `material { texture { ... } interior { ... } }`: either part may be missing.
     Material(Rc<Material>),
+    Sky(Rc<crate::scene::sky::SkySphere>),
     /// A random stream from `seed(n)`. Copies (`#declare Q = R;`, a macro parameter, an array
     /// element) share the state, so `rand(Q)` advances `R` too, as in POV-Ray.
     Seed(Rc<RandomStream>),
@@ -167,6 +168,7 @@ impl Value {
             Value::Function(_) => "a function",
             Value::Seed(_) => "a random stream",
             Value::Material(_) => "a material",
+            Value::Sky(_) => "a sky_sphere",
             Value::Unsupported(_) => "a declaration Prism could not make",
             Value::File(_) => "a file",
         }

@@ -19,6 +19,7 @@ mod object;
 mod pattern;
 mod pigment;
 mod shape;
+mod sky;
 mod table;
 mod texture;
 mod transform;
@@ -57,6 +58,11 @@ const STATEMENTS: &[(&str, Statement)] = &[
             ev.expect_end("background")?;
             Ok(c)
         })?;
+        Ok(())
+    }),
+    ("sky_sphere", |ev, b| {
+        // A later sky_sphere takes the place of an earlier one, as in POV-Ray.
+        ev.scene.sky_sphere = Some(ev.sky_sphere_block(b)?);
         Ok(())
     }),
     ("global_settings", |ev, b| ev.global_settings(b)),
@@ -154,6 +160,7 @@ impl Evaluator<'_> {
             "light_source" => Value::Light(Rc::new(self.light_block(b, None)?)),
             "transform" => Value::Transform(Rc::new(self.transform_block(b)?)),
             "material" => Value::Material(Rc::new(self.material_value(b, None)?)),
+            "sky_sphere" => self.sky_value(b)?,
             "color" | "colour" => {
                 return Err(Diagnostic::error(
                     Code::ParseColourBlock,

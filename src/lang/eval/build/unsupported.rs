@@ -10,7 +10,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "radiosity",
     "photons",
     "fog",
-    "sky_sphere",
     "rainbow",
     "height_field",
     "text",

@@ -589,6 +589,17 @@ impl<'a> Tracer<'a> {
             }
             filter *= mat.texture.transmitted(h.point, h.uv);
             let interior = &self.p.interiors[h.interior as usize];
+            if interior.caustics != 0.0 {
+                // The true normal turned to face where the shadow ray comes from.
+                let n = if h.normal.dot(dir) > 0.0 {
+                    -h.normal
+                } else {
+                    h.normal
+                };
+                filter *= mat
+                    .texture
+                    .caustic_gain(h.point, h.uv, n, dir, interior.caustics);
+            }
             if interior.fade_power > 0.0 && interior.fade_distance != 0.0 {
                 let at = tmax - remaining + h.t;
                 if h.normal.dot(dir) > 0.0 {

@@ -86,6 +86,9 @@ pub struct Interior {
     pub fade_distance: f64,
     pub fade_power: f64,
     pub fade_colour: DVec3,
+    /// `caustics c`, kept as POV-Ray keeps it (45 c): the exponent of the fake caustics that
+    /// brighten the shadow of a see-through surface where it faces the light; 0 for none.
+    pub caustics: f64,
 }
 
 impl Default for Interior {
@@ -95,6 +98,7 @@ impl Default for Interior {
             fade_distance: 0.0,
             fade_power: 0.0,
             fade_colour: DVec3::ZERO,
+            caustics: 0.0,
         }
     }
 }

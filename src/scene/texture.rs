@@ -366,6 +366,20 @@ impl Texture {
 
     /// What light passing through the surface at `p` keeps: each layer's filter and transmit
     /// (a patterned texture's entries' blended as their colours are).
+    /// POV-Ray's fake caustics: how much brighter the light a shadow ray along `dir` brings
+    /// through this surface at `p` is, for the interior's `caustics` exponent `c`: each layer
+    /// multiplies it by 1 + |n·dir|^c, n the true normal `n` tilted by the layer's normal.
+    pub fn caustic_gain(&self, p: DVec3, uv: DVec2, n: DVec3, dir: DVec3, c: f64) -> f64 {
+        let gain = |m: DVec3| 1.0 + m.dot(dir).abs().powf(c);
+        match &self.map {
+            Some(_) => gain(n),
+            None => self
+                .layers()
+                .map(|l| gain(l.normal.as_ref().map_or(n, |nn| nn.perturb(n, p, uv))))
+                .product(),
+        }
+    }
+
     pub fn transmitted(&self, p: DVec3, uv: DVec2) -> DVec3 {
         match &self.map {
             Some(m) => {

@@ -36,7 +36,10 @@ pub(super) const INTERIOR: Table<Interior> = Table {
         }),
         Entry::takes("fade_color", fade_colour),
         Entry::takes("fade_colour", fade_colour),
-        Entry::takes("caustics", ignored),
+        Entry::takes("caustics", |ev, _, i| {
+            i.caustics = ev.expect_float("the caustics")? * 45.0;
+            Ok(())
+        }),
         Entry::takes("dispersion", ignored),
         Entry::takes("dispersion_samples", ignored),
     ],

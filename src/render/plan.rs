@@ -23,6 +23,10 @@ pub struct Plan {
     pub refraction: bool,
     /// Some finish has a highlight (phong or specular).
     pub highlights: bool,
+    /// The scene has fog: rays lose light and gain the fog's colour along their length.
+    pub fog: bool,
+    /// The scene has a sky_sphere: a ray that meets nothing reads its pigments.
+    pub sky: bool,
     /// Samples per pixel side (1: one ray through each pixel centre).
     pub aa: Antialias,
     /// Per shadow-casting area light: its samples per point at most, and its `adaptive` level.
@@ -46,6 +50,7 @@ impl Plan {
             && !self.highlights
             && !self.transparent_shadows
             && self.area_lights.is_empty()
+            && !self.fog
     }
 
     pub fn shadows(&self) -> bool {
@@ -138,6 +143,26 @@ impl Plan {
                 "a finish has phong or specular"
             } else {
                 "no finish has phong or specular"
+            }
+        );
+        let _ = writeln!(
+            s,
+            "fog:              {} — {}",
+            on_off(self.fog),
+            if self.fog {
+                "the scene has fog: every ray outside solid objects is fogged by its length"
+            } else {
+                "no fog"
+            }
+        );
+        let _ = writeln!(
+            s,
+            "sky:              {} — {}",
+            on_off(self.sky),
+            if self.sky {
+                "a sky_sphere: rays that meet nothing read its pigments"
+            } else {
+                "rays that meet nothing see the background colour"
             }
         );
         let _ = writeln!(

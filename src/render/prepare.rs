@@ -12,6 +12,7 @@ use super::plan::Plan;
 use super::sampling::Antialias;
 use crate::accel::bvh::Bvh;
 use crate::math::Aabb;
+use crate::scene::fog::Fog;
 use crate::scene::sky::{Sky, background_seen};
 use crate::scene::{
     Camera, CsgOp, Geometry, Interior, Light, Object, ObjectFlags, Scene, Settings, Texture,
@@ -51,6 +52,8 @@ pub struct Prepared {
     pub background: DVec3,
     /// The sky sphere over the background, when the scene has one.
     pub sky: Option<Sky>,
+    /// The scene's fogs (none: no fog code runs).
+    pub fogs: Vec<Fog>,
     pub settings: Settings,
     pub plan: Plan,
     /// Interiors of the objects that contain the camera, outermost first.
@@ -109,7 +112,10 @@ impl Builder {
         let flags = merge_flags(flags, obj.flags);
         let texture = inherited.under(obj);
         let interior = match (obj.interior, inherited_interior) {
-            (Some(i), _) => Some(self.interior(i)),
+            (Some(i), _) => Some(self.interior(Interior {
+                hollow: flags.hollow,
+                ..i
+            })),
             (None, inherited) => inherited,
         };
         if let Geometry::Csg(CsgOp::Union, children) = &obj.geometry
@@ -120,7 +126,7 @@ impl Builder {
             }
             return;
         }
-        let part = self.part(obj, inherited, interior, false);
+        let part = self.part(obj, inherited, interior, false, flags.hollow);
         let bounds = obj.bounds();
         let mut opaque = true;
         part.for_each_leaf(&mut |l| opaque &= self.materials[l.material as usize].opaque);
@@ -143,10 +149,16 @@ impl Builder {
         inherited: Textures,
         inherited_interior: Option<u32>,
         flip: bool,
+        hollow: bool,
     ) -> Part {
         let textures = inherited.under(obj);
+        let hollow = hollow || obj.flags.hollow;
+        let plain = Interior {
+            hollow,
+            ..Interior::default()
+        };
         let interior = match (obj.interior, inherited_interior) {
-            (Some(i), _) => Some(self.interior(i)),
+            (Some(i), _) => Some(self.interior(Interior { hollow, ..i })),
             (None, inherited) => inherited,
         };
         let inverse = obj.flags.inverse != flip;
@@ -157,7 +169,7 @@ impl Builder {
                 let inside_material = textures.inner.map(|t| self.material(t));
                 let interior = match interior {
                     Some(i) => i,
-                    None => self.interior(Interior::default()),
+                    None => self.interior(plain),
                 };
                 let slot_materials = obj.mesh_textures.iter().map(|t| self.material(t)).collect();
                 let needs_uv = texture.uses_uv()
@@ -177,7 +189,7 @@ impl Builder {
             Geometry::Csg(op, children) => {
                 // An object with no interior of its own gives its parts one shared interior, as
                 // POV-Ray's CSG does.
-                let interior = interior.or_else(|| Some(self.interior(Interior::default())));
+                let interior = interior.or_else(|| Some(self.interior(plain)));
                 // A difference is an intersection with the later parts inverted; an inverted
                 // CSG inverts every part and swaps union for intersection, intersection for merge.
                 let (op, parts): (CsgOp, Vec<Part>) = match op {
@@ -186,14 +198,16 @@ impl Builder {
                         children
                             .iter()
                             .enumerate()
-                            .map(|(i, c)| self.part(c, textures, interior, (i > 0) != inverse))
+                            .map(|(i, c)| {
+                                self.part(c, textures, interior, (i > 0) != inverse, hollow)
+                            })
                             .collect(),
                     ),
                     _ => (
                         *op,
                         children
                             .iter()
-                            .map(|c| self.part(c, textures, interior, inverse))
+                            .map(|c| self.part(c, textures, interior, inverse, hollow))
                             .collect(),
                     ),
                 };
@@ -273,6 +287,7 @@ pub fn prepare(scene: &Scene, aa: &Antialias) -> Result<Prepared, PrepareError> 
         camera: scene.camera,
         lights: scene.lights.clone(),
         background: background_seen(bg, scene.settings.legacy_opacity()),
+        fogs: scene.fogs.clone(),
         sky: scene.sky_sphere.as_ref().map(|s| Sky {
             sphere: s.clone(),
             background: bg,
@@ -326,6 +341,8 @@ fn make_plan(scene: &Scene, b: &Builder, aa: &Antialias) -> Plan {
         .filter_map(|l| l.area.map(|a| (a.n1 * a.n2, a.adaptive)))
         .collect();
     Plan {
+        fog: !scene.fogs.is_empty(),
+        sky: scene.sky_sphere.is_some(),
         area_lights,
         max_trace_level: scene.settings.max_trace_level,
         adc_bailout: scene.settings.adc_bailout,

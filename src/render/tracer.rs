@@ -12,6 +12,7 @@ use super::stats::Stats;
 use crate::accel::bvh::Visit;
 use crate::math::{Ray, offset_distance, offset_point};
 use crate::scene::colour::grey;
+use crate::scene::fog;
 use crate::scene::light::LightKind;
 use crate::scene::texture::Seen;
 use crate::scene::{Light, Reflection, Rgbft};
@@ -267,12 +268,31 @@ impl<'a> Tracer<'a> {
         let level = if continued { level } else { level + 1 };
         self.stats.deepest = self.stats.deepest.max(level);
         self.straight += continued as u32;
-        let out = match self.closest(ray, f64::INFINITY, kind) {
+        let mut out = match self.closest(ray, f64::INFINITY, kind) {
             None => (self.sky(ray.dir), f64::INFINITY),
             Some(h) => (self.shade::<FX>(ray, &h, level, weight, inside), h.t),
         };
+        if FX && self.p.plan.fog && self.hollow(inside) {
+            out.0 = fog::through(
+                &self.p.fogs,
+                ray.origin,
+                ray.dir,
+                out.1.min(fog::MISS_DEPTH),
+                out.0,
+                false,
+                self.p.settings.noise_generator,
+            );
+        }
         self.straight -= continued as u32;
         out
+    }
+
+    /// Whether a ray inside `inside` is in the open air, as POV-Ray's fog asks: inside no
+    /// object, or only inside hollow ones.
+    fn hollow(&self, inside: Interiors) -> bool {
+        inside.ids[..inside.len as usize]
+            .iter()
+            .all(|&i| self.p.interiors[i as usize].hollow)
     }
 
     /// What a ray along `dir` that meets nothing sees.

@@ -89,6 +89,9 @@ pub struct Interior {
     /// `caustics c`, kept as POV-Ray keeps it (45 c): the exponent of the fake caustics that
     /// brighten the shadow of a see-through surface where it faces the light; 0 for none.
     pub caustics: f64,
+    /// The object is `hollow`: fog and other atmosphere reach the rays inside it (POV-Ray
+    /// keeps the flag with the interior).
+    pub hollow: bool,
 }
 
 impl Default for Interior {
@@ -99,6 +102,7 @@ impl Default for Interior {
             fade_power: 0.0,
             fade_colour: DVec3::ZERO,
             caustics: 0.0,
+            hollow: false,
         }
     }
 }

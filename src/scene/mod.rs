@@ -4,6 +4,7 @@
 
 pub mod camera;
 pub mod colour;
+pub mod fog;
 pub mod image;
 pub mod light;
 pub mod material;
@@ -89,5 +90,7 @@ pub struct Scene {
     pub background: Rgbft,
     /// `sky_sphere { }`: None for the background alone.
     pub sky_sphere: Option<sky::SkySphere>,
+    /// `fog { }`s, in written order.
+    pub fogs: Vec<fog::Fog>,
     pub settings: Settings,
 }

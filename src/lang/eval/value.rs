@@ -101,6 +101,7 @@ pub enum Value {
     /// `material { texture { ... } interior { ... } }`: either part may be missing.
     Material(Rc<Material>),
     Sky(Rc<crate::scene::sky::SkySphere>),
+    Fog(Rc<crate::scene::fog::Fog>),
     /// A random stream from `seed(n)`. Copies (`#declare Q = R;`, a macro parameter, an array
     /// element) share the state, so `rand(Q)` advances `R` too, as in POV-Ray.
     Seed(Rc<RandomStream>),
@@ -169,6 +170,7 @@ impl Value {
             Value::Seed(_) => "a random stream",
             Value::Material(_) => "a material",
             Value::Sky(_) => "a sky_sphere",
+            Value::Fog(_) => "a fog",
             Value::Unsupported(_) => "a declaration Prism could not make",
             Value::File(_) => "a file",
         }

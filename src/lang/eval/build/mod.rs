@@ -9,6 +9,7 @@ mod args;
 mod camera;
 mod csg;
 mod finish;
+mod fog;
 mod global_settings;
 mod image;
 mod interior;
@@ -63,6 +64,11 @@ const STATEMENTS: &[(&str, Statement)] = &[
     ("sky_sphere", |ev, b| {
         // A later sky_sphere takes the place of an earlier one, as in POV-Ray.
         ev.scene.sky_sphere = Some(ev.sky_sphere_block(b)?);
+        Ok(())
+    }),
+    ("fog", |ev, b| {
+        let f = ev.fog_block(b)?;
+        ev.scene.fogs.push(f);
         Ok(())
     }),
     ("global_settings", |ev, b| ev.global_settings(b)),
@@ -161,6 +167,7 @@ impl Evaluator<'_> {
             "transform" => Value::Transform(Rc::new(self.transform_block(b)?)),
             "material" => Value::Material(Rc::new(self.material_value(b, None)?)),
             "sky_sphere" => self.sky_value(b)?,
+            "fog" => self.fog_value(b)?,
             "color" | "colour" => {
                 return Err(Diagnostic::error(
                     Code::ParseColourBlock,

@@ -9,7 +9,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "media",
     "radiosity",
     "photons",
-    "fog",
     "rainbow",
     "height_field",
     "text",

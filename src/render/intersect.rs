@@ -250,6 +250,10 @@ impl Part {
 impl Csg {
     fn all(&self, ray: &Ray, out: &mut Vec<Hit>, stats: &mut Stats) {
         for (i, part) in self.parts.iter().enumerate() {
+            // What clips a surface has none of its own.
+            if self.op == CsgOp::Clip && i > 0 {
+                break;
+            }
             let start = out.len();
             part.all(ray, out, stats);
             if self.op != CsgOp::Union {
@@ -258,7 +262,9 @@ impl Csg {
                     let h = out[r];
                     let others = self.parts.iter().enumerate().filter(|&(j, _)| j != i);
                     let ok = match self.op {
-                        CsgOp::Intersection => others.into_iter().all(|(_, p)| p.inside(h.point)),
+                        CsgOp::Intersection | CsgOp::Clip => {
+                            others.into_iter().all(|(_, p)| p.inside(h.point))
+                        }
                         _ => !others.into_iter().any(|(_, p)| p.inside(h.point)),
                     };
                     if ok {
@@ -273,7 +279,7 @@ impl Csg {
 
     fn inside(&self, p: DVec3) -> bool {
         match self.op {
-            CsgOp::Intersection => self.parts.iter().all(|c| c.inside(p)),
+            CsgOp::Intersection | CsgOp::Clip => self.parts.iter().all(|c| c.inside(p)),
             _ => self.parts.iter().any(|c| c.inside(p)),
         }
     }

@@ -120,6 +120,7 @@ impl Builder {
         };
         if let Geometry::Csg(CsgOp::Union, children) = &obj.geometry
             && !flags.inverse
+            && obj.clip.is_empty()
         {
             for c in children {
                 self.add(c, texture, interior, flags);
@@ -144,6 +145,31 @@ impl Builder {
 
     /// An object as a part of solid geometry (or a primitive on its own).
     fn part(
+        &mut self,
+        obj: &Object,
+        inherited: Textures,
+        inherited_interior: Option<u32>,
+        flip: bool,
+        hollow: bool,
+    ) -> Part {
+        let part = self.unclipped_part(obj, inherited, inherited_interior, flip, hollow);
+        if obj.clip.is_empty() {
+            return part;
+        }
+        // `clipped_by`: the part's surface inside every clipping object; those are never
+        // inverted with the part, and lend it nothing but their insides.
+        let mut parts = vec![part];
+        for c in &obj.clip {
+            parts.push(self.part(c, Textures::default(), inherited_interior, false, hollow));
+        }
+        Part::Csg(Csg {
+            op: CsgOp::Clip,
+            parts,
+        })
+    }
+
+    /// An object as a part, before what clips it.
+    fn unclipped_part(
         &mut self,
         obj: &Object,
         inherited: Textures,

@@ -19,6 +19,9 @@ pub enum CsgOp {
     Merge,
     Intersection,
     Difference,
+    /// `clipped_by` (prepared only): the first part's surface where it is inside every other
+    /// part; the others add no surface of their own.
+    Clip,
 }
 
 #[derive(Clone, Debug)]
@@ -48,6 +51,9 @@ pub struct Object {
     /// texture itself.
     pub interior_texture: Option<Arc<Texture>>,
     pub interior: Option<Interior>,
+    /// `clipped_by { }`: the surface shows only inside every one of these; the transforms
+    /// written after the clipped_by move them with the object.
+    pub clip: Vec<Object>,
     pub flags: ObjectFlags,
     pub source: SourceRef,
     /// Light sources inside a union: they move with it, and join the scene's lights when the
@@ -66,6 +72,7 @@ impl Object {
             texture: None,
             interior_texture: None,
             interior: None,
+            clip: Vec::new(),
             flags: ObjectFlags::default(),
             source,
             lights: Vec::new(),
@@ -91,6 +98,9 @@ impl Object {
                 c.transform(t);
             }
         }
+        for c in &mut self.clip {
+            c.transform(t);
+        }
     }
 
     /// Moves the lights of this object and its parts into `out`.
@@ -106,6 +116,14 @@ impl Object {
     /// The world-space bounds (infinite for unbounded shapes, and for inverted objects: they
     /// are everything outside the shape).
     pub fn bounds(&self) -> Aabb {
+        let own = self.unclipped_bounds();
+        self.clip
+            .iter()
+            .map(Object::bounds)
+            .fold(own, Aabb::intersect)
+    }
+
+    fn unclipped_bounds(&self) -> Aabb {
         if self.flags.inverse {
             return Aabb::EVERYTHING;
         }
@@ -116,20 +134,25 @@ impl Object {
                 let first = it.next().unwrap_or(Aabb::EMPTY);
                 match op {
                     CsgOp::Union | CsgOp::Merge => it.fold(first, Aabb::union),
-                    CsgOp::Intersection => it.fold(first, Aabb::intersect),
+                    CsgOp::Intersection | CsgOp::Clip => it.fold(first, Aabb::intersect),
                     CsgOp::Difference => first,
                 }
             }
         }
     }
 
-    /// Whether world point `p` is inside the object.
+    /// Whether world point `p` is inside the object (and inside what clips it, as POV-Ray has
+    /// it).
     pub fn inside(&self, p: DVec3) -> bool {
+        self.clip.iter().all(|c| c.inside(p)) && self.unclipped_inside(p)
+    }
+
+    fn unclipped_inside(&self, p: DVec3) -> bool {
         let inside = match &self.geometry {
             Geometry::Shape(s) => return s.inside(self.transform.inv_point(p), self.flags.inverse),
             Geometry::Csg(op, children) => match op {
                 CsgOp::Union | CsgOp::Merge => children.iter().any(|c| c.inside(p)),
-                CsgOp::Intersection => children.iter().all(|c| c.inside(p)),
+                CsgOp::Intersection | CsgOp::Clip => children.iter().all(|c| c.inside(p)),
                 CsgOp::Difference => {
                     children.first().is_some_and(|c| c.inside(p))
                         && !children[1..].iter().any(|c| c.inside(p))

@@ -30,6 +30,7 @@ pub(super) const OBJECT_MODIFIERS: &[&str] = &[
     "hollow",
     "double_illuminate",
     "bounded_by",
+    "clipped_by",
 ];
 
 /// Everything an object takes, for its errors.
@@ -211,6 +212,33 @@ impl Evaluator<'_> {
                             obj.interior = Some(self.interior_block(b, base)?);
                         }
                         "material" => self.material_block(b, obj)?,
+                        "clipped_by" => {
+                            let clips = self.in_block(b, |ev| {
+                                let mut clips = Vec::new();
+                                while let Some(el) = ev.next()? {
+                                    match &el {
+                                        Element::Block(inner)
+                                            if is_object_keyword(inner.keyword.name) =>
+                                        {
+                                            if let ObjectOrLight::Object(o) =
+                                                ev.object_or_light(inner)?
+                                            {
+                                                clips.push(*o);
+                                            }
+                                        }
+                                        _ => {
+                                            return Err(ev.unexpected(
+                                                &el,
+                                                "clipped_by",
+                                                &["an object (sphere, box, plane, ...)"],
+                                            ));
+                                        }
+                                    }
+                                }
+                                Ok(clips)
+                            })?;
+                            obj.clip.extend(clips);
+                        }
                         "bounded_by" => {
                             // A bounding hint for POV-Ray's own intersection tests; Prism
                             // builds its own bounds. The contents are read and dropped.

@@ -26,7 +26,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "cubic",
     "quartic",
     "parametric",
-    "clipped_by",
     "function",
     "spline",
     "light_group",

@@ -148,6 +148,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("47_sky_sphere", "47_sky_sphere", 320, 240, Aa::Off),
     ("48_fog_caustics", "48_fog_caustics", 320, 240, Aa::Off),
     ("49_clipped_by", "49_clipped_by", 320, 240, Aa::Off),
+    ("50_quadrics", "50_quadrics", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

@@ -7,7 +7,7 @@ mod common;
 
 use common::*;
 use glam::DVec3;
-use prism::geometry::{BoxShape, Cone, Disc, Plane, Shape, Sphere, Torus, Triangle};
+use prism::geometry::{BoxShape, Cone, Disc, Plane, Quadric, Shape, Sphere, Torus, Triangle};
 use prism::math::Ray;
 use prism::render::optics::{fresnel, refract};
 use prism::{Antialias, RenderOptions};
@@ -427,6 +427,8 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
     match shape {
         Shape::Sphere(s) => ((p - s.centre).length() - s.radius.abs()).abs(),
         Shape::Plane(pl) => (pl.normal.dot(p) - pl.distance).abs(),
+        // The sum over its gradient: the distance to first order.
+        Shape::Quadric(q) => q.value(p).abs() / q.gradient(p).length().max(f64::MIN_POSITIVE),
         Shape::Box(b) => {
             // On one face and inside the others.
             let d = (p - b.min).abs().min((p - b.max).abs()).min_element();
@@ -479,6 +481,13 @@ fn shapes(k: f64) -> Vec<Shape> {
         Shape::Plane(Plane::new(DVec3::new(0.3, 1.0, -0.2), 0.4 * k).unwrap()),
         Shape::Box(BoxShape::new(v(-1.0, -0.5, -0.7), v(0.8, 1.1, 0.6))),
         Shape::Torus(Torus::new(1.0 * k, 0.3 * k)),
+        // An ellipsoid with a mixed term, centred off the origin: (x - 0.2k)^2/k^2 + ...
+        Shape::Quadric(Quadric {
+            square: DVec3::new(1.0, 1.5, 0.8) / (k * k),
+            mixed: DVec3::new(0.3, 0.0, 0.0) / (k * k),
+            linear: DVec3::new(-0.4, 0.0, 0.0) / k,
+            constant: 0.04 - 1.0,
+        }),
         Shape::Disc(
             Disc::new(
                 v(0.1, 0.2, 0.0),

@@ -9,6 +9,7 @@ pub mod disc;
 pub mod mesh;
 pub mod plane;
 pub mod poly;
+pub mod quadric;
 pub mod sphere;
 pub mod torus;
 pub mod transform;
@@ -23,6 +24,7 @@ pub use boxes::BoxShape;
 pub use cylinder::Cone;
 pub use disc::Disc;
 pub use plane::Plane;
+pub use quadric::Quadric;
 pub use sphere::Sphere;
 pub use torus::Torus;
 pub use triangle::Triangle;
@@ -115,6 +117,7 @@ pub enum Shape {
     Cone(Cone),
     Torus(Torus),
     Disc(Disc),
+    Quadric(Quadric),
     /// Boxed: a smooth triangle is the largest shape by far.
     Triangle(Box<Triangle>),
     /// Shared: every object made from one mesh uses the same triangles and tree.
@@ -164,6 +167,7 @@ impl Shape {
             Shape::Cone(c) => c.crossings(ray),
             Shape::Torus(t) => t.crossings(ray),
             Shape::Disc(d) => d.crossings(ray),
+            Shape::Quadric(q) => q.crossings(ray),
             Shape::Triangle(t) => t.crossings(ray),
             Shape::Mesh(m) => m.crossings(ray),
         }
@@ -181,6 +185,7 @@ impl Shape {
             Shape::Cone(c) => c.inside(p) != inverse,
             Shape::Torus(t) => t.inside(p) != inverse,
             Shape::Disc(d) => d.inside(p) != inverse,
+            Shape::Quadric(q) => q.inside(p) != inverse,
             Shape::Triangle(_) => false,
             // Without an inside_vector a mesh has no inside, inverted or not.
             Shape::Mesh(m) => m.inside_vector.is_some() && m.inside(p) != inverse,
@@ -196,14 +201,15 @@ impl Shape {
             Shape::Cone(c) => c.bounds(),
             Shape::Torus(t) => t.bounds(),
             Shape::Disc(d) => d.bounds(),
+            Shape::Quadric(q) => q.bounds(),
             Shape::Triangle(t) => t.bounds(),
             Shape::Mesh(m) => m.bounds,
         }
     }
 
     /// The shapes' names, by `index`: what `--stats` counts tests under.
-    pub const NAMES: [&'static str; 8] = [
-        "sphere", "plane", "box", "cone", "torus", "disc", "triangle", "mesh",
+    pub const NAMES: [&'static str; 9] = [
+        "sphere", "plane", "box", "cone", "torus", "disc", "triangle", "mesh", "quadric",
     ];
 
     /// The shape's place in `NAMES`.
@@ -217,6 +223,7 @@ impl Shape {
             Shape::Disc(_) => 5,
             Shape::Triangle(_) => 6,
             Shape::Mesh(_) => 7,
+            Shape::Quadric(_) => 8,
         }
     }
 

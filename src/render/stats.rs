@@ -7,7 +7,7 @@ use std::ops::AddAssign;
 use crate::geometry::Shape;
 
 /// The shapes counted separately, in the order of `Stats::tests`.
-pub const SHAPE_NAMES: [&str; 8] = Shape::NAMES;
+pub const SHAPE_NAMES: [&str; 9] = Shape::NAMES;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
@@ -21,7 +21,7 @@ pub struct Stats {
     /// Primary samples beyond one per pixel.
     pub supersamples: u64,
     /// Ray-shape intersection tests, by shape (see `SHAPE_NAMES`).
-    pub tests: [u64; 8],
+    pub tests: [u64; SHAPE_NAMES.len()],
     /// Triangles tested inside meshes.
     pub triangle_tests: u64,
     /// Rays cut short by max_trace_level or adc_bailout (or after passing straight through too

@@ -7,7 +7,7 @@ use super::super::{EResult, Evaluator};
 use super::object::{ObjectEntry, ObjectOrLight};
 use crate::diag::SourceRef;
 use crate::diag::{Code, Diagnostic};
-use crate::geometry::{BoxShape, Cone, Disc, Plane, Shape, Sphere, Torus, Triangle};
+use crate::geometry::{BoxShape, Cone, Disc, Plane, Quadric, Shape, Sphere, Torus, Triangle};
 use crate::lang::ast::{Block, Element};
 use crate::scene::{CsgOp, Geometry, Object};
 
@@ -15,6 +15,7 @@ use crate::scene::{CsgOp, Geometry, Object};
 pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("sphere", |ev, b| ev.primitive(b, sphere)),
     ObjectEntry::new("plane", |ev, b| ev.primitive(b, plane)),
+    ObjectEntry::new("quadric", |ev, b| ev.primitive(b, quadric)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -70,6 +71,23 @@ fn plane(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
         .help("give the direction the plane faces, like y")
     })?;
     Ok(Geometry::Shape(Shape::Plane(plane)))
+}
+
+/// `quadric { <A, B, C>, <D, E, F>, <G, H, I>, J }`.
+fn quadric(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
+    let square = ev.expect_vector("the squares' coefficients <A, B, C>")?;
+    ev.skip_comma()?;
+    let mixed = ev.expect_vector("the mixed terms' coefficients <D, E, F> (xy, xz, yz)")?;
+    ev.skip_comma()?;
+    let linear = ev.expect_vector("the linear coefficients <G, H, I>")?;
+    ev.skip_comma()?;
+    let constant = ev.expect_float("the constant J")?;
+    Ok(Geometry::Shape(Shape::Quadric(Quadric {
+        square,
+        mixed,
+        linear,
+        constant,
+    })))
 }
 
 fn box_shape(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {

@@ -21,7 +21,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "bicubic_patch",
     "polygon",
     "sphere_sweep",
-    "quadric",
     "poly",
     "cubic",
     "quartic",

@@ -97,6 +97,15 @@ impl Builder {
         (self.interiors.len() - 1) as u32
     }
 
+    /// The interior an object's parts have: its own (hollow if it or an object around it is),
+    /// or the one it inherits.
+    fn own_interior(&mut self, obj: &Object, inherited: Option<u32>, hollow: bool) -> Option<u32> {
+        match obj.interior {
+            Some(i) => Some(self.interior(Interior { hollow, ..i })),
+            None => inherited,
+        }
+    }
+
     /// Adds an object as top-level primitives: a union's parts each become one (so the BVH
     /// sees them), other solid geometry one primitive over its parts.
     ///
@@ -110,24 +119,18 @@ impl Builder {
         flags: ObjectFlags,
     ) {
         let flags = merge_flags(flags, obj.flags);
-        let texture = inherited.under(obj);
-        let interior = match (obj.interior, inherited_interior) {
-            (Some(i), _) => Some(self.interior(Interior {
-                hollow: flags.hollow,
-                ..i
-            })),
-            (None, inherited) => inherited,
-        };
         if let Geometry::Csg(CsgOp::Union, children) = &obj.geometry
             && !flags.inverse
             && obj.clip.is_empty()
         {
+            let texture = inherited.under(obj);
+            let interior = self.own_interior(obj, inherited_interior, flags.hollow);
             for c in children {
                 self.add(c, texture, interior, flags);
             }
             return;
         }
-        let part = self.part(obj, inherited, interior, false, flags.hollow);
+        let part = self.part(obj, inherited, inherited_interior, false, flags.hollow);
         let bounds = obj.bounds();
         let mut opaque = true;
         part.for_each_leaf(&mut |l| opaque &= self.materials[l.material as usize].opaque);
@@ -183,10 +186,7 @@ impl Builder {
             hollow,
             ..Interior::default()
         };
-        let interior = match (obj.interior, inherited_interior) {
-            (Some(i), _) => Some(self.interior(Interior { hollow, ..i })),
-            (None, inherited) => inherited,
-        };
+        let interior = self.own_interior(obj, inherited_interior, hollow);
         let inverse = obj.flags.inverse != flip;
         match &obj.geometry {
             Geometry::Shape(shape) => {

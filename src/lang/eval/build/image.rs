@@ -16,9 +16,12 @@ impl Evaluator<'_> {
     /// and the blocks that read an image the same way (`bump_map`, `image_pattern`,
     /// `material_map`): `extra` takes the words and blocks of their own, named in `extra_words`, and says
     /// whether it took one.
+    /// `data`: the file holds data, not colours (a bump map's, an image pattern's): POV-Ray
+    /// reads it undecoded unless it is given a gamma.
     pub(super) fn image_block(
         &mut self,
         b: &Block,
+        data: bool,
         extra_words: &[&'static str],
         mut extra: impl FnMut(&mut Self, &Element) -> EResult<bool>,
     ) -> EResult<ImageMap> {
@@ -160,9 +163,6 @@ impl Evaluator<'_> {
                 .at(b.keyword.span, format!("this {what}"))
                 .help(format!("write `{what} {{ png \"image.png\" }}`")));
             };
-            // A bump map's and an image pattern's file is data: POV-Ray reads it undecoded
-            // unless it is given a gamma.
-            let data = matches!(what, "bump_map" | "image_pattern");
             let image = ev.load_image(&name, span, format, gamma, data)?;
             Ok(ImageMap {
                 image,
@@ -249,18 +249,15 @@ impl Evaluator<'_> {
         // colours even when told `use_index`).
         let mut use_ = ImageUse::Colour;
         let mut bump_size = None;
-        let words: &[&str] = if bump {
-            &[
-                "use_color",
-                "use_colour",
-                "use_index",
-                "use_alpha",
-                "bump_size",
-            ]
-        } else {
-            &["use_color", "use_colour", "use_index", "use_alpha"]
-        };
-        let map = self.image_block(b, words, |ev, el| {
+        const WORDS: &[&str] = &[
+            "use_color",
+            "use_colour",
+            "use_index",
+            "use_alpha",
+            "bump_size",
+        ];
+        let words = if bump { WORDS } else { &WORDS[..4] };
+        let map = self.image_block(b, true, words, |ev, el| {
             let Element::Keyword(k) = el else {
                 return Ok(false);
             };
@@ -285,7 +282,7 @@ impl Evaluator<'_> {
         b: &Block,
     ) -> EResult<(ImagePattern, Vec<crate::scene::Texture>)> {
         let mut textures = Vec::new();
-        let map = self.image_block(b, &["texture"], |ev, el| match el {
+        let map = self.image_block(b, false, &["texture"], |ev, el| match el {
             Element::Block(t) if t.keyword.name == "texture" => {
                 textures.push(ev.texture_block(t, None)?);
                 Ok(true)

@@ -188,24 +188,16 @@ impl Evaluator<'_> {
                             let f = self.finish_block(b, base)?;
                             self.texture_mut(obj).finish = f;
                         }
+                        // A texture on an object that has one (a second one written, or a
+                        // declared object's) is a layer over it, as POV-Ray links them; so is
+                        // an interior texture over the interior texture.
                         "texture" => {
-                            // A texture on an object that has one (a second one written, or a
-                            // declared object's) is a layer over it, as POV-Ray links them.
                             let t = self.texture_block(b, None)?;
-                            let t = match obj.texture.take() {
-                                Some(under) => t.over((*under).clone()),
-                                None => t,
-                            };
-                            obj.texture = Some(Arc::new(t));
+                            lay_over(&mut obj.texture, t);
                         }
                         "interior_texture" => {
-                            // Layers, as for `texture`.
                             let t = self.texture_block(b, None)?;
-                            let t = match obj.interior_texture.take() {
-                                Some(under) => t.over((*under).clone()),
-                                None => t,
-                            };
-                            obj.interior_texture = Some(Arc::new(t));
+                            lay_over(&mut obj.interior_texture, t);
                         }
                         "interior" => {
                             let base = obj.interior.unwrap_or_default();
@@ -340,6 +332,15 @@ impl Evaluator<'_> {
                 .get_or_insert_with(|| Arc::new(self.defaults.plain_texture())),
         )
     }
+}
+
+/// Puts `top` over the texture in `slot`, or in it when it is empty.
+fn lay_over(slot: &mut Option<Arc<Texture>>, top: Texture) {
+    let t = match slot.take() {
+        Some(under) => top.over((*under).clone()),
+        None => top,
+    };
+    *slot = Some(Arc::new(t));
 }
 
 pub(super) enum ObjectOrLight {

@@ -149,7 +149,8 @@ impl Evaluator<'_> {
                         ));
                     }
                     "image_map" => {
-                        p.kind = PigmentKind::Image(ev.image_block(bb, &[], |_, _| Ok(false))?)
+                        p.kind =
+                            PigmentKind::Image(ev.image_block(bb, false, &[], |_, _| Ok(false))?)
                     }
                     "warp" => {
                         if let Some(w) = ev.warp_block(bb)? {

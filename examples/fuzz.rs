@@ -18,7 +18,7 @@
 //! failure, default 100) with a note saying what failed, where, the mutations that made it, and
 //! how to run it again with `prism check`; `summary.txt` there holds the table printed at the end.
 //!
-//! Defaults: 100,000 inputs, seed 1, 2 jobs, 10 s before an input counts as hung, 4,000,000 KiB
+//! Defaults: 100,000 inputs, seed 1, 2 jobs, 10 s of CPU time before an input counts as hung, 4,000,000 KiB
 //! of address space a child (`ulimit -v`), seed files up to 1,000,000 bytes. `--unbalanced N`
 //! (default 5,000) is how many unclosed openings, and how deep nested directives and comments, the
 //! nesting mutation makes (see `fuzz::Corpus::unbalanced_max`).
@@ -30,9 +30,9 @@
 //! How the children work: each job has one worker child (this program with the hidden flag
 //! `--worker`, under `sh -c 'ulimit -v KB && exec ...'`). The parent writes a batch of inputs to a
 //! file and names it on the child's standard input; the child says `S i` before input `i` and
-//! `D i ...` after it. A child that says nothing for `--timeout` seconds after `S i` is killed and
-//! input `i` counted as a hang; one that dies is read for why (its standard error) and restarted
-//! after the input it died on. A panic does not kill the child: `prism::load` interprets on a
+//! `D i ...` after it. A child that says nothing for `--timeout` seconds of its own CPU time after
+//! `S i` (or ten times that of wall time) is killed and input `i` counted as a hang; one that
+//! dies is read for why (its standard error) and restarted after the input it died on. A panic does not kill the child: `prism::load` interprets on a
 //! thread of its own and returns an error when that thread panics, and the worker's panic hook
 //! records the message, the place and the backtrace.
 
@@ -312,7 +312,15 @@ fn selftest_input(what: &[u8]) -> Outcome {
             let _ = std::thread::spawn(|| panic!("a self-test panic")).join();
             fuzz::take_panic().map_or(Outcome::Loaded, Outcome::Panic)
         }
-        b"hang" => loop {
+        // A loop that spins (as a parser that never advances does), and one that waits (as a
+        // deadlock does): the first is caught by its CPU time, the second by wall time.
+        b"hang" => {
+            let mut n = 0u64;
+            loop {
+                n = std::hint::black_box(n.wrapping_add(1));
+            }
+        }
+        b"sleep" => loop {
             std::thread::sleep(Duration::from_secs(1));
         },
         b"memory" => {
@@ -345,6 +353,7 @@ fn selftest(o: &Options) -> Result<(), String> {
         (&bad, "rejected"),
         (b"hang", "hang"),
         (&good, "ok"),
+        (b"sleep", "hang"),
         (b"memory", "memory"),
         (b"stack", "stack-overflow"),
         (b"abort", "crash"),
@@ -480,6 +489,32 @@ impl Worker {
         })
     }
 
+    /// The CPU time the child has used so far (user and system, all its threads), from
+    /// `/proc/PID/stat`; `None` where that cannot be read (then only wall time counts).
+    fn cpu_time(&self) -> Option<Duration> {
+        let stat = std::fs::read_to_string(format!("/proc/{}/stat", self.child.id())).ok()?;
+        // Fields after the command name, which is in parentheses and may hold spaces.
+        let rest = &stat[stat.rfind(')')? + 2..];
+        let mut fields = rest.split(' ');
+        // utime and stime are fields 14 and 15 of the line, 12 and 13 after the name.
+        let utime: u64 = fields.nth(11)?.parse().ok()?;
+        let stime: u64 = fields.next()?.parse().ok()?;
+        // Linux reports these in USER_HZ ticks, which is 100 a second on every platform.
+        Some(Duration::from_millis((utime + stime) * 10))
+    }
+
+    /// How long the input started at `started` (when the child had used `cpu0`) has taken,
+    /// as a hang is measured: the child's own CPU time, so that a machine busy with other work
+    /// does not make a slow input look hung. Wall time counts instead where CPU time cannot be
+    /// read, and once ten timeouts of wall time have passed.
+    fn time_used(&self, started: Instant, cpu0: Option<Duration>, timeout: Duration) -> Duration {
+        let wall = started.elapsed();
+        match (cpu0, self.cpu_time()) {
+            (Some(a), Some(b)) if wall < timeout * 10 => b.saturating_sub(a),
+            _ => wall,
+        }
+    }
+
     fn send(&mut self, batch: &Path, first: usize) -> bool {
         let Some(stdin) = self.child.stdin.as_mut() else {
             return false;
@@ -527,10 +562,16 @@ fn run_batch(
             let (status, err) = worker.take().unwrap().post_mortem(true);
             return Err(format!("a worker would not take work ({status}): {err}"));
         }
-        let mut current: Option<(usize, Instant)> = None;
+        // The input being worked on: its place, when it started, and the child's CPU time then.
+        let mut current: Option<(usize, Instant, Option<Duration>)> = None;
         let died = loop {
             let wait = match current {
-                Some((_, t)) => o.timeout.saturating_sub(t.elapsed()),
+                Some((_, t, cpu0)) => {
+                    let used = w.time_used(t, cpu0, o.timeout);
+                    o.timeout
+                        .saturating_sub(used)
+                        .max(Duration::from_millis(if used < o.timeout { 50 } else { 0 }))
+                }
                 None => Duration::from_secs(600),
             };
             match w.lines.recv_timeout(wait) {
@@ -539,10 +580,11 @@ fn run_batch(
                     match tag {
                         "S" => {
                             let i: u64 = rest.parse().map_err(|_| format!("bad line {line}"))?;
-                            current = Some(((i - first_index) as usize, Instant::now()));
+                            let pos = (i - first_index) as usize;
+                            current = Some((pos, Instant::now(), w.cpu_time()));
                         }
                         "D" => {
-                            let (pos, _) = current.take().ok_or("D without S")?;
+                            let (pos, _, _) = current.take().ok_or("D without S")?;
                             results[pos] = Some(parse_done(rest));
                             next = pos + 1;
                         }
@@ -552,7 +594,10 @@ fn run_batch(
                     }
                 }
                 Err(RecvTimeoutError::Timeout) => {
-                    if current.is_some() {
+                    if let Some((_, t, cpu0)) = current {
+                        if w.time_used(t, cpu0, o.timeout) < o.timeout {
+                            continue;
+                        }
                         break Some(true);
                     }
                     return Err("a worker went quiet between inputs".into());
@@ -568,14 +613,18 @@ fn run_batch(
         };
         let w = worker.take().unwrap();
         let (status, err) = w.post_mortem(killed);
-        let Some((pos, started)) = current else {
+        let Some((pos, started, _)) = current else {
             return Err(format!("a worker died between inputs ({status}): {err}"));
         };
         let ms = started.elapsed().as_millis() as u64;
         let failure = if killed {
             Failure {
                 kind: "hang",
-                message: format!("no answer in {:.0} s", o.timeout.as_secs_f64()),
+                message: format!(
+                    "no answer in {:.0} s of CPU time (or {:.0} s of wall time)",
+                    o.timeout.as_secs_f64(),
+                    o.timeout.as_secs_f64() * 10.0
+                ),
                 location: String::new(),
                 frame: String::new(),
                 detail: String::new(),
@@ -885,7 +934,7 @@ fn summary(o: &Options, corpus: &Corpus, t: &Tally, secs: f64) -> String {
     let _ = writeln!(s, "| panics | {} |", k("panic"));
     let _ = writeln!(
         s,
-        "| hangs (> {:.0} s) | {} |",
+        "| hangs (> {:.0} s of CPU) | {} |",
         o.timeout.as_secs_f64(),
         k("hang")
     );

@@ -72,6 +72,9 @@ pub struct CameraSpec {
     pub sky: DVec3,
     pub look_at: Option<DVec3>,
     pub angle: Option<f64>,
+    /// `up` or `right` was written (an orthographic camera without them is sized by its
+    /// distance to `look_at`).
+    pub frame_given: bool,
     pub transform: Option<Transform>,
     /// A projection Prism does not have was named (and reported).
     pub other_projection: bool,
@@ -89,6 +92,7 @@ impl Default for CameraSpec {
             sky: DVec3::Y,
             look_at: None,
             angle: None,
+            frame_given: false,
             transform: None,
             other_projection: false,
         }
@@ -153,6 +157,18 @@ impl CameraSpec {
                 r *= k;
                 u *= k;
             }
+        }
+        // POV-Ray 3.7, measured: an orthographic camera with a look_at and neither an angle nor
+        // its own up or right sees what the perspective camera of the same vectors sees at the
+        // look_at point (up and right grow by the distance over the direction's length).
+        if let Some(target) = self.look_at
+            && self.projection == Projection::Orthographic
+            && self.angle.is_none()
+            && !self.frame_given
+        {
+            let k = (target - self.location).length() / d.length();
+            r *= k;
+            u *= k;
         }
         let mut cam = Camera {
             projection: self.projection,
@@ -250,6 +266,33 @@ mod tests {
         };
         let c = spec.resolve().unwrap();
         assert!(close(c.up, DVec3::X));
+    }
+
+    /// Measured with POV-Ray 3.7 (a gradient x plane seen from 6 units up, 320 pixels wide):
+    /// 6 × 1.33 units across with the default vectors (a period of 40 pixels), half that with
+    /// `direction 2*z`, and the 1.33 of `right` when up or right is written or there is no
+    /// look_at.
+    #[test]
+    fn an_orthographic_camera_without_angle_is_sized_by_its_distance_to_look_at() {
+        let ortho = |direction: DVec3, look_at: Option<DVec3>, frame_given: bool| {
+            CameraSpec {
+                projection: Projection::Orthographic,
+                location: DVec3::new(0.0, 6.0, 0.0),
+                direction,
+                look_at,
+                frame_given,
+                ..CameraSpec::default()
+            }
+            .resolve()
+            .unwrap()
+            .right
+            .length()
+        };
+        let at = Some(DVec3::ZERO);
+        assert!((ortho(DVec3::Z, at, false) - 6.0 * 1.33).abs() < 1e-9);
+        assert!((ortho(2.0 * DVec3::Z, at, false) - 3.0 * 1.33).abs() < 1e-9);
+        assert!((ortho(DVec3::Z, at, true) - 1.33).abs() < 1e-9);
+        assert!((ortho(-DVec3::Y, None, false) - 1.33).abs() < 1e-9);
     }
 
     #[test]

@@ -34,10 +34,12 @@ pub(super) const CAMERA: Table<CameraSpec> = Table {
         }),
         Entry::takes("up", |ev, _, c| {
             c.up = ev.expect_vector("the up vector")?;
+            c.frame_given = true;
             Ok(())
         }),
         Entry::takes("right", |ev, _, c| {
             c.right = ev.expect_vector("the right vector")?;
+            c.frame_given = true;
             Ok(())
         }),
         Entry::takes("sky", |ev, _, c| {

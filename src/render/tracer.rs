@@ -406,12 +406,15 @@ impl<'a> Tracer<'a> {
             f.diffuse != 0.0 || (FX && (f.phong != 0.0 || f.specular != 0.0))
         });
         if lit {
+            // POV-Ray's double_illuminate: lights behind the surface light it too, by the cosine
+            // of their angle to the normal's other side.
+            let both_sides = p.prims[hit.prim as usize].flags.double_illuminate;
             for (li, light) in p.lights.iter().enumerate() {
                 let Some((l, dist, mut lc)) = light_at(light, hit.point) else {
                     continue;
                 };
                 // A layer whose (tilted) normal faces away from the light gets none of it.
-                if layers.iter().all(|s| s.n.dot(l) < 1e-10) {
+                if !both_sides && layers.iter().all(|s| s.n.dot(l) < 1e-10) {
                     continue;
                 }
                 if plan.shadow_lights[li] {
@@ -434,9 +437,12 @@ impl<'a> Tracer<'a> {
                     }
                 }
                 for s in &layers {
-                    let cos_l = s.n.dot(l);
+                    let mut cos_l = s.n.dot(l);
                     if cos_l < 1e-10 {
-                        continue;
+                        if !both_sides {
+                            continue;
+                        }
+                        cos_l = cos_l.abs();
                     }
                     let fin = &s.layer.finish;
                     let mut lit = DVec3::ZERO;

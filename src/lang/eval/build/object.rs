@@ -294,17 +294,7 @@ impl Evaluator<'_> {
                         obj.flags.hollow =
                             self.optional_float(1.0).map(super::super::value::truthy)?;
                     }
-                    "double_illuminate" => {
-                        obj.flags.double_illuminate = true;
-                        self.warn(
-                            Diagnostic::warning(
-                                Code::CompatDoubleIlluminate,
-                                "`double_illuminate` has no effect in Prism",
-                            )
-                            .at(k.span, "ignored")
-                            .help("Prism lights a surface only on the side that faces the light; POV-Ray also lights the shadow side"),
-                        );
-                    }
+                    "double_illuminate" => obj.flags.double_illuminate = true,
                     "sturm" if matches!(block, "torus") => {}
                     "open" if matches!(obj.geometry, Geometry::Shape(Shape::Cone(_))) => {
                         if let Geometry::Shape(Shape::Cone(c)) = &mut obj.geometry {

@@ -6,8 +6,9 @@
 mod common;
 
 use common::*;
-use glam::DVec3;
-use prism::geometry::{BoxShape, Cone, Disc, Plane, Quadric, Shape, Sphere, Torus, Triangle};
+use glam::{DVec2, DVec3};
+use prism::geometry::text::{Glyph, Segment};
+use prism::geometry::{BoxShape, Cone, Disc, Plane, Quadric, Shape, Sphere, Text, Torus, Triangle};
 use prism::math::Ray;
 use prism::render::optics::{fresnel, refract};
 use prism::{Antialias, RenderOptions};
@@ -471,7 +472,42 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
             wall.min(cap)
         }
         Shape::Triangle(_) | Shape::Mesh(_) => 0.0,
+        Shape::Text(t) => {
+            // On a cap's plane, or on a wall: within the caps and on one of the (straight)
+            // segments, seen along z.
+            let (z0, z1) = t.caps();
+            let cap = (p.z - z0).abs().min((p.z - z1).abs());
+            let q = p.truncate();
+            let wall = t
+                .segments()
+                .map(|s| match *s {
+                    Segment::Line(a, b) => {
+                        let ab = b - a;
+                        let u = ((q - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
+                        (a + ab * u - q).length()
+                    }
+                    Segment::Quad(..) => f64::INFINITY,
+                })
+                .fold(f64::INFINITY, f64::min)
+                .max((z0 - p.z).max(p.z - z1).max(0.0));
+            cap.min(wall)
+        }
     }
+}
+
+/// A square ring glyph, `k` wide, extruded `0.4 k`: straight walls, a hole.
+fn text_ring(k: f64) -> Shape {
+    let v = |x, y| DVec2::new(x, y) * k;
+    let polygon = |p: &[DVec2]| -> Vec<Segment> {
+        (0..p.len())
+            .map(|i| Segment::Line(p[i], p[(i + 1) % p.len()]))
+            .collect()
+    };
+    let outer = polygon(&[v(-0.5, -0.5), v(-0.4, 0.6), v(0.5, 0.5), v(0.6, -0.4)]);
+    let inner = polygon(&[v(-0.2, -0.2), v(0.2, -0.2), v(0.2, 0.2), v(-0.2, 0.2)]);
+    let glyph = Glyph::new(&[outer, inner]).expect("the ring has area");
+    let bounds = (v(-0.5, -0.5), v(0.6, 0.6));
+    Shape::Text(std::sync::Arc::new(Text::new(vec![glyph], 0.4 * k, bounds)))
 }
 
 fn shapes(k: f64) -> Vec<Shape> {
@@ -510,6 +546,7 @@ fn shapes(k: f64) -> Vec<Shape> {
             )
             .unwrap(),
         )),
+        text_ring(k),
     ]
 }
 

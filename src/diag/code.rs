@@ -87,6 +87,7 @@ codes! {
     EvalMeshMixed = "prism::eval::mesh_mixed",
     EvalMeshTextures = "prism::eval::mesh_textures",
     EvalNestedObject = "prism::eval::nested_object",
+    EvalNonAsciiText = "prism::eval::non_ascii_text",
     EvalNotAMacro = "prism::eval::not_a_macro",
     EvalNotAnArray = "prism::eval::not_an_array",
     EvalOperand = "prism::eval::operand",
@@ -109,6 +110,7 @@ codes! {
 
     Internal = "prism::internal",
 
+    IoFont = "prism::io::font",
     IoImage = "prism::io::image",
     IoMode = "prism::io::mode",
     IoNotFound = "prism::io::not_found",

@@ -11,6 +11,7 @@ pub mod plane;
 pub mod poly;
 pub mod quadric;
 pub mod sphere;
+pub mod text;
 pub mod torus;
 pub mod transform;
 pub mod tri4;
@@ -26,6 +27,7 @@ pub use disc::Disc;
 pub use plane::Plane;
 pub use quadric::Quadric;
 pub use sphere::Sphere;
+pub use text::Text;
 pub use torus::Torus;
 pub use triangle::Triangle;
 
@@ -122,6 +124,8 @@ pub enum Shape {
     Triangle(Box<Triangle>),
     /// Shared: every object made from one mesh uses the same triangles and tree.
     Mesh(std::sync::Arc<mesh::Mesh>),
+    /// Shared, as a mesh is: a declared text may be used many times.
+    Text(std::sync::Arc<Text>),
 }
 
 impl Shape {
@@ -154,6 +158,7 @@ impl Shape {
             Shape::Sphere(s) => s.intersect(ray, tmin, tmax),
             Shape::Plane(p) => p.intersect(ray, tmin, tmax),
             Shape::Mesh(m) => m.intersect(ray, tmin, tmax).0,
+            Shape::Text(t) => t.intersect(ray, tmin, tmax),
             _ => self.crossings(ray).nearest(tmin, tmax),
         }
     }
@@ -170,6 +175,7 @@ impl Shape {
             Shape::Quadric(q) => q.crossings(ray),
             Shape::Triangle(t) => t.crossings(ray),
             Shape::Mesh(m) => m.crossings(ray),
+            Shape::Text(t) => t.crossings(ray),
         }
     }
 
@@ -189,6 +195,7 @@ impl Shape {
             Shape::Triangle(_) => false,
             // Without an inside_vector a mesh has no inside, inverted or not.
             Shape::Mesh(m) => m.inside_vector.is_some() && m.inside(p) != inverse,
+            Shape::Text(t) => t.inside(p) != inverse,
         }
     }
 
@@ -204,12 +211,13 @@ impl Shape {
             Shape::Quadric(q) => q.bounds(),
             Shape::Triangle(t) => t.bounds(),
             Shape::Mesh(m) => m.bounds,
+            Shape::Text(t) => t.bounds(),
         }
     }
 
     /// The shapes' names, by `index`: what `--stats` counts tests under.
-    pub const NAMES: [&'static str; 9] = [
-        "sphere", "plane", "box", "cone", "torus", "disc", "triangle", "mesh", "quadric",
+    pub const NAMES: [&'static str; 10] = [
+        "sphere", "plane", "box", "cone", "torus", "disc", "triangle", "mesh", "quadric", "text",
     ];
 
     /// The shape's place in `NAMES`.
@@ -224,6 +232,7 @@ impl Shape {
             Shape::Triangle(_) => 6,
             Shape::Mesh(_) => 7,
             Shape::Quadric(_) => 8,
+            Shape::Text(_) => 9,
         }
     }
 

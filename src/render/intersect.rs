@@ -162,6 +162,9 @@ impl Leaf {
             Shape::Mesh(m) => m.all(&local, f64::NEG_INFINITY, |h| {
                 out.push(self.to_world(m.local_hit(&local, h), scale, ray.dir));
             }),
+            Shape::Text(t) => t.all(&local, f64::NEG_INFINITY, f64::INFINITY, &mut |h| {
+                out.push(self.to_world(h, scale, ray.dir));
+            }),
             shape => {
                 for h in shape.crossings(&local).iter() {
                     out.push(self.to_world(h, scale, ray.dir));

@@ -5,6 +5,7 @@
 pub mod camera;
 pub mod colour;
 pub mod fog;
+pub mod font;
 pub mod image;
 pub mod light;
 pub mod material;

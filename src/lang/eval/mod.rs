@@ -302,6 +302,8 @@ pub(crate) struct Evaluator<'s> {
     function_args: Vec<Vec<(Rc<str>, f64)>>,
     /// Images read so far, by file and decoding: each is read once however many maps use it.
     images: std::collections::HashMap<(PathBuf, String), Arc<crate::scene::image::Image>>,
+    /// Fonts read so far, by their canonical path.
+    fonts: std::collections::HashMap<PathBuf, Arc<crate::scene::font::Font>>,
     /// `global_settings { noise_generator }`, once the scene sets it.
     noise_generator: Option<crate::scene::pattern::Generator>,
     /// How many uses of unsupported features were reported (repeats too): a block whose parts
@@ -360,6 +362,7 @@ impl<'s> Evaluator<'s> {
             camera_seen: false,
             function_args: Vec::new(),
             images: Default::default(),
+            fonts: Default::default(),
             noise_generator: None,
             unsupported_uses: 0,
             source_ids: 0,
@@ -541,13 +544,33 @@ impl<'s> Evaluator<'s> {
             .parent()
             .map(Path::to_path_buf)
             .unwrap_or_else(|| PathBuf::from("."));
-        let candidates = std::iter::once(here)
-            .chain(self.options.include_paths.iter().cloned())
-            .chain(self.options.library_paths.iter().map(|l| l.dir.clone()));
-        for dir in candidates {
+        let candidates = std::iter::once((here, false))
+            .chain(
+                self.options
+                    .include_paths
+                    .iter()
+                    .map(|d| (d.clone(), false)),
+            )
+            .chain(
+                self.options
+                    .library_paths
+                    .iter()
+                    .map(|l| (l.dir.clone(), true)),
+            );
+        for (dir, installed) in candidates {
             let p = dir.join(name);
             if p.is_file() {
-                self.check_allowed(&p, span)?;
+                // An installed include folder's own links are the installer's (Debian links
+                // POV-Ray's fonts there from /usr/share/fonts): trusted, so long as the name
+                // itself stays in the folder.
+                let link_in_library = installed
+                    && p.parent()
+                        .and_then(|d| std::fs::canonicalize(d).ok())
+                        .zip(std::fs::canonicalize(&dir).ok())
+                        .is_some_and(|(parent, dir)| parent == dir);
+                if !link_in_library {
+                    self.check_allowed(&p, span)?;
+                }
                 return Ok(Resolved::File(p));
             }
         }

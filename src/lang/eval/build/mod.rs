@@ -22,6 +22,7 @@ mod pigment;
 mod shape;
 mod sky;
 mod table;
+mod text;
 mod texture;
 mod transform;
 mod unsupported;

@@ -23,6 +23,8 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("disc", |ev, b| ev.primitive(b, disc)),
     ObjectEntry::new("triangle", |ev, b| ev.primitive(b, triangle)),
     ObjectEntry::new("smooth_triangle", |ev, b| ev.primitive(b, triangle)),
+    // Text reads a font: its reader is build/text.rs.
+    ObjectEntry::new("text", |ev, b| ev.text_block(b)),
     // A mesh reads its own block: its lists have a fast path of their own.
     ObjectEntry::new("mesh", |ev, b| {
         ev.count_object(b.span)?;

@@ -4,6 +4,7 @@
 mod common;
 
 use common::*;
+use glam::{DVec2, DVec3};
 use prism::{Input, LoadOptions, RenderOptions};
 
 /// A small deterministic generator (xorshift64*), so a failure reproduces.
@@ -260,4 +261,30 @@ fn a_loop_inside_an_unclosed_value_stops_at_the_depth_limit() {
         "{:?}",
         f.diagnostics.iter().map(|d| &d.message).collect::<Vec<_>>()
     );
+}
+
+/// A loop that lays texture after texture on one object: found by the fuzzer as a hang (input
+/// 298,844 of seed 12: `#while (1)` around an object's textures), because each layer copied all
+/// those below it. Laying one on top now costs the same however many lie below, so a hundred
+/// thousand load in a fraction of a second (they took hours).
+#[test]
+fn a_hundred_thousand_layered_textures_load() {
+    let text = "sphere { 0, 1\n  #declare I = 0;\n  #while (I < 100000)\n    \
+                texture { pigment { rgbt <I / 100000, 0, 0, 0.5> } }\n    \
+                #declare I = I + 1;\n  #end\n}\n";
+    let dir = root().join("tests/povray");
+    let input = Input::Text {
+        name: "layers.pov",
+        text,
+        dir: &dir,
+    };
+    let loaded = prism::load(input, &LoadOptions::default()).expect("the layers load");
+    let texture = loaded.scene.objects[0].texture.as_ref().expect("textured");
+    assert_eq!(texture.layers().count(), 100_000);
+    // The last written is the top; each layer's red says which it was.
+    let red = |t: &prism::scene::Texture| t.pigment.colour_at(DVec3::ZERO, DVec2::ZERO).rgb.x;
+    let reds: Vec<f64> = texture.layers().map(red).collect();
+    assert_eq!(reds[0], 0.99999);
+    assert_eq!(reds[99_999], 0.0);
+    assert!(reds.windows(2).all(|w| w[0] > w[1]), "layers out of order");
 }

@@ -173,8 +173,9 @@ pub struct Texture {
     /// `normal { }`: how the surface's shading normal tilts; None for the true normal.
     pub normal: Option<Arc<Normal>>,
     pub finish: Finish,
-    /// The layers under this one, top first (`texture { A } texture { B }` puts B over A: the
-    /// last written is the top).
+    /// The layers under this one, bottom first, so that laying another texture on top costs
+    /// the same however many there are (`texture { A } texture { B }` puts B over A: the last
+    /// written is the top). `layers()` gives them top first.
     pub below: Vec<Texture>,
     /// A patterned texture (`texture_map`, a list of textures after an index pattern, `average`,
     /// `tiles`): its pigment, normal and finish are unused, and it has no layers.
@@ -271,9 +272,10 @@ impl Texture {
         if self.map.is_some() || under.map.is_some() {
             return self;
         }
-        let rest = std::mem::take(&mut under.below);
-        self.below.push(under);
-        self.below.extend(rest);
+        let mut layers = std::mem::take(&mut under.below);
+        layers.push(under);
+        layers.append(&mut self.below);
+        self.below = layers;
         self
     }
 
@@ -287,7 +289,7 @@ impl Texture {
 
     /// The layers, top first.
     pub fn layers(&self) -> impl Iterator<Item = &Texture> {
-        std::iter::once(self).chain(self.below.iter())
+        std::iter::once(self).chain(self.below.iter().rev())
     }
 
     /// True if no light passes: some layer is opaque everywhere (every entry, for a patterned

@@ -327,7 +327,9 @@ impl Evaluator<'_> {
 /// Puts `top` over the texture in `slot`, or in it when it is empty.
 fn lay_over(slot: &mut Option<Arc<Texture>>, top: Texture) {
     let t = match slot.take() {
-        Some(under) => top.over((*under).clone()),
+        // Not a copy of the layers below where nothing else holds them: a loop may lay
+        // thousands of textures on one object.
+        Some(under) => top.over(Arc::try_unwrap(under).unwrap_or_else(|a| (*a).clone())),
         None => top,
     };
     *slot = Some(Arc::new(t));

@@ -1,7 +1,8 @@
 //! Every file of POV-Ray 3.7's include folder (Debian's `povray-includes`) loads when a scene of
 //! its own includes it after `colors.inc`: features Prism lacks in declarations the scene never
-//! uses are warnings, not errors. `shapes2.inc` uses `shapes.inc`'s shapes without including
-//! it (POV-Ray stops on it alone too), so it is included after `shapes.inc`.
+//! uses are warnings, not errors. `shapes2.inc` and `shapesq.inc` use `shapes.inc`'s shapes
+//! without including it (POV-Ray stops on them alone too), so they are included after
+//! `shapes.inc`.
 //!
 //! Skipped, saying so, where the include folder is not installed, unless `PRISM_REQUIRE_POVRAY`
 //! is set (as `.ci/run` sets it).
@@ -45,7 +46,7 @@ fn every_standard_include_file_loads() {
     let scratch = tempfile::tempdir().unwrap();
     let mut failures = Vec::new();
     for f in &files {
-        let before = if f == "shapes2.inc" {
+        let before = if f == "shapes2.inc" || f == "shapesq.inc" {
             "#include \"shapes.inc\"\n"
         } else {
             ""

@@ -149,6 +149,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("48_fog_caustics", "48_fog_caustics", 320, 240, Aa::Off),
     ("49_clipped_by", "49_clipped_by", 320, 240, Aa::Off),
     ("50_quadrics", "50_quadrics", 320, 240, Aa::Off),
+    ("52_polynomials", "52_polynomials", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

@@ -8,7 +8,9 @@ mod common;
 use common::*;
 use glam::{DVec2, DVec3};
 use prism::geometry::text::{Glyph, Segment};
-use prism::geometry::{BoxShape, Cone, Disc, Plane, Quadric, Shape, Sphere, Text, Torus, Triangle};
+use prism::geometry::{
+    BoxShape, Cone, Disc, Plane, Poly, Quadric, Shape, Sphere, Text, Torus, Triangle,
+};
 use prism::math::Ray;
 use prism::render::optics::{fresnel, refract};
 use prism::{Antialias, RenderOptions};
@@ -430,6 +432,7 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
         Shape::Plane(pl) => (pl.normal.dot(p) - pl.distance).abs(),
         // The sum over its gradient: the distance to first order.
         Shape::Quadric(q) => q.value(p).abs() / q.gradient(p).length().max(f64::MIN_POSITIVE),
+        Shape::Poly(q) => q.value(p).abs() / q.gradient(p).length().max(f64::MIN_POSITIVE),
         Shape::Box(b) => {
             // On one face and inside the others.
             let d = (p - b.min).abs().min((p - b.max).abs()).min_element();
@@ -547,7 +550,29 @@ fn shapes(k: f64) -> Vec<Shape> {
             .unwrap(),
         )),
         text_ring(k),
+        quartic_torus(k),
     ]
+}
+
+/// The torus (x² + y² + z² + (R² - r²))² - 4R²(x² + z²) as a quartic, R = 0.9k, r = 0.3k, in
+/// POV-Ray's order of terms (x⁴, x³y, ..., 1).
+fn quartic_torus(k: f64) -> Shape {
+    let (r2, s2) = ((0.9 * k).powi(2), (0.3 * k).powi(2));
+    let a = r2 - s2;
+    let mut c = [0.0; 35];
+    c[0] = 1.0; // x⁴
+    c[4] = 2.0; // x²y²
+    c[7] = 2.0; // x²z²
+    c[9] = 2.0 * a - 4.0 * r2; // x²
+    c[20] = 1.0; // y⁴
+    c[23] = 2.0; // y²z²
+    c[25] = 2.0 * a; // y²
+    c[30] = 1.0; // z⁴
+    c[32] = 2.0 * a - 4.0 * r2; // z²
+    c[34] = a * a;
+    Shape::Poly(std::sync::Arc::new(
+        Poly::new(4, &c).expect("35 coefficients"),
+    ))
 }
 
 proptest! {

@@ -9,6 +9,7 @@ pub mod disc;
 pub mod mesh;
 pub mod plane;
 pub mod poly;
+pub mod polynomial;
 pub mod quadric;
 pub mod sphere;
 pub mod text;
@@ -25,6 +26,7 @@ pub use boxes::BoxShape;
 pub use cylinder::Cone;
 pub use disc::Disc;
 pub use plane::Plane;
+pub use polynomial::Poly;
 pub use quadric::Quadric;
 pub use sphere::Sphere;
 pub use text::Text;
@@ -126,6 +128,8 @@ pub enum Shape {
     Mesh(std::sync::Arc<mesh::Mesh>),
     /// Shared, as a mesh is: a declared text may be used many times.
     Text(std::sync::Arc<Text>),
+    /// `poly`, `cubic`, `quartic`: shared, as its terms may be many.
+    Poly(std::sync::Arc<Poly>),
 }
 
 impl Shape {
@@ -159,6 +163,7 @@ impl Shape {
             Shape::Plane(p) => p.intersect(ray, tmin, tmax),
             Shape::Mesh(m) => m.intersect(ray, tmin, tmax).0,
             Shape::Text(t) => t.intersect(ray, tmin, tmax),
+            Shape::Poly(p) => p.intersect(ray, tmin, tmax),
             _ => self.crossings(ray).nearest(tmin, tmax),
         }
     }
@@ -176,6 +181,7 @@ impl Shape {
             Shape::Triangle(t) => t.crossings(ray),
             Shape::Mesh(m) => m.crossings(ray),
             Shape::Text(t) => t.crossings(ray),
+            Shape::Poly(p) => p.crossings(ray),
         }
     }
 
@@ -196,6 +202,7 @@ impl Shape {
             // Without an inside_vector a mesh has no inside, inverted or not.
             Shape::Mesh(m) => m.inside_vector.is_some() && m.inside(p) != inverse,
             Shape::Text(t) => t.inside(p) != inverse,
+            Shape::Poly(q) => q.inside(p) != inverse,
         }
     }
 
@@ -212,12 +219,14 @@ impl Shape {
             Shape::Triangle(t) => t.bounds(),
             Shape::Mesh(m) => m.bounds,
             Shape::Text(t) => t.bounds(),
+            Shape::Poly(p) => p.bounds(),
         }
     }
 
     /// The shapes' names, by `index`: what `--stats` counts tests under.
-    pub const NAMES: [&'static str; 10] = [
+    pub const NAMES: [&'static str; 11] = [
         "sphere", "plane", "box", "cone", "torus", "disc", "triangle", "mesh", "quadric", "text",
+        "poly",
     ];
 
     /// The shape's place in `NAMES`.
@@ -233,6 +242,7 @@ impl Shape {
             Shape::Mesh(_) => 7,
             Shape::Quadric(_) => 8,
             Shape::Text(_) => 9,
+            Shape::Poly(_) => 10,
         }
     }
 

@@ -165,6 +165,9 @@ impl Leaf {
             Shape::Text(t) => t.all(&local, f64::NEG_INFINITY, f64::INFINITY, &mut |h| {
                 out.push(self.to_world(h, scale, ray.dir));
             }),
+            Shape::Poly(p) => p.all(&local, &mut |h| {
+                out.push(self.to_world(h, scale, ray.dir));
+            }),
             shape => {
                 for h in shape.crossings(&local).iter() {
                     out.push(self.to_world(h, scale, ray.dir));
@@ -217,6 +220,17 @@ impl Part {
     ) -> Option<Hit> {
         match self {
             Part::Leaf(l) => l.nearest(ray, tmax, stats),
+            // A bound asks only whether the ray is in it, then the nearest of what it bounds.
+            Part::Csg(c) if c.op == CsgOp::Bound => {
+                let bound = &c.parts[1];
+                let in_bound = bound.inside(ray.origin)
+                    || bound.nearest(ray, f64::INFINITY, scratch, stats).is_some();
+                if in_bound {
+                    c.parts[0].nearest(ray, tmax, scratch, stats)
+                } else {
+                    None
+                }
+            }
             Part::Csg(c) => {
                 scratch.clear();
                 c.all(ray, scratch, stats);
@@ -252,6 +266,22 @@ impl Part {
 
 impl Csg {
     fn all(&self, ray: &Ray, out: &mut Vec<Hit>, stats: &mut Stats) {
+        if self.op == CsgOp::Bound {
+            // POV-Ray's `bounded_by`: the object is tested only along rays that meet its bound
+            // ahead or start inside it; then all of it is.
+            let bound = &self.parts[1];
+            let start = out.len();
+            let in_bound = bound.inside(ray.origin) || {
+                bound.all(ray, out, stats);
+                let ahead = out[start..].iter().any(|h| h.t > 0.0);
+                out.truncate(start);
+                ahead
+            };
+            if in_bound {
+                self.parts[0].all(ray, out, stats);
+            }
+            return;
+        }
         for (i, part) in self.parts.iter().enumerate() {
             // What clips a surface has none of its own.
             if self.op == CsgOp::Clip && i > 0 {
@@ -283,6 +313,7 @@ impl Csg {
     fn inside(&self, p: DVec3) -> bool {
         match self.op {
             CsgOp::Intersection | CsgOp::Clip => self.parts.iter().all(|c| c.inside(p)),
+            CsgOp::Bound => self.parts[0].inside(p),
             _ => self.parts.iter().any(|c| c.inside(p)),
         }
     }
@@ -304,6 +335,54 @@ mod tests {
             inverse,
             needs_uv: true,
         })
+    }
+
+    /// POV-Ray's `bounded_by`: a unit sphere bounded by a thin box across its middle is seen
+    /// along rays through the box, all of it (its crossings outside the box too), and not at
+    /// all along rays that miss the box.
+    #[test]
+    fn a_bound_passes_the_rays_through_it_and_only_those() {
+        let sphere = leaf(Shape::Sphere(Sphere::new(DVec3::ZERO, 1.0)), false);
+        let slab = leaf(
+            Shape::Box(BoxShape::new(
+                DVec3::new(-2.0, -0.1, -0.1),
+                DVec3::new(2.0, 0.1, 0.1),
+            )),
+            false,
+        );
+        let bounded = Part::Csg(Csg {
+            op: CsgOp::Bound,
+            parts: vec![sphere, slab],
+        });
+        let mut scratch = Vec::new();
+        let mut stats = Stats::default();
+        // Through the slab's middle at 45 degrees: it meets the sphere far above the slab, at
+        // y = 0.707.
+        let through = Ray::new(
+            DVec3::new(0.0, 2.0, -2.0),
+            DVec3::new(0.0, -1.0, 1.0).normalize(),
+        );
+        let near = bounded.nearest(&through, f64::INFINITY, &mut scratch, &mut stats);
+        assert!(
+            near.is_some_and(|h| (h.point.y - 0.5f64.sqrt()).abs() < 1e-9),
+            "{near:?}"
+        );
+        assert_eq!(ts(&bounded, &through).len(), 2);
+        // Above the slab, parallel to it: it would meet the sphere, but not the bound.
+        let above = Ray::new(DVec3::new(0.0, 0.5, -5.0), DVec3::Z);
+        assert!(
+            bounded
+                .nearest(&above, f64::INFINITY, &mut scratch, &mut stats)
+                .is_none()
+        );
+        assert!(ts(&bounded, &above).is_empty());
+        // From inside the bound, it is in it.
+        let inside = Ray::new(DVec3::new(1.5, 0.0, 0.0), -DVec3::X);
+        assert!(
+            bounded
+                .nearest(&inside, f64::INFINITY, &mut scratch, &mut stats)
+                .is_some()
+        );
     }
 
     fn ts(part: &Part, ray: &Ray) -> Vec<f64> {

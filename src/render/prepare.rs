@@ -11,6 +11,7 @@ use super::intersect::{Csg, Leaf, Part};
 use super::plan::Plan;
 use super::sampling::Antialias;
 use crate::accel::bvh::Bvh;
+use crate::geometry::Shape;
 use crate::math::Aabb;
 use crate::scene::fog::Fog;
 use crate::scene::sky::{Sky, background_seen};
@@ -74,6 +75,9 @@ struct Builder {
     material_ids: HashMap<*const Texture, u32>,
     interiors: Vec<Interior>,
     default_texture: Arc<Texture>,
+    /// The bounds (`bounded_by`) of the unions being laid out as separate primitives, with their
+    /// extents: each primitive inside is tested only along rays in every one of them.
+    bounds: Vec<(Part, Aabb)>,
 }
 
 impl Builder {
@@ -125,13 +129,35 @@ impl Builder {
         {
             let texture = inherited.under(obj);
             let interior = self.own_interior(obj, inherited_interior, flags.hollow);
+            // A bound around the union bounds each of its parts: whether a ray is in it does
+            // not depend on the part.
+            let bound = self.bound_part(obj);
+            let pushed = bound.is_some();
+            if let Some(b) = bound {
+                let extent = obj
+                    .bound
+                    .iter()
+                    .map(Object::bounds)
+                    .fold(Aabb::EMPTY, Aabb::union);
+                self.bounds.push((b, extent));
+            }
             for c in children {
                 self.add(c, texture, interior, flags);
             }
+            if pushed {
+                self.bounds.pop();
+            }
             return;
         }
-        let part = self.part(obj, inherited, inherited_interior, false, flags.hollow);
-        let bounds = obj.bounds();
+        let mut part = self.part(obj, inherited, inherited_interior, false, flags.hollow);
+        let mut bounds = obj.bounds();
+        for (b, extent) in self.bounds.iter().rev() {
+            part = Part::Csg(Csg {
+                op: CsgOp::Bound,
+                parts: vec![part, b.clone()],
+            });
+            bounds = bounds.intersect(*extent);
+        }
         let mut opaque = true;
         part.for_each_leaf(&mut |l| opaque &= self.materials[l.material as usize].opaque);
         self.prims.push(Prim {
@@ -148,6 +174,67 @@ impl Builder {
 
     /// An object as a part of solid geometry (or a primitive on its own).
     fn part(
+        &mut self,
+        obj: &Object,
+        inherited: Textures,
+        inherited_interior: Option<u32>,
+        flip: bool,
+        hollow: bool,
+    ) -> Part {
+        let part = self.unbounded_part(obj, inherited, inherited_interior, flip, hollow);
+        match self.bound_part(obj) {
+            Some(bound) => Part::Csg(Csg {
+                op: CsgOp::Bound,
+                parts: vec![part, bound],
+            }),
+            None => part,
+        }
+    }
+
+    /// The object's `bounded_by` as one part (a union of the bounding objects), or `None`
+    /// where it has none or it cannot matter: where everything the object has lies inside one
+    /// convex bounding shape, every ray that meets the object meets the bound or starts in it.
+    fn bound_part(&mut self, obj: &Object) -> Option<Part> {
+        if obj.bound.is_empty() {
+            return None;
+        }
+        let extent = obj.unbounded_bounds();
+        let convex_around = |b: &Object| {
+            let convex = matches!(
+                &b.geometry,
+                Geometry::Shape(Shape::Sphere(_) | Shape::Box(_))
+            ) && !b.flags.inverse
+                && b.clip.is_empty();
+            convex
+                && extent.min.is_finite()
+                && extent.max.is_finite()
+                && (0..8).all(|i| {
+                    let pick = |a: usize| {
+                        if i >> a & 1 == 0 {
+                            extent.min[a]
+                        } else {
+                            extent.max[a]
+                        }
+                    };
+                    b.inside(DVec3::new(pick(0), pick(1), pick(2)))
+                })
+        };
+        if obj.bound.iter().any(convex_around) {
+            return None;
+        }
+        let parts = obj
+            .bound
+            .iter()
+            .map(|b| self.part(b, Textures::default(), None, false, false))
+            .collect();
+        Some(Part::Csg(Csg {
+            op: CsgOp::Union,
+            parts,
+        }))
+    }
+
+    /// An object as a part, before what bounds it.
+    fn unbounded_part(
         &mut self,
         obj: &Object,
         inherited: Textures,
@@ -285,6 +372,7 @@ pub fn prepare(scene: &Scene, aa: &Antialias) -> Result<Prepared, PrepareError> 
         material_ids: HashMap::new(),
         interiors: Vec::new(),
         default_texture: Arc::new(Texture::default()),
+        bounds: Vec::new(),
     };
     for obj in &scene.objects {
         b.add(obj, Textures::default(), None, ObjectFlags::default());

@@ -22,6 +22,10 @@ pub enum CsgOp {
     /// `clipped_by` (prepared only): the first part's surface where it is inside every other
     /// part; the others add no surface of their own.
     Clip,
+    /// `bounded_by` (prepared only): the first part, along rays that meet the second (a union of
+    /// the bounding objects) or start inside it, as POV-Ray tests a bounded object; nothing
+    /// along the others.
+    Bound,
 }
 
 #[derive(Clone, Debug)]
@@ -54,6 +58,9 @@ pub struct Object {
     /// `clipped_by { }`: the surface shows only inside every one of these; the transforms
     /// written after the clipped_by move them with the object.
     pub clip: Vec<Object>,
+    /// `bounded_by { }`: the object is seen only along rays that meet one of these or start
+    /// inside one (POV-Ray's bound); moved like `clip`.
+    pub bound: Vec<Object>,
     pub flags: ObjectFlags,
     pub source: SourceRef,
     /// Light sources inside a union: they move with it, and join the scene's lights when the
@@ -73,6 +80,7 @@ impl Object {
             interior_texture: None,
             interior: None,
             clip: Vec::new(),
+            bound: Vec::new(),
             flags: ObjectFlags::default(),
             source,
             lights: Vec::new(),
@@ -98,7 +106,7 @@ impl Object {
                 c.transform(t);
             }
         }
-        for c in &mut self.clip {
+        for c in self.clip.iter_mut().chain(&mut self.bound) {
             c.transform(t);
         }
     }
@@ -116,6 +124,20 @@ impl Object {
     /// The world-space bounds (infinite for unbounded shapes, and for inverted objects: they
     /// are everything outside the shape).
     pub fn bounds(&self) -> Aabb {
+        let own = self.unbounded_bounds();
+        if self.bound.is_empty() {
+            return own;
+        }
+        let bound = self
+            .bound
+            .iter()
+            .map(Object::bounds)
+            .fold(Aabb::EMPTY, Aabb::union);
+        own.intersect(bound)
+    }
+
+    /// The bounds of what the object shows, before its `bounded_by`.
+    pub fn unbounded_bounds(&self) -> Aabb {
         let own = self.unclipped_bounds();
         self.clip
             .iter()
@@ -135,7 +157,7 @@ impl Object {
                 match op {
                     CsgOp::Union | CsgOp::Merge => it.fold(first, Aabb::union),
                     CsgOp::Intersection | CsgOp::Clip => it.fold(first, Aabb::intersect),
-                    CsgOp::Difference => first,
+                    CsgOp::Difference | CsgOp::Bound => first,
                 }
             }
         }
@@ -153,6 +175,7 @@ impl Object {
             Geometry::Csg(op, children) => match op {
                 CsgOp::Union | CsgOp::Merge => children.iter().any(|c| c.inside(p)),
                 CsgOp::Intersection | CsgOp::Clip => children.iter().all(|c| c.inside(p)),
+                CsgOp::Bound => children.first().is_some_and(|c| c.inside(p)),
                 CsgOp::Difference => {
                     children.first().is_some_and(|c| c.inside(p))
                         && !children[1..].iter().any(|c| c.inside(p))

@@ -816,11 +816,17 @@ impl Evaluator<'_> {
             if t.is_op(">") {
                 self.raw_advance();
                 let span = open.to(t.span);
-                // A `matrix` is written as a vector of 12; the evaluator limits others to 5.
-                if comps.len() > 64 {
+                // A `matrix` is written as a vector of 12 and a `poly`'s coefficients as one of
+                // up to 816 (order 15); the evaluator limits others to 5.
+                let most = crate::geometry::Poly::coefficient_count(
+                    crate::geometry::polynomial::MAX_ORDER,
+                );
+                if comps.len() > most {
                     return Err(Diagnostic::error(
                         Code::ParseVectorTooLong,
-                        "a vector has at most 5 components",
+                        format!(
+                            "a vector has at most 5 components ({most} for a poly's coefficients)"
+                        ),
                     )
                     .at(span, "this vector")
                     .help(

@@ -205,45 +205,20 @@ impl Evaluator<'_> {
                         }
                         "material" => self.material_block(b, obj)?,
                         "clipped_by" => {
-                            let clips = self.in_block(b, |ev| {
-                                let mut clips = Vec::new();
-                                while let Some(el) = ev.next()? {
-                                    match &el {
-                                        Element::Block(inner)
-                                            if is_object_keyword(inner.keyword.name) =>
-                                        {
-                                            if let ObjectOrLight::Object(o) =
-                                                ev.object_or_light(inner)?
-                                            {
-                                                clips.push(*o);
-                                            }
-                                        }
-                                        _ => {
-                                            return Err(ev.unexpected(
-                                                &el,
-                                                "clipped_by",
-                                                &["an object (sphere, box, plane, ...)"],
-                                            ));
-                                        }
-                                    }
-                                }
-                                Ok(clips)
-                            })?;
-                            obj.clip.extend(clips);
+                            // `clipped_by { bounded_by }`: clipped by what bounds it.
+                            let clips = self.bounding_objects(b, "clipped_by", "bounded_by")?;
+                            match clips {
+                                Some(c) => obj.clip.extend(c),
+                                None => obj.clip.extend(obj.bound.clone()),
+                            }
                         }
                         "bounded_by" => {
-                            // A bounding hint for POV-Ray's own intersection tests; Prism
-                            // builds its own bounds. The contents are read and dropped.
-                            self.in_block(b, |ev| {
-                                while let Some(el) = ev.next()? {
-                                    if let Element::Block(inner) = &el
-                                        && is_object_keyword(inner.keyword.name)
-                                    {
-                                        ev.object_or_light(inner)?;
-                                    }
-                                }
-                                Ok(())
-                            })?;
+                            // `bounded_by { clipped_by }`: bounded by what clips it.
+                            let bounds = self.bounding_objects(b, "bounded_by", "clipped_by")?;
+                            match bounds {
+                                Some(c) => obj.bound.extend(c),
+                                None => obj.bound.extend(obj.clip.clone()),
+                            }
                         }
                         _ if is_object_keyword(k) => {
                             let Geometry::Csg(_, children) = &mut obj.geometry else {
@@ -295,7 +270,12 @@ impl Evaluator<'_> {
                             self.optional_float(1.0).map(super::super::value::truthy)?;
                     }
                     "double_illuminate" => obj.flags.double_illuminate = true,
-                    "sturm" if matches!(block, "torus") => {}
+                    // The careful root finder is the only one.
+                    "sturm"
+                        if matches!(
+                            obj.geometry,
+                            Geometry::Shape(Shape::Torus(_) | Shape::Poly(_))
+                        ) => {}
                     "open" if matches!(obj.geometry, Geometry::Shape(Shape::Cone(_))) => {
                         if let Geometry::Shape(Shape::Cone(c)) = &mut obj.geometry {
                             c.open = true;
@@ -325,6 +305,42 @@ impl Evaluator<'_> {
 }
 
 /// Puts `top` over the texture in `slot`, or in it when it is empty.
+impl Evaluator<'_> {
+    /// The objects of a `clipped_by { }` or `bounded_by { }` block, or `None` for the block
+    /// that holds only the other keyword (`bounded_by { clipped_by }`).
+    fn bounding_objects(
+        &mut self,
+        b: &Block,
+        block: &'static str,
+        other: &'static str,
+    ) -> EResult<Option<Vec<Object>>> {
+        self.in_block(b, |ev| {
+            let mut objects = Vec::new();
+            let mut the_other = false;
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Block(inner) if is_object_keyword(inner.keyword.name) => {
+                        if let ObjectOrLight::Object(o) = ev.object_or_light(inner)? {
+                            objects.push(*o);
+                        }
+                    }
+                    Element::Keyword(k) if k.name == other && objects.is_empty() => {
+                        the_other = true;
+                    }
+                    _ => {
+                        return Err(ev.unexpected(
+                            &el,
+                            block,
+                            &["an object (sphere, box, plane, ...)", other],
+                        ));
+                    }
+                }
+            }
+            Ok((!the_other || !objects.is_empty()).then_some(objects))
+        })
+    }
+}
+
 fn lay_over(slot: &mut Option<Arc<Texture>>, top: Texture) {
     let t = match slot.take() {
         // Not a copy of the layers below where nothing else holds them: a loop may lay

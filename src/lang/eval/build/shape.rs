@@ -7,8 +7,9 @@ use super::super::{EResult, Evaluator};
 use super::object::{ObjectEntry, ObjectOrLight};
 use crate::diag::SourceRef;
 use crate::diag::{Code, Diagnostic};
-use crate::geometry::{BoxShape, Cone, Disc, Plane, Quadric, Shape, Sphere, Torus, Triangle};
-use crate::lang::ast::{Block, Element};
+use crate::geometry::polynomial;
+use crate::geometry::{BoxShape, Cone, Disc, Plane, Poly, Quadric, Shape, Sphere, Torus, Triangle};
+use crate::lang::ast::{Block, Element, Expr};
 use crate::scene::{CsgOp, Geometry, Object};
 
 /// The primitive shapes. `--stats` counts their tests by `Shape::NAMES` (a cylinder as a cone).
@@ -16,6 +17,9 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("sphere", |ev, b| ev.primitive(b, sphere)),
     ObjectEntry::new("plane", |ev, b| ev.primitive(b, plane)),
     ObjectEntry::new("quadric", |ev, b| ev.primitive(b, quadric)),
+    ObjectEntry::new("poly", |ev, b| ev.primitive(b, poly)),
+    ObjectEntry::new("cubic", |ev, b| ev.primitive(b, poly)),
+    ObjectEntry::new("quartic", |ev, b| ev.primitive(b, poly)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -90,6 +94,58 @@ fn quadric(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
         linear,
         constant,
     })))
+}
+
+/// `poly { order, <coefficients> }`, `cubic { <20 coefficients> }`, `quartic { <35> }`.
+fn poly(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let k = b.keyword.name;
+    let order = match k {
+        "cubic" => 3,
+        "quartic" => 4,
+        _ => {
+            let e = ev.expect_expr("the polynomial's order", "5")?;
+            let n = ev.float(&e, "the polynomial's order")?;
+            if !(2.0..=f64::from(polynomial::MAX_ORDER)).contains(&n) || n.fract() != 0.0 {
+                return Err(Diagnostic::error(
+                    Code::EvalDegenerateShape,
+                    format!(
+                        "a poly's order is a whole number from 2 to {}, found {n}",
+                        polynomial::MAX_ORDER
+                    ),
+                )
+                .at(e.span(), "this order"));
+            }
+            ev.skip_comma()?;
+            n as u32
+        }
+    };
+    let count = Poly::coefficient_count(order);
+    let e = ev.expect_expr(
+        "the polynomial's coefficients",
+        "<1, 0, 0, 0, 2, 0, 0, 2, 0, -104, ...>",
+    )?;
+    // Longer than any vector: read component by component, as `matrix` reads its 12.
+    let coefficients = match &*e {
+        Expr::Vector(comps, _) => comps
+            .iter()
+            .map(|c| ev.float(c, "a coefficient"))
+            .collect::<EResult<Vec<f64>>>()?,
+        _ => vec![ev.float(&e, "the polynomial's coefficients")?],
+    };
+    let poly = Poly::new(order, &coefficients).ok_or_else(|| {
+        Diagnostic::error(
+            Code::EvalDegenerateShape,
+            format!(
+                "a {k} of order {order} has {count} coefficients, found {}",
+                coefficients.len()
+            ),
+        )
+        .at(e.span(), format!("{} coefficients", coefficients.len()))
+        .help("POV-Ray orders them x⁴, x³y, x³z, x³, x²y², ... down to the constant")
+    })?;
+    // POV-Ray's `sturm` asks for the careful root finder Prism always uses.
+    ev.take_flag("sturm")?;
+    Ok(Geometry::Shape(Shape::Poly(std::sync::Arc::new(poly))))
 }
 
 fn box_shape(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {

@@ -142,7 +142,11 @@ impl<'a> Tracer<'a> {
 
     /// The colour seen through screen point (`sx`, `sy`).
     pub fn camera_ray(&mut self, sx: f64, sy: f64) -> DVec3 {
-        let ray = self.p.camera.ray(sx, sy);
+        // Where the projection traces no ray (outside a fisheye's circle) POV-Ray's pixel is
+        // black.
+        let Some(ray) = self.p.camera.ray(sx, sy) else {
+            return DVec3::ZERO;
+        };
         self.stats.camera_rays += 1;
         let inside = Interiors::from_slice(&self.p.camera_interiors);
         if !self.general {
@@ -658,7 +662,9 @@ impl Tracer<'_> {
     /// compares the planned tracer with on a scene that asks for nothing more. Not for images.
     pub fn camera_ray_baseline(&mut self, sx: f64, sy: f64) -> DVec3 {
         let p = self.p;
-        let ray = p.camera.ray(sx, sy);
+        let Some(ray) = p.camera.ray(sx, sy) else {
+            return DVec3::ZERO;
+        };
         self.stats.camera_rays += 1;
         let Some(hit) = self.closest(&ray, f64::INFINITY, RayKind::Camera) else {
             return p.background;

@@ -16,13 +16,27 @@ pub(super) const CAMERA: Table<CameraSpec> = Table {
     block: "camera",
     transforms: true,
     entries: &[
-        Entry::takes("perspective", |_, _, c| {
-            c.projection = Projection::Perspective;
-            Ok(())
+        Entry::takes("perspective", |_, _, c| set(c, Projection::Perspective)),
+        Entry::takes("orthographic", |_, _, c| set(c, Projection::Orthographic)),
+        Entry::takes("fisheye", |_, _, c| set(c, Projection::Fisheye)),
+        Entry::takes("ultra_wide_angle", |_, _, c| {
+            set(c, Projection::UltraWideAngle)
         }),
-        Entry::takes("orthographic", |_, _, c| {
-            c.projection = Projection::Orthographic;
-            Ok(())
+        Entry::takes("omnimax", |_, _, c| set(c, Projection::Omnimax)),
+        Entry::takes("panoramic", |_, _, c| set(c, Projection::Panoramic)),
+        Entry::takes("spherical", |_, _, c| set(c, Projection::Spherical)),
+        Entry::takes("cylinder", |ev, k, c| {
+            let kind = ev.expect_float("the cylinder camera's type, 1 to 4")?;
+            // POV-Ray truncates the type to an integer.
+            match kind.trunc() {
+                t @ 1.0..=4.0 => set(c, Projection::Cylinder(t as u8)),
+                _ => Err(Diagnostic::error(
+                    Code::EvalCamera,
+                    format!("there is no cylinder camera of type {kind}"),
+                )
+                .at(k.span, "this camera type")
+                .help("the cylinder cameras are types 1 to 4")),
+            }
         }),
         Entry::takes("location", |ev, _, c| {
             c.location = ev.expect_vector("the camera's location")?;
@@ -51,30 +65,18 @@ pub(super) const CAMERA: Table<CameraSpec> = Table {
             Ok(())
         }),
         Entry::takes("angle", |ev, _, c| {
-            let angle = ev.expect_float("the field of view in degrees")?;
-            // `angle H, V`: the spherical camera's vertical angle too.
-            if let Some(Element::Comma(_)) = ev.peek()? {
+            c.angle = Some(ev.expect_float("the field of view in degrees")?);
+            // `angle H, V` (the comma optional): the spherical camera's vertical angle too.
+            let comma = matches!(ev.peek()?, Some(Element::Comma(_)));
+            if comma {
                 ev.advance();
-                ev.expect_float("the vertical angle in degrees")?;
             }
-            // Another projection's angle (a fisheye's 360) means nothing to the perspective
-            // camera Prism renders instead; that projection is reported already.
-            if !c.other_projection {
-                c.angle = Some(angle);
+            if comma
+                || (c.projection == Projection::Spherical
+                    && matches!(ev.peek()?, Some(Element::Expr(_))))
+            {
+                c.v_angle = Some(ev.expect_float("the vertical angle in degrees")?);
             }
-            Ok(())
-        }),
-        // Reported, and the camera read on, so that check names every feature.
-        Entry::reported("fisheye", other_projection),
-        Entry::reported("ultra_wide_angle", other_projection),
-        Entry::reported("omnimax", other_projection),
-        Entry::reported("panoramic", other_projection),
-        Entry::reported("spherical", other_projection),
-        Entry::reported("cylinder", |ev, k, c| {
-            ev.report(unsupported(k).feature("cylinder camera"));
-            c.other_projection = true;
-            c.angle = None;
-            ev.expect_float("the cylinder camera's type")?;
             Ok(())
         }),
         Entry::reported("aperture", |ev, k, _| {
@@ -100,11 +102,8 @@ pub(super) const CAMERA: Table<CameraSpec> = Table {
     ],
 };
 
-/// A projection Prism does not have.
-fn other_projection(ev: &mut Evaluator<'_>, k: &Keyword, c: &mut CameraSpec) -> EResult<()> {
-    ev.report(unsupported(k).feature(format!("{} camera", k.name)));
-    c.other_projection = true;
-    c.angle = None;
+fn set(c: &mut CameraSpec, p: Projection) -> EResult<()> {
+    c.projection = p;
     Ok(())
 }
 

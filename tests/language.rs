@@ -929,6 +929,7 @@ fn light_modifiers_take_effect_in_any_order() {
         .unwrap()
         .scene
         .lights[0]
+            .clone()
     };
     let spot = light("spotlight point_at <1, 0, 0> radius 10 falloff 20 tightness 5");
     assert_eq!(
@@ -1098,4 +1099,28 @@ fn the_token_limit_ends_a_loop_that_does_too_much_on_each_pass() {
     assert_eq!(errors[0].code, "prism::limit::tokens");
     // The same scene within a limit that allows its 2.1 million tokens loads.
     assert!(load(3_000_000).is_ok());
+}
+
+#[test]
+fn looks_like_puts_a_shadowless_object_at_the_light() {
+    let scene = load_text(
+        "#declare L = light_source { <1, 0, 0> rgb 1 looks_like { sphere { 0, 0.5 } scale 2 } }\n\
+         light_source { L translate <3, 4, 5> }\n\
+         light_source { L translate <-3, 0, 0> }",
+        &root(),
+    )
+    .unwrap()
+    .scene;
+    assert_eq!(scene.lights.len(), 2);
+    assert!(scene.lights.iter().all(|l| l.looks_like.is_none()));
+    assert_eq!(scene.objects.len(), 2);
+    let centre = |i: usize| {
+        let b = scene.objects[i].bounds();
+        (b.min + b.max) * 0.5
+    };
+    assert!((centre(0) - glam::DVec3::new(5.0, 4.0, 5.0)).length() < 1e-9);
+    assert!((centre(1) - glam::DVec3::new(-1.0, 0.0, 0.0)).length() < 1e-9);
+    let b = scene.objects[0].bounds();
+    assert!(((b.max - b.min).x - 2.0).abs() < 1e-9, "moved to the light, then scaled: {b:?}");
+    assert!(scene.objects.iter().all(|o| o.flags.no_shadow));
 }

@@ -165,6 +165,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("59_cylinder3", "59_cylinder3", 320, 240, Aa::Off),
     ("60_cylinder4", "60_cylinder4", 320, 240, Aa::Off),
     ("61_spherical", "61_spherical", 320, 240, Aa::Off),
+    ("62_looks_like", "62_looks_like", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

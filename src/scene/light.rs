@@ -1,8 +1,12 @@
 //! Light sources: point lights (and the spot and area variants POV-Ray has).
 
+use std::sync::Arc;
+
 use glam::DVec3;
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+use super::object::Object;
+
+#[derive(Clone, Debug)]
 pub struct Light {
     pub position: DVec3,
     /// Linear colour; POV-Ray's default for a light without one is black.
@@ -14,6 +18,29 @@ pub struct Light {
     pub kind: LightKind,
     /// `area_light`: soft shadows from a grid of samples.
     pub area: Option<AreaLight>,
+    /// `looks_like { }`: the object that shows where the light is, moved with it; it joins the
+    /// scene's objects (casting no shadow) when the light is placed, and the light keeps none.
+    pub looks_like: Option<Arc<Object>>,
+}
+
+/// Two lights are equal when they light the same way and look like the same object (the same
+/// one, not an equal copy: objects have no equality of their own).
+impl PartialEq for Light {
+    fn eq(&self, o: &Self) -> bool {
+        let same_look = match (&self.looks_like, &o.looks_like) {
+            (None, None) => true,
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            _ => false,
+        };
+        self.position == o.position
+            && self.colour == o.colour
+            && self.shadowless == o.shadowless
+            && self.fade_distance == o.fade_distance
+            && self.fade_power == o.fade_power
+            && self.kind == o.kind
+            && self.area == o.area
+            && same_look
+    }
 }
 
 /// `area_light <a>, <b>, n1, n2 [adaptive N] [jitter] [circular] [orient]`: a rectangle of
@@ -63,6 +90,7 @@ impl Default for Light {
             fade_power: 0.0,
             kind: LightKind::Point,
             area: None,
+            looks_like: None,
         }
     }
 }
@@ -79,6 +107,9 @@ impl Light {
         if let Some(a) = &mut self.area {
             a.a = t.vector(a.a);
             a.b = t.vector(a.b);
+        }
+        if let Some(o) = &mut self.looks_like {
+            Arc::make_mut(o).transform(t);
         }
     }
 

@@ -111,12 +111,26 @@ impl Object {
         }
     }
 
-    /// Moves the lights of this object and its parts into `out`.
+    /// Moves the lights of this object and its parts into `out`. An object a light looks like
+    /// without a texture of its own takes the texture of the innermost part holding the light,
+    /// as POV-Ray's parts take their union's.
     pub fn take_lights(&mut self, out: &mut Vec<Light>) {
-        out.append(&mut self.lights);
+        self.take_lights_under(None, out);
+    }
+
+    fn take_lights_under(&mut self, outer: Option<&Arc<Texture>>, out: &mut Vec<Light>) {
+        let texture = self.texture.as_ref().or(outer);
+        for mut l in self.lights.drain(..) {
+            if let (Some(o), Some(t)) = (&mut l.looks_like, texture)
+                && o.texture.is_none()
+            {
+                Arc::make_mut(o).texture = Some(t.clone());
+            }
+            out.push(l);
+        }
         if let Geometry::Csg(_, children) = &mut self.geometry {
             for c in children {
-                c.take_lights(out);
+                c.take_lights_under(texture, out);
             }
         }
     }

@@ -1,17 +1,20 @@
 //! `light_source { ... }`: point, spot and parallel lights, area lights.
 
+use std::sync::Arc;
+
 use glam::DVec3;
 
 use super::super::expr::{colour_of, type_error};
 use super::super::value::Value;
 use super::super::{EResult, Evaluator};
+use super::object::{ObjectOrLight, is_object_keyword};
 use super::table::{Entry, Table};
 use super::unsupported::unsupported;
 use crate::diag::{Code, Diagnostic};
 use crate::geometry::transform::Transform;
 use crate::lang::ast::{Block, Element, Keyword};
-use crate::scene::Light;
 use crate::scene::light::{AreaLight, LightKind, MAX_AREA_SAMPLES, Spot};
+use crate::scene::{Light, Object};
 
 /// The light's keywords (and its transforms).
 pub(super) const LIGHT: Table<LightParts> = Table {
@@ -86,7 +89,6 @@ pub(super) const LIGHT: Table<LightParts> = Table {
         }),
         Entry::reported("media_interaction", media_setting),
         Entry::reported("media_attenuation", media_setting),
-        Entry::reported("looks_like", |_, k, _| Err(unsupported(k))),
         Entry::reported("projected_through", |_, k, _| Err(unsupported(k))),
         Entry::reported("photons", |_, k, _| Err(unsupported(k))),
     ],
@@ -178,7 +180,7 @@ impl Evaluator<'_> {
                 None => {
                     let first = ev.expect_expr("the light's position", "<10, 20, -10>")?;
                     match ev.eval(&first)? {
-                        Value::Light(l) => *l,
+                        Value::Light(l) => (*l).clone(),
                         other => {
                             let pos = match other {
                                 Value::Float(f) => DVec3::splat(f),
@@ -221,8 +223,20 @@ impl Evaluator<'_> {
                         let t = ev.transform_block(bb)?;
                         l.transform(&t);
                     }
+                    Element::Block(bb) if bb.keyword.name == "looks_like" => {
+                        if l.light.looks_like.is_some() {
+                            return Err(Diagnostic::error(
+                                Code::EvalUnexpectedKeyword,
+                                "a light_source takes one looks_like",
+                            )
+                            .at(bb.keyword.span, "a second looks_like")
+                            .help("put the shapes in one union inside a single looks_like"));
+                        }
+                        let o = ev.looks_like_block(bb, l.light.position)?;
+                        l.light.looks_like = Some(Arc::new(o));
+                    }
                     Element::Block(bb)
-                        if matches!(bb.keyword.name, "looks_like" | "photons" | "projected_through") =>
+                        if matches!(bb.keyword.name, "photons" | "projected_through") =>
                     {
                         ev.report(unsupported(&bb.keyword));
                     }
@@ -239,6 +253,54 @@ impl Evaluator<'_> {
                 }
             }
             Ok(l.finish())
+        })
+    }
+}
+
+impl Evaluator<'_> {
+    /// `looks_like { OBJECT [modifiers] }`: the object, moved to the light's position before
+    /// the modifiers written after it (as POV-Ray does), casting no shadow.
+    fn looks_like_block(&mut self, b: &Block, position: DVec3) -> EResult<Object> {
+        self.in_block(b, |ev| {
+            let mut o = match ev.next()? {
+                Some(Element::Block(inner)) if is_object_keyword(inner.keyword.name) => {
+                    match ev.object_or_light(&inner)? {
+                        ObjectOrLight::Object(o) => *o,
+                        ObjectOrLight::Light(_) => {
+                            return Err(Diagnostic::error(
+                                Code::EvalLightInShape,
+                                "a light_source cannot look like a light_source",
+                            )
+                            .at(inner.keyword.span, "a light here")
+                            .help("give looks_like an object, like sphere { 0, 0.2 }"));
+                        }
+                    }
+                }
+                Some(Element::Expr(e)) => match ev.eval(&e)? {
+                    Value::Object(o) => {
+                        ev.count_objects(o.primitive_count().max(1), b.span)?;
+                        (*o).clone()
+                    }
+                    other => {
+                        return Err(type_error("an object", &other, e.span())
+                            .help("looks_like takes an object, like looks_like { Lamp }"));
+                    }
+                },
+                Some(el) => return Err(ev.unexpected(&el, "looks_like", &["an object"])),
+                None => {
+                    return Err(
+                        Diagnostic::error(Code::EvalExpectedValue, "looks_like is empty")
+                            .at(b.span, "no object in it")
+                            .help(
+                                "give looks_like an object, like looks_like { sphere { 0, 0.2 } }",
+                            ),
+                    );
+                }
+            };
+            o.transform(&Transform::translate(position));
+            ev.object_modifiers(&mut o, "looks_like")?;
+            o.flags.no_shadow = true;
+            Ok(o)
         })
     }
 }

@@ -4,6 +4,7 @@
 //! of them. This file dispatches a statement or a block value to its builder.
 
 use std::rc::Rc;
+use std::sync::Arc;
 
 mod args;
 mod camera;
@@ -33,7 +34,7 @@ use super::value::Value;
 use super::{EResult, Evaluator};
 use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element, Keyword};
-use crate::scene::Interior;
+use crate::scene::{Interior, Light, Object};
 use object::{ObjectOrLight, is_object_keyword, object_entries};
 
 pub(super) use args::describe;
@@ -51,7 +52,7 @@ const STATEMENTS: &[(&str, Statement)] = &[
     }),
     ("light_source", |ev, b| {
         let l = ev.light_block(b, None)?;
-        ev.scene.lights.push(l);
+        ev.place_light(l);
         Ok(())
     }),
     ("background", |ev, b| {
@@ -76,6 +77,22 @@ const STATEMENTS: &[(&str, Statement)] = &[
 ];
 
 impl Evaluator<'_> {
+    /// Puts an object in the scene, with the default texture if it has none.
+    fn place_object(&mut self, mut o: Object) {
+        if o.texture.is_none() {
+            o.texture = self.defaults.texture.clone();
+        }
+        self.scene.objects.push(o);
+    }
+
+    /// Puts a light in the scene, and the object it looks like among the objects.
+    fn place_light(&mut self, mut l: Light) {
+        if let Some(o) = l.looks_like.take() {
+            self.place_object(Arc::unwrap_or_clone(o));
+        }
+        self.scene.lights.push(l);
+    }
+
     /// One top-level element of the scene.
     pub(super) fn statement(&mut self, el: Element) -> EResult<()> {
         match &el {
@@ -89,13 +106,14 @@ impl Evaluator<'_> {
                 }
                 match self.object_or_light(b)? {
                     ObjectOrLight::Object(mut o) => {
-                        o.take_lights(&mut self.scene.lights);
-                        if o.texture.is_none() {
-                            o.texture = self.defaults.texture.clone();
+                        let mut lights = Vec::new();
+                        o.take_lights(&mut lights);
+                        self.place_object(*o);
+                        for l in lights {
+                            self.place_light(l);
                         }
-                        self.scene.objects.push(*o);
                     }
-                    ObjectOrLight::Light(l) => self.scene.lights.push(l),
+                    ObjectOrLight::Light(l) => self.place_light(l),
                 }
                 Ok(())
             }

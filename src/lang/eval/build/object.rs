@@ -118,7 +118,7 @@ impl Evaluator<'_> {
                     Ok(ObjectOrLight::Object(Box::new(o)))
                 }
                 Value::Light(l) => {
-                    let l = ev.light_modifiers_from_object(*l)?;
+                    let l = ev.light_modifiers_from_object((*l).clone())?;
                     Ok(ObjectOrLight::Light(l))
                 }
                 other => Err(type_error("an object", &other, e.span())

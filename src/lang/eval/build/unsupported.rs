@@ -27,7 +27,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "subsurface",
     "scattering",
     "density",
-    "looks_like",
     "projected_through",
     "ovus",
     "lemon",

@@ -2,7 +2,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -62,30 +62,6 @@ impl BoxShape {
         LocalHit::new(t, point, normal, DVec2::ZERO, axis as u32)
     }
 
-    pub fn crossings(&self, ray: &Ray) -> Crossings {
-        let mut out = Crossings::default();
-        if let Some(((t0, a0), (t1, a1))) = self.slabs(ray) {
-            out.push(self.hit(ray, t0, a0, true));
-            out.push(self.hit(ray, t1, a1, false));
-        }
-        out
-    }
-
-    /// The faces count as inside (POV-Ray's rule), to within 1e-9 of the box's size so that a
-    /// face shared with another box (three rotated boxes cut to one prism) survives the rounding
-    /// of the transforms.
-    pub fn inside(&self, p: DVec3) -> bool {
-        let tol = 1e-9
-            * (self.max - self.min)
-                .max_element()
-                .max(self.max.abs().max(self.min.abs()).max_element());
-        p.cmpge(self.min - tol).all() && p.cmple(self.max + tol).all()
-    }
-
-    pub fn bounds(&self) -> Aabb {
-        Aabb::new(self.min, self.max)
-    }
-
     /// POV-Ray's uv on a box: the faces unfolded into a cross over the unit square, u in
     /// quarters and v in thirds: -x, +z, +x, -z across the middle band, +y above +z, -y below.
     pub fn uv(&self, p: DVec3, axis: usize, face_max: bool) -> DVec2 {
@@ -100,6 +76,37 @@ impl BoxShape {
             _ => ((1.0 + s.x) / 4.0, s.z / 3.0),
         };
         DVec2::new(u, v)
+    }
+}
+
+impl Primitive for BoxShape {
+    fn crossings(&self, ray: &Ray) -> Crossings {
+        let mut out = Crossings::default();
+        if let Some(((t0, a0), (t1, a1))) = self.slabs(ray) {
+            out.push(self.hit(ray, t0, a0, true));
+            out.push(self.hit(ray, t1, a1, false));
+        }
+        out
+    }
+
+    /// The faces count as inside (POV-Ray's rule), to within 1e-9 of the box's size so that a
+    /// face shared with another box (three rotated boxes cut to one prism) survives the rounding
+    /// of the transforms.
+    fn inside(&self, p: DVec3) -> bool {
+        let tol = 1e-9
+            * (self.max - self.min)
+                .max_element()
+                .max(self.max.abs().max(self.min.abs()).max_element());
+        p.cmpge(self.min - tol).all() && p.cmple(self.max + tol).all()
+    }
+
+    fn bounds(&self) -> Aabb {
+        Aabb::new(self.min, self.max)
+    }
+
+    fn surface_uv(&self, h: &LocalHit) -> Option<DVec2> {
+        let axis = (h.part as usize).min(2);
+        Some(self.uv(h.point, axis, h.normal[axis] > 0.0))
     }
 }
 

@@ -3,7 +3,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray, solve_quadratic};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,7 +48,15 @@ impl Cone {
         self.base_radius + (self.cap_radius - self.base_radius) * (s / self.length)
     }
 
-    pub fn crossings(&self, ray: &Ray) -> Crossings {
+    /// Two unit vectors perpendicular to the axis.
+    fn frame(&self) -> (DVec3, DVec3) {
+        let e1 = crate::math::any_perpendicular(self.axis);
+        (e1, self.axis.cross(e1))
+    }
+}
+
+impl Primitive for Cone {
+    fn crossings(&self, ray: &Ray) -> Crossings {
         let mut out = Crossings::default();
         let u = self.axis;
         let w = ray.origin - self.base;
@@ -104,15 +112,9 @@ impl Cone {
         out
     }
 
-    /// Two unit vectors perpendicular to the axis.
-    fn frame(&self) -> (DVec3, DVec3) {
-        let e1 = crate::math::any_perpendicular(self.axis);
-        (e1, self.axis.cross(e1))
-    }
-
     /// POV-Ray's solid even when `open`: a closed one shrunk by 1e-10 of its size (the surface
     /// is outside), an open one grown by as much.
-    pub fn inside(&self, p: DVec3) -> bool {
+    fn inside(&self, p: DVec3) -> bool {
         let eps = if self.open { 1e-10 } else { -1e-10 };
         let w = p - self.base;
         let s = w.dot(self.axis) / self.length;
@@ -129,7 +131,7 @@ impl Cone {
         radial <= r / scale + eps
     }
 
-    pub fn bounds(&self) -> Aabb {
+    fn bounds(&self) -> Aabb {
         // Each end is a disc: its box is the centre plus the radius times sqrt(1 - axis^2).
         let ext = |r: f64| (DVec3::ONE - self.axis * self.axis).max(DVec3::ZERO).sqrt() * r.abs();
         let a = Aabb::new(

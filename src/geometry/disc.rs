@@ -2,7 +2,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray, any_perpendicular};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,8 +24,10 @@ impl Disc {
             hole,
         })
     }
+}
 
-    pub fn crossings(&self, ray: &Ray) -> Crossings {
+impl Primitive for Disc {
+    fn crossings(&self, ray: &Ray) -> Crossings {
         let mut out = Crossings::default();
         let denom = self.normal.dot(ray.dir);
         if denom == 0.0 {
@@ -46,11 +48,11 @@ impl Disc {
 
     /// POV-Ray treats a disc's inside as the half-space behind its normal, like a plane's, the
     /// disc's own plane excluded; the hole does not count.
-    pub fn inside(&self, p: DVec3) -> bool {
+    fn inside(&self, p: DVec3) -> bool {
         (p - self.centre).dot(self.normal) < 0.0
     }
 
-    pub fn bounds(&self) -> Aabb {
+    fn bounds(&self) -> Aabb {
         let ext = (DVec3::ONE - self.normal * self.normal)
             .max(DVec3::ZERO)
             .sqrt()

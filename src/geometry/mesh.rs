@@ -10,7 +10,7 @@ use glam::{DVec2, DVec3, Vec3};
 
 use super::tri4::Tri4;
 use super::triangle::{Shear, intersect, smooth_normal};
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::accel::octree::Octree;
 use crate::accel::tri_bvh::TriBvh;
 use crate::math::{Aabb, Ray};
@@ -262,7 +262,7 @@ impl Mesh {
     }
 
     /// Every triangle the ray's line crosses (for solid geometry and inside tests).
-    pub fn all(&self, ray: &Ray, tmin: f64, mut f: impl FnMut(TriHit)) {
+    pub fn each_triangle(&self, ray: &Ray, tmin: f64, mut f: impl FnMut(TriHit)) {
         let shear = Shear::new(ray.dir);
         // The BVH clips at t >= 0; for the whole line, start from a point behind the mesh.
         let back = if tmin.is_finite() {
@@ -324,16 +324,27 @@ impl Mesh {
         hit
     }
 
-    pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> (Option<LocalHit>, u64) {
+    /// The nearest crossing, and how many triangles were tested to find it.
+    pub fn intersect_counting(&self, ray: &Ray, tmin: f64, tmax: f64) -> (Option<LocalHit>, u64) {
         let (h, tests) = self.nearest(ray, tmin, tmax);
         (h.map(|h| self.local_hit(ray, h)), tests)
     }
+}
+
+impl Primitive for Mesh {
+    fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
+        self.intersect_counting(ray, tmin, tmax).0
+    }
+
+    fn all(&self, ray: &Ray, f: &mut dyn FnMut(LocalHit)) {
+        self.each_triangle(ray, f64::NEG_INFINITY, |h| f(self.local_hit(ray, h)));
+    }
 
     /// The first four crossings along the whole line (solid geometry beyond that is rare;
-    /// `all` gives every one).
-    pub fn crossings(&self, ray: &Ray) -> Crossings {
+    /// `Primitive::all` gives every one).
+    fn crossings(&self, ray: &Ray) -> Crossings {
         let mut hits = Vec::new();
-        self.all(ray, f64::NEG_INFINITY, |h| hits.push(h));
+        self.each_triangle(ray, f64::NEG_INFINITY, |h| hits.push(h));
         hits.sort_by(|a, b| a.t.total_cmp(&b.t));
         let mut out = Crossings::default();
         for h in hits.into_iter().take(4) {
@@ -344,7 +355,7 @@ impl Mesh {
 
     /// Inside by POV-Ray's rule: with an `inside_vector`, an odd number of crossings along it;
     /// without one a mesh has no inside.
-    pub fn inside(&self, p: DVec3) -> bool {
+    fn inside(&self, p: DVec3) -> bool {
         let Some(v) = self.inside_vector else {
             return false;
         };
@@ -354,11 +365,25 @@ impl Mesh {
         // Count crossings at distinct distances: a ray through an edge shared by two
         // triangles crosses the surface once, though both report it.
         let mut ts = Vec::new();
-        self.all(&Ray::new(p, v), 0.0, |h| ts.push(h.t));
+        self.each_triangle(&Ray::new(p, v), 0.0, |h| ts.push(h.t));
         ts.sort_by(f64::total_cmp);
         let scale = self.bounds.extent().max_element().max(f64::MIN_POSITIVE);
         ts.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * scale);
         ts.len() % 2 == 1
+    }
+
+    /// Without an inside_vector a mesh has no inside, inverted or not.
+    fn inside_as(&self, p: DVec3, inverse: bool) -> bool {
+        self.inside_vector.is_some() && self.inside(p) != inverse
+    }
+
+    fn bounds(&self) -> Aabb {
+        self.bounds
+    }
+
+    /// Its uv vectors, interpolated (0, 0 where it has none).
+    fn surface_uv(&self, h: &LocalHit) -> Option<DVec2> {
+        Some(h.uv)
     }
 }
 

@@ -2,7 +2,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray, any_perpendicular};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -47,13 +47,15 @@ impl Plane {
             0,
         )
     }
+}
 
-    pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
+impl Primitive for Plane {
+    fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
         let t = self.crossing(ray)?;
         (t > tmin && t < tmax).then(|| self.hit_at(ray, t))
     }
 
-    pub fn crossings_all(&self, ray: &Ray) -> Crossings {
+    fn crossings(&self, ray: &Ray) -> Crossings {
         let mut out = Crossings::default();
         if let Some(t) = self.crossing(ray) {
             out.push(self.hit_at(ray, t));
@@ -62,11 +64,11 @@ impl Plane {
     }
 
     /// The side opposite the normal, the plane itself included (within 1e-10, as POV-Ray).
-    pub fn inside(&self, p: DVec3) -> bool {
+    fn inside(&self, p: DVec3) -> bool {
         self.normal.dot(p) - self.distance < 1e-10
     }
 
-    pub fn bounds(&self) -> Aabb {
+    fn bounds(&self) -> Aabb {
         Aabb::EVERYTHING
     }
 }

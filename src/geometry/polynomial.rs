@@ -12,7 +12,7 @@
 use glam::{DVec2, DVec3};
 
 use super::poly::roots_in;
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray};
 
 /// POV-Ray's inside tolerance for a polynomial surface.
@@ -235,20 +235,11 @@ impl Poly {
         let normal = self.gradient(point).try_normalize()?;
         Some(LocalHit::new(t, point, normal, DVec2::ZERO, 0))
     }
+}
 
-    /// The nearest crossing with `tmin < t < tmax`.
-    pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
-        let mut roots = Vec::new();
-        self.roots(ray, tmin, tmax, &mut roots);
-        roots
-            .into_iter()
-            .map(|t| self.polish(ray, t))
-            .filter(|&t| t > tmin && t < tmax)
-            .find_map(|t| self.hit_at(ray, t))
-    }
-
+impl Primitive for Poly {
     /// Calls `f` on every crossing along the ray's line.
-    pub fn all(&self, ray: &Ray, f: &mut impl FnMut(LocalHit)) {
+    fn all(&self, ray: &Ray, f: &mut dyn FnMut(LocalHit)) {
         let mut roots = Vec::new();
         self.roots(ray, f64::NEG_INFINITY, f64::INFINITY, &mut roots);
         for t in roots {
@@ -258,18 +249,29 @@ impl Poly {
         }
     }
 
+    /// The nearest crossing with `tmin < t < tmax`.
+    fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
+        let mut roots = Vec::new();
+        self.roots(ray, tmin, tmax, &mut roots);
+        roots
+            .into_iter()
+            .map(|t| self.polish(ray, t))
+            .filter(|&t| t > tmin && t < tmax)
+            .find_map(|t| self.hit_at(ray, t))
+    }
+
     /// Every crossing along the ray's line, nearest four.
-    pub fn crossings(&self, ray: &Ray) -> Crossings {
+    fn crossings(&self, ray: &Ray) -> Crossings {
         let mut out = Crossings::default();
         self.all(ray, &mut |h| out.push(h));
         out
     }
 
-    pub fn inside(&self, p: DVec3) -> bool {
+    fn inside(&self, p: DVec3) -> bool {
         self.value(p) < INSIDE_TOLERANCE
     }
 
-    pub fn bounds(&self) -> Aabb {
+    fn bounds(&self) -> Aabb {
         Aabb::EVERYTHING
     }
 }

@@ -4,7 +4,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray};
 
 /// POV-Ray's inside tolerance for a quadric.
@@ -89,9 +89,11 @@ impl Quadric {
         let normal = self.gradient(point).normalize_or(DVec3::X);
         LocalHit::new(t, point, normal, DVec2::ZERO, 0)
     }
+}
 
+impl Primitive for Quadric {
     /// Every crossing along the ray's line (one where the ray runs along a plane of it).
-    pub fn crossings(&self, ray: &Ray) -> Crossings {
+    fn crossings(&self, ray: &Ray) -> Crossings {
         let mut out = Crossings::default();
         if let Some((t0, t1)) = self.roots(ray) {
             out.push(self.hit_at(ray, t0));
@@ -102,11 +104,11 @@ impl Quadric {
         out
     }
 
-    pub fn inside(&self, p: DVec3) -> bool {
+    fn inside(&self, p: DVec3) -> bool {
         self.value(p) <= INSIDE_TOLERANCE
     }
 
-    pub fn bounds(&self) -> Aabb {
+    fn bounds(&self) -> Aabb {
         Aabb::EVERYTHING
     }
 }

@@ -2,7 +2,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -21,7 +21,7 @@ impl Sphere {
     /// The discriminant is formed from the ray's closest approach to the centre rather than from
     /// b^2 - 4ac (Haines et al., "Precision Improvements for Ray/Sphere Intersection", Ray Tracing
     /// Gems, 2019): a small sphere far from the ray origin keeps its digits.
-    pub fn crossings(&self, ray: &Ray) -> Option<(f64, f64)> {
+    pub fn roots(&self, ray: &Ray) -> Option<(f64, f64)> {
         let f = ray.origin - self.centre;
         let b = f.dot(ray.dir);
         let r2 = self.radius * self.radius;
@@ -50,33 +50,6 @@ impl Sphere {
         )
     }
 
-    pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
-        let (t0, t1) = self.crossings(ray)?;
-        let t = if t0 > tmin { t0 } else { t1 };
-        (t > tmin && t < tmax).then(|| self.hit_at(ray, t))
-    }
-
-    pub fn crossings_all(&self, ray: &Ray) -> Crossings {
-        let mut out = Crossings::default();
-        if let Some((t0, t1)) = self.crossings(ray) {
-            out.push(self.hit_at(ray, t0));
-            out.push(self.hit_at(ray, t1));
-        }
-        out
-    }
-
-    /// Strictly inside (or, inverted, strictly outside): the surface belongs to neither.
-    pub fn inside(&self, p: DVec3, inverse: bool) -> bool {
-        let d2 = (p - self.centre).length_squared();
-        let r2 = self.radius * self.radius;
-        if inverse { d2 > r2 } else { d2 < r2 }
-    }
-
-    pub fn bounds(&self) -> Aabb {
-        let r = DVec3::splat(self.radius.abs());
-        Aabb::new(self.centre - r, self.centre + r)
-    }
-
     /// POV-Ray's uv on a sphere, from the direction `n` out of its centre: u around the y axis
     /// from +x toward +z, v from the -y pole (0) to the +y pole (1).
     pub fn uv(&self, n: DVec3) -> DVec2 {
@@ -84,6 +57,43 @@ impl Sphere {
         let u = (phi / std::f64::consts::TAU).rem_euclid(1.0);
         let v = 0.5 + n.y.clamp(-1.0, 1.0).asin() / std::f64::consts::PI;
         DVec2::new(u, v)
+    }
+}
+
+impl Primitive for Sphere {
+    fn inside(&self, p: DVec3) -> bool {
+        self.inside_as(p, false)
+    }
+
+    fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
+        let (t0, t1) = self.roots(ray)?;
+        let t = if t0 > tmin { t0 } else { t1 };
+        (t > tmin && t < tmax).then(|| self.hit_at(ray, t))
+    }
+
+    fn crossings(&self, ray: &Ray) -> Crossings {
+        let mut out = Crossings::default();
+        if let Some((t0, t1)) = self.roots(ray) {
+            out.push(self.hit_at(ray, t0));
+            out.push(self.hit_at(ray, t1));
+        }
+        out
+    }
+
+    /// Strictly inside (or, inverted, strictly outside): the surface belongs to neither.
+    fn inside_as(&self, p: DVec3, inverse: bool) -> bool {
+        let d2 = (p - self.centre).length_squared();
+        let r2 = self.radius * self.radius;
+        if inverse { d2 > r2 } else { d2 < r2 }
+    }
+
+    fn bounds(&self) -> Aabb {
+        let r = DVec3::splat(self.radius.abs());
+        Aabb::new(self.centre - r, self.centre + r)
+    }
+
+    fn surface_uv(&self, h: &LocalHit) -> Option<DVec2> {
+        Some(self.uv(h.normal))
     }
 }
 
@@ -161,18 +171,16 @@ mod tests {
     fn the_surface_is_outside_the_sphere_and_its_inverse() {
         let s = Sphere::new(DVec3::ZERO, 1.0);
         let on = DVec3::new(1.0, 0.0, 0.0);
-        assert!(!s.inside(on, false));
-        assert!(!s.inside(on, true));
-        assert!(s.inside(DVec3::new(0.5, 0.0, 0.0), false));
-        assert!(s.inside(DVec3::new(1.5, 0.0, 0.0), true));
+        assert!(!s.inside_as(on, false));
+        assert!(!s.inside_as(on, true));
+        assert!(s.inside_as(DVec3::new(0.5, 0.0, 0.0), false));
+        assert!(s.inside_as(DVec3::new(1.5, 0.0, 0.0), true));
     }
 
     #[test]
     fn ray_along_a_diameter_hits_both_poles() {
         let s = Sphere::new(DVec3::ZERO, 1.0);
-        let (t0, t1) = s
-            .crossings(&ray(DVec3::new(0.0, -3.0, 0.0), DVec3::Y))
-            .unwrap();
+        let (t0, t1) = s.roots(&ray(DVec3::new(0.0, -3.0, 0.0), DVec3::Y)).unwrap();
         assert!((t0 - 2.0).abs() < 1e-15 && (t1 - 4.0).abs() < 1e-15);
     }
 

@@ -6,7 +6,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray};
 
 /// One piece of a contour: a straight line, or a quadratic Bézier curve from `a` through the
@@ -206,10 +206,6 @@ impl Text {
         }
     }
 
-    pub fn bounds(&self) -> Aabb {
-        self.bounds
-    }
-
     pub fn glyph_count(&self) -> usize {
         self.glyphs.len()
     }
@@ -224,42 +220,9 @@ impl Text {
         self.glyphs.iter().flat_map(|g| g.segments.iter())
     }
 
-    /// Inside the outline and between the caps (the caps count inside).
-    pub fn inside(&self, p: DVec3) -> bool {
-        self.solid
-            && p.z >= self.z0
-            && p.z <= self.z1
-            && self.glyphs.iter().any(|g| g.contains(p.truncate()))
-    }
-
-    /// The nearest crossing with `tmin < t < tmax`.
-    pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
-        let mut best: Option<LocalHit> = None;
-        let mut tmax = tmax;
-        self.all(ray, tmin, tmax, &mut |h| {
-            if h.t > tmin && h.t < tmax {
-                tmax = h.t;
-                best = Some(h);
-            }
-        });
-        best
-    }
-
-    /// Every crossing along the ray's line, nearest four.
-    pub fn crossings(&self, ray: &Ray) -> Crossings {
-        let mut hits = Vec::new();
-        self.all(ray, f64::NEG_INFINITY, f64::INFINITY, &mut |h| hits.push(h));
-        hits.sort_by(|a, b| a.t.total_cmp(&b.t));
-        let mut out = Crossings::default();
-        for h in hits.into_iter().take(4) {
-            out.push(h);
-        }
-        out
-    }
-
     /// Calls `f` on every crossing with `tmin < t < tmax` (in no order; `f` may be called with
     /// others outside that range too).
-    pub fn all(&self, ray: &Ray, tmin: f64, tmax: f64, f: &mut impl FnMut(LocalHit)) {
+    pub fn each_crossing(&self, ray: &Ray, tmin: f64, tmax: f64, f: &mut impl FnMut(LocalHit)) {
         let (o, d) = (ray.origin, ray.dir);
         // The slab of the caps, then each glyph's box.
         let (mut zt0, mut zt1) = if d.z != 0.0 {
@@ -335,6 +298,49 @@ impl Text {
                 }
             }
         }
+    }
+}
+
+impl Primitive for Text {
+    fn all(&self, ray: &Ray, f: &mut dyn FnMut(LocalHit)) {
+        self.each_crossing(ray, f64::NEG_INFINITY, f64::INFINITY, &mut |h| f(h));
+    }
+
+    /// The nearest crossing with `tmin < t < tmax`.
+    fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
+        let mut best: Option<LocalHit> = None;
+        let mut tmax = tmax;
+        self.each_crossing(ray, tmin, tmax, &mut |h| {
+            if h.t > tmin && h.t < tmax {
+                tmax = h.t;
+                best = Some(h);
+            }
+        });
+        best
+    }
+
+    /// Every crossing along the ray's line, nearest four.
+    fn crossings(&self, ray: &Ray) -> Crossings {
+        let mut hits = Vec::new();
+        self.each_crossing(ray, f64::NEG_INFINITY, f64::INFINITY, &mut |h| hits.push(h));
+        hits.sort_by(|a, b| a.t.total_cmp(&b.t));
+        let mut out = Crossings::default();
+        for h in hits.into_iter().take(4) {
+            out.push(h);
+        }
+        out
+    }
+
+    /// Inside the outline and between the caps (the caps count inside).
+    fn inside(&self, p: DVec3) -> bool {
+        self.solid
+            && p.z >= self.z0
+            && p.z <= self.z1
+            && self.glyphs.iter().any(|g| g.contains(p.truncate()))
+    }
+
+    fn bounds(&self) -> Aabb {
+        self.bounds
     }
 }
 
@@ -423,7 +429,7 @@ mod tests {
         // Along x at mid depth: in at x=0, out at 0.25, in at 0.75, out at 1.
         let ray = Ray::new(DVec3::new(-1.0, 0.5, 0.25), DVec3::X);
         let mut hits = Vec::new();
-        text.all(&ray, f64::NEG_INFINITY, f64::INFINITY, &mut |h| {
+        text.each_crossing(&ray, f64::NEG_INFINITY, f64::INFINITY, &mut |h| {
             hits.push(h)
         });
         hits.sort_by(|a, b| a.t.total_cmp(&b.t));

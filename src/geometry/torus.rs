@@ -8,7 +8,7 @@
 use glam::{DVec2, DVec3};
 
 use super::poly::roots_in;
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,7 +25,27 @@ impl Torus {
         }
     }
 
-    pub fn crossings(&self, ray: &Ray) -> Crossings {
+    /// POV-Ray's uv at surface point `p` with normal `n`: u around the y axis from -x toward
+    /// +z, v around the tube, 0.5 on the outer equator and 0.75 on top.
+    pub fn uv(&self, p: DVec3, n: DVec3) -> DVec2 {
+        // From the point of the ring the tube is around, not the surface point: on a spindle
+        // torus (minor > major) the surface point's side of the y axis can differ.
+        let c = p - n * self.minor;
+        let u = (c.z.atan2(-c.x) / std::f64::consts::TAU).rem_euclid(1.0);
+        let ring = DVec3::new(c.x, 0.0, c.z);
+        let rl = ring.length();
+        let out = if rl > 0.0 { ring / rl } else { DVec3::X };
+        let v = (n.y.atan2(n.dot(out)) / std::f64::consts::TAU + 0.5).rem_euclid(1.0);
+        DVec2::new(u, v)
+    }
+}
+
+impl Primitive for Torus {
+    fn surface_uv(&self, h: &LocalHit) -> Option<DVec2> {
+        Some(self.uv(h.point, h.normal))
+    }
+
+    fn crossings(&self, ray: &Ray) -> Crossings {
         let mut out = Crossings::default();
         let (big, small) = (self.major, self.minor);
         // Clip to the bounding sphere first.
@@ -79,28 +99,14 @@ impl Torus {
         out
     }
 
-    /// POV-Ray's uv at surface point `p` with normal `n`: u around the y axis from -x toward
-    /// +z, v around the tube, 0.5 on the outer equator and 0.75 on top.
-    pub fn uv(&self, p: DVec3, n: DVec3) -> DVec2 {
-        // From the point of the ring the tube is around, not the surface point: on a spindle
-        // torus (minor > major) the surface point's side of the y axis can differ.
-        let c = p - n * self.minor;
-        let u = (c.z.atan2(-c.x) / std::f64::consts::TAU).rem_euclid(1.0);
-        let ring = DVec3::new(c.x, 0.0, c.z);
-        let rl = ring.length();
-        let out = if rl > 0.0 { ring / rl } else { DVec3::X };
-        let v = (n.y.atan2(n.dot(out)) / std::f64::consts::TAU + 0.5).rem_euclid(1.0);
-        DVec2::new(u, v)
-    }
-
     /// The surface counts as inside (POV-Ray's rule), to within rounding.
-    pub fn inside(&self, p: DVec3) -> bool {
+    fn inside(&self, p: DVec3) -> bool {
         let q = (p.x * p.x + p.z * p.z).sqrt() - self.major;
         let r = self.minor * (1.0 + 1e-12);
         q * q + p.y * p.y <= r * r
     }
 
-    pub fn bounds(&self) -> Aabb {
+    fn bounds(&self) -> Aabb {
         let r = self.major + self.minor;
         Aabb::new(
             DVec3::new(-r, -self.minor, -r),

@@ -6,7 +6,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Crossings, LocalHit};
+use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray};
 
 /// The ray's shear, computed once per ray and reused for every triangle it meets.
@@ -131,8 +131,19 @@ impl Triangle {
             }
         }
     }
+}
 
-    pub fn crossings(&self, ray: &Ray) -> Crossings {
+impl Primitive for Triangle {
+    /// Flat: no inside, inverted or not.
+    fn inside(&self, _: DVec3) -> bool {
+        false
+    }
+
+    fn inside_as(&self, _: DVec3, _: bool) -> bool {
+        false
+    }
+
+    fn crossings(&self, ray: &Ray) -> Crossings {
         let mut out = Crossings::default();
         let shear = Shear::new(ray.dir);
         if let Some((t, bary)) = intersect(
@@ -154,7 +165,7 @@ impl Triangle {
         out
     }
 
-    pub fn bounds(&self) -> Aabb {
+    fn bounds(&self) -> Aabb {
         Aabb::from_points([self.a, self.b, self.c])
     }
 }

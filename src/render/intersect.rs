@@ -119,10 +119,10 @@ impl Leaf {
             prim: 0,
             uv: if !self.needs_uv {
                 glam::DVec2::ZERO
-            } else if self.shape.has_uv() {
-                self.shape.surface_uv(&h)
             } else {
-                glam::DVec2::new(point.x, point.y)
+                self.shape
+                    .surface_uv(&h)
+                    .unwrap_or(glam::DVec2::new(point.x, point.y))
             },
         }
     }
@@ -133,7 +133,7 @@ impl Leaf {
         let (local, scale) = self.local_ray(ray);
         let h = match &self.shape {
             Shape::Mesh(m) => {
-                let (h, tests) = m.intersect(&local, 0.0, tmax * scale);
+                let (h, tests) = m.intersect_counting(&local, 0.0, tmax * scale);
                 stats.triangle_tests += tests;
                 h
             }
@@ -157,23 +157,10 @@ impl Leaf {
     fn all(&self, ray: &Ray, out: &mut Vec<Hit>, stats: &mut Stats) {
         stats.count_test(&self.shape);
         let (local, scale) = self.local_ray(ray);
-        match &self.shape {
-            // Every crossing: a mesh in solid geometry may have many.
-            Shape::Mesh(m) => m.all(&local, f64::NEG_INFINITY, |h| {
-                out.push(self.to_world(m.local_hit(&local, h), scale, ray.dir));
-            }),
-            Shape::Text(t) => t.all(&local, f64::NEG_INFINITY, f64::INFINITY, &mut |h| {
-                out.push(self.to_world(h, scale, ray.dir));
-            }),
-            Shape::Poly(p) => p.all(&local, &mut |h| {
-                out.push(self.to_world(h, scale, ray.dir));
-            }),
-            shape => {
-                for h in shape.crossings(&local).iter() {
-                    out.push(self.to_world(h, scale, ray.dir));
-                }
-            }
-        }
+        // Every crossing: a mesh, a text or a polynomial in solid geometry may have many.
+        self.shape.all(&local, &mut |h| {
+            out.push(self.to_world(h, scale, ray.dir));
+        });
     }
 
     pub fn inside(&self, p: DVec3) -> bool {

@@ -10,7 +10,6 @@ use super::super::{EResult, Evaluator};
 use super::transform::transform_names;
 use super::unsupported::{UNSUPPORTED, unsupported};
 use crate::diag::{Code, Diagnostic};
-use crate::geometry::Shape;
 use crate::lang::ast::{Block, Element};
 use crate::scene::{Geometry, Light, Object, Texture};
 
@@ -270,19 +269,10 @@ impl Evaluator<'_> {
                             self.optional_float(1.0).map(super::super::value::truthy)?;
                     }
                     "double_illuminate" => obj.flags.double_illuminate = true,
-                    // The careful root finder is the only one.
-                    "sturm"
-                        if matches!(
-                            obj.geometry,
-                            Geometry::Shape(Shape::Torus(_) | Shape::Poly(_))
-                        ) => {}
-                    "open" if matches!(obj.geometry, Geometry::Shape(Shape::Cone(_))) => {
-                        if let Geometry::Shape(Shape::Cone(c)) = &mut obj.geometry {
-                            c.open = true;
+                    name if super::shape::is_shape_flag(name) => {
+                        if !super::shape::set_shape_flag(&mut obj.geometry, name) {
+                            return Err(self.unexpected(&el, block, &object_takes()));
                         }
-                    }
-                    "open" | "sturm" | "smooth" => {
-                        return Err(self.unexpected(&el, block, &object_takes()));
                     }
                     _ => match self.transform_modifier(k)? {
                         Some(t) => obj.transform(&t),

@@ -1,5 +1,6 @@
 //! The primitive shapes: each one entry of the object registry, with the reader of its
-//! arguments. A new shape is an entry here and its geometry in `geometry/`.
+//! arguments, and the flags it takes among its modifiers. A new shape is an entry here and its
+//! geometry in `geometry/` (a `Primitive`, listed in `geometry/shape.rs`).
 
 use glam::DVec3;
 
@@ -39,6 +40,39 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
         Ok(ObjectOrLight::Object(Box::new(ev.mesh2_block(b)?)))
     }),
 ];
+
+/// The words a shape takes among its modifiers (anywhere after its arguments, as POV-Ray
+/// reads them), each setting the flag on the shapes that have it: false for any other.
+type SetFlag = fn(&mut Shape) -> bool;
+
+/// See `set_shape_flag`.
+const SHAPE_FLAGS: &[(&str, SetFlag)] = &[
+    ("open", |s| match s {
+        Shape::Cone(c) => {
+            c.open = true;
+            true
+        }
+        _ => false,
+    }),
+    // The careful root finder is the only one.
+    ("sturm", |s| matches!(s, Shape::Torus(_) | Shape::Poly(_))),
+    // A smooth triangle or mesh says so before its modifiers; this is for the shapes that take
+    // it as a flag.
+    ("smooth", |_| false),
+];
+
+/// Whether `name` is a flag some shape takes.
+pub(super) fn is_shape_flag(name: &str) -> bool {
+    SHAPE_FLAGS.iter().any(|(k, _)| *k == name)
+}
+
+/// Sets the flag `name` on the object's shape: false where the shape does not take it.
+pub(super) fn set_shape_flag(geometry: &mut Geometry, name: &str) -> bool {
+    match geometry {
+        Geometry::Shape(s) => SHAPE_FLAGS.iter().any(|(k, set)| *k == name && set(s)),
+        _ => false,
+    }
+}
 
 /// Reads a shape's arguments, before its modifiers.
 type Arguments = fn(&mut Evaluator<'_>, &Block) -> EResult<Geometry>;

@@ -1,0 +1,173 @@
+//! What a primitive shape is: the `Primitive` operations, and `Shape`, the closed set of them.
+//!
+//! A new shape is its own file implementing `Primitive`, one line in the `shapes!` list below
+//! (its variant and the name `--stats` counts it under) and its reader in the language's
+//! registry (`lang/eval/build/shape.rs`). The list makes the enum, the names and every dispatch,
+//! so `match` still checks each shape has each operation and the per-ray path has no dynamic
+//! dispatch.
+
+use std::sync::Arc;
+
+use glam::{DVec2, DVec3};
+
+use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Quadric, Sphere, Text};
+use super::{Torus, Triangle, mesh::Mesh};
+use crate::math::{Aabb, Ray};
+
+/// A shape in its own space. Rays have unit direction.
+pub trait Primitive {
+    /// Every crossing along the whole line of the ray (any `t`), up to four.
+    fn crossings(&self, ray: &Ray) -> Crossings;
+
+    /// The nearest crossing with `tmin < t < tmax`.
+    fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
+        self.crossings(ray).nearest(tmin, tmax)
+    }
+
+    /// Every crossing along the whole line, however many (solid geometry needs them all).
+    fn all(&self, ray: &Ray, f: &mut dyn FnMut(LocalHit)) {
+        for h in self.crossings(ray).iter() {
+            f(h);
+        }
+    }
+
+    /// Whether `p` is inside, points on the surface counted as POV-Ray counts them for this
+    /// shape.
+    fn inside(&self, p: DVec3) -> bool;
+
+    /// Whether `p` is inside the shape, or inside its inverse: for most shapes the plain test
+    /// negated; a shape whose surface is outside both, or which has no inside, says so here.
+    fn inside_as(&self, p: DVec3, inverse: bool) -> bool {
+        self.inside(p) != inverse
+    }
+
+    /// Bounds in the shape's space; infinite for unbounded shapes.
+    fn bounds(&self) -> Aabb;
+
+    /// The surface coordinates of a hit (POV-Ray's `uv_mapping`), for shapes that have them.
+    fn surface_uv(&self, _hit: &LocalHit) -> Option<DVec2> {
+        None
+    }
+}
+
+macro_rules! shapes {
+    ($($(#[$doc:meta])* $variant:ident($ty:ty) $name:literal,)*) => {
+        /// The primitive shapes Prism knows.
+        #[derive(Clone, Debug, PartialEq)]
+        pub enum Shape {
+            $($(#[$doc])* $variant($ty),)*
+        }
+
+        /// The shapes' places in `Shape::NAMES`.
+        #[derive(Clone, Copy)]
+        enum Kind {
+            $($variant,)*
+        }
+
+        impl Shape {
+            /// The shapes' names, by `index`: what `--stats` counts tests under.
+            pub const NAMES: [&'static str; [$($name),*].len()] = [$($name),*];
+
+            /// The shape's place in `NAMES`.
+            pub fn index(&self) -> usize {
+                match self {
+                    $(Shape::$variant(_) => Kind::$variant as usize,)*
+                }
+            }
+
+            /// The nearest crossing with `tmin < t < tmax`.
+            pub fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
+                match self {
+                    $(Shape::$variant(s) => s.intersect(ray, tmin, tmax),)*
+                }
+            }
+
+            /// Up to four crossings along the whole line of the ray (any `t`).
+            pub fn crossings(&self, ray: &Ray) -> Crossings {
+                match self {
+                    $(Shape::$variant(s) => s.crossings(ray),)*
+                }
+            }
+
+            /// Every crossing along the whole line of the ray.
+            pub fn all(&self, ray: &Ray, f: &mut dyn FnMut(LocalHit)) {
+                match self {
+                    $(Shape::$variant(s) => s.all(ray, f),)*
+                }
+            }
+
+            /// Whether `p` is inside, with POV-Ray's rule for points on the surface per shape:
+            /// a box, a torus and a plane count them inside, a closed cylinder or cone and a
+            /// disc outside, and a sphere's surface is outside both the sphere and its inverse.
+            /// Flat shapes (triangles) have no inside, inverted or not.
+            pub fn inside(&self, p: DVec3, inverse: bool) -> bool {
+                match self {
+                    $(Shape::$variant(s) => s.inside_as(p, inverse),)*
+                }
+            }
+
+            /// Object-space bounds; infinite for unbounded shapes.
+            pub fn bounds(&self) -> Aabb {
+                match self {
+                    $(Shape::$variant(s) => s.bounds(),)*
+                }
+            }
+
+            /// The surface coordinates of a hit on this shape (in its own space) where it has
+            /// its own (POV-Ray's uv_mapping); on the others uv is the hit's x and y.
+            pub fn surface_uv(&self, h: &LocalHit) -> Option<DVec2> {
+                match self {
+                    $(Shape::$variant(s) => s.surface_uv(h),)*
+                }
+            }
+        }
+    };
+}
+
+shapes! {
+    Sphere(Sphere) "sphere",
+    Plane(Plane) "plane",
+    Box(BoxShape) "box",
+    Cone(Cone) "cone",
+    Torus(Torus) "torus",
+    Disc(Disc) "disc",
+    /// Boxed: a smooth triangle is the largest shape by far.
+    Triangle(Box<Triangle>) "triangle",
+    /// Shared: every object made from one mesh uses the same triangles and tree.
+    Mesh(Arc<Mesh>) "mesh",
+    Quadric(Quadric) "quadric",
+    /// Shared, as a mesh is: a declared text may be used many times.
+    Text(Arc<Text>) "text",
+    /// `poly`, `cubic`, `quartic`: shared, as its terms may be many.
+    Poly(Arc<Poly>) "poly",
+}
+
+impl Shape {
+    pub fn name(&self) -> &'static str {
+        Self::NAMES[self.index()]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_distinct_and_indexed_in_order() {
+        let shapes = [
+            Shape::Sphere(Sphere::new(DVec3::ZERO, 1.0)),
+            Shape::Box(BoxShape::new(DVec3::ZERO, DVec3::ONE)),
+            Shape::Quadric(Quadric {
+                square: DVec3::ONE,
+                mixed: DVec3::ZERO,
+                linear: DVec3::ZERO,
+                constant: -1.0,
+            }),
+        ];
+        let names: Vec<_> = shapes.iter().map(Shape::name).collect();
+        assert_eq!(names, ["sphere", "box", "quadric"]);
+        for (i, a) in Shape::NAMES.iter().enumerate() {
+            assert!(Shape::NAMES[i + 1..].iter().all(|b| a != b), "{a} twice");
+        }
+    }
+}

@@ -1121,6 +1121,9 @@ fn looks_like_puts_a_shadowless_object_at_the_light() {
     assert!((centre(0) - glam::DVec3::new(5.0, 4.0, 5.0)).length() < 1e-9);
     assert!((centre(1) - glam::DVec3::new(-1.0, 0.0, 0.0)).length() < 1e-9);
     let b = scene.objects[0].bounds();
-    assert!(((b.max - b.min).x - 2.0).abs() < 1e-9, "moved to the light, then scaled: {b:?}");
+    assert!(
+        ((b.max - b.min).x - 2.0).abs() < 1e-9,
+        "moved to the light, then scaled: {b:?}"
+    );
     assert!(scene.objects.iter().all(|o| o.flags.no_shadow));
 }

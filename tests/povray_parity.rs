@@ -166,6 +166,8 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("60_cylinder4", "60_cylinder4", 320, 240, Aa::Off),
     ("61_spherical", "61_spherical", 320, 240, Aa::Off),
     ("62_looks_like", "62_looks_like", 320, 240, Aa::Off),
+    ("63_prism", "63_prism", 320, 240, Aa::Off),
+    ("64_prism_splines", "64_prism_splines", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

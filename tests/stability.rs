@@ -7,9 +7,10 @@ mod common;
 
 use common::*;
 use glam::{DVec2, DVec3};
+use prism::geometry::prism::{Spline, Sweep};
 use prism::geometry::text::{Glyph, Segment};
 use prism::geometry::{
-    BoxShape, Cone, Disc, Plane, Poly, Quadric, Shape, Sphere, Text, Torus, Triangle,
+    BoxShape, Cone, Disc, Plane, Poly, Prism, Quadric, Shape, Sphere, Text, Torus, Triangle,
 };
 use prism::math::Ray;
 use prism::render::optics::{fresnel, refract};
@@ -76,6 +77,8 @@ sphere {{ <1.2, 1, 0.5>*K + S, K pigment {{ color rgb 0.3 }} finish {{ reflectio
 sphere {{ <0, 0.5, -1.5>*K + S, 0.5*K pigment {{ color rgbf <1, 1, 1, 0.9> }} interior {{ ior 1.5 }} }}
 box {{ <1.8, 0, -1.8>*K + S, <2.6, 0.8, -1>*K + S pigment {{ color rgb <0.2, 0.5, 0.9> }} }}
 torus {{ 0.5*K, 0.15*K rotate x*60 translate <-2.3, 0.6, -1.5>*K + S pigment {{ color rgb <0.9, 0.8, 0.1> }} }}
+prism {{ cubic_spline 0, 0.6, 7, <0.5, 0>, <0, 0.5>, <-0.5, 0>, <0, -0.4>, <0.5, 0>, <0, 0.5>, <-0.5, 0>
+  scale K translate <0.3, 0, -2.2>*K + S pigment {{ color rgb <0.3, 0.9, 0.4> }} }}
 ",
         shift.x, shift.y, shift.z
     )
@@ -474,6 +477,7 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
             };
             wall.min(cap)
         }
+        Shape::Prism(pr) => pr.residual(p),
         Shape::Triangle(_) | Shape::Mesh(_) => 0.0,
         Shape::Text(t) => {
             // On a cap's plane, or on a wall: within the caps and on one of the (straight)
@@ -551,7 +555,58 @@ fn shapes(k: f64) -> Vec<Shape> {
         )),
         text_ring(k),
         quartic_torus(k),
+        prism_of(Spline::Cubic, Sweep::Linear, k),
+        prism_of(Spline::Bezier, Sweep::Conic, k),
+        prism_of(Spline::Quadratic, Sweep::Linear, k),
     ]
+}
+
+/// A prism `k` across: a closed curve of the spline's kind with a hole in it (a smaller copy,
+/// turned), swept from -0.6k to 0.8k (a conic sweep from 0.2k, the curve `1/k` the size so
+/// that the shape is `k` across at the top).
+fn prism_of(spline: Spline, sweep: Sweep, k: f64) -> Shape {
+    let ring = |r: f64, turn: f64| -> Vec<DVec2> {
+        (0..6)
+            .map(|i| {
+                let a = turn + f64::from(i) * std::f64::consts::TAU / 6.0;
+                DVec2::new(a.cos(), a.sin()) * r * (1.0 + 0.2 * f64::from(i % 2))
+            })
+            .collect()
+    };
+    let curve = |r: f64, turn: f64| -> Vec<DVec2> {
+        let p = ring(r, turn);
+        match spline {
+            // Control point, the closed ring, (for cubic) the closing control point.
+            Spline::Quadratic => [&p[5..], &p[..], &p[..1]].concat(),
+            Spline::Cubic => [&p[5..], &p[..], &p[..2]].concat(),
+            Spline::Linear => [&p[..], &p[..1]].concat(),
+            Spline::Bezier => (0..6)
+                .flat_map(|i| {
+                    let (a, b) = (p[i], p[(i + 1) % 6]);
+                    let bulge = DVec2::new(-(b - a).y, (b - a).x) * 0.3;
+                    [
+                        a,
+                        a + (b - a) / 3.0 + bulge,
+                        a + (b - a) * 2.0 / 3.0 + bulge,
+                        b,
+                    ]
+                })
+                .collect(),
+        }
+    };
+    let size = match sweep {
+        Sweep::Linear => k,
+        Sweep::Conic => 1.0 / 0.8,
+    };
+    let mut points = curve(0.5 * size, 0.0);
+    points.extend(curve(0.2 * size, 0.4));
+    let (h0, h1) = match sweep {
+        Sweep::Linear => (-0.6 * k, 0.8 * k),
+        Sweep::Conic => (0.2 * k, 0.8 * k),
+    };
+    Shape::Prism(std::sync::Arc::new(
+        Prism::new(spline, sweep, h0, h1, &points).expect("a closed curve"),
+    ))
 }
 
 /// The torus (x² + y² + z² + (R² - r²))² - 4R²(x² + z²) as a quartic, R = 0.9k, r = 0.3k, in

@@ -15,12 +15,43 @@ fn eval(c: &[f64], t: f64) -> (f64, f64) {
     (v, mag * 8.0 * f64::EPSILON * c.len() as f64)
 }
 
-fn derivative(c: &[f64]) -> Vec<f64> {
-    c.iter()
-        .enumerate()
-        .skip(1)
-        .map(|(i, &k)| k * i as f64)
-        .collect()
+/// The most coefficients a polynomial here has (order 15, `poly`'s limit).
+const MAX_COEFFS: usize = 16;
+
+/// A few numbers on the stack: the solver runs per ray, and allocates nothing.
+struct Buf {
+    v: [f64; MAX_COEFFS + 2],
+    n: usize,
+}
+
+impl Buf {
+    fn new() -> Buf {
+        Buf {
+            v: [0.0; MAX_COEFFS + 2],
+            n: 0,
+        }
+    }
+
+    fn push(&mut self, t: f64) {
+        self.v[self.n] = t;
+        self.n += 1;
+    }
+
+    fn as_slice(&self) -> &[f64] {
+        &self.v[..self.n]
+    }
+
+    fn last(&self) -> Option<f64> {
+        self.as_slice().last().copied()
+    }
+}
+
+fn derivative(c: &[f64]) -> Buf {
+    let mut d = Buf::new();
+    for (i, &k) in c.iter().enumerate().skip(1) {
+        d.push(k * i as f64);
+    }
+    d
 }
 
 /// Drops leading zero coefficients (of the highest powers).
@@ -63,8 +94,34 @@ fn refine(c: &[f64], dc: &[f64], mut a: f64, mut b: f64, mut fa: f64) -> f64 {
     t
 }
 
-/// Appends the real roots of `c` (ascending coefficients) in `[lo, hi]`, ascending.
+/// Appends the real roots of `c` (ascending coefficients, at most 16) in `[lo, hi]`, ascending.
 pub fn roots_in(c: &[f64], lo: f64, hi: f64, out: &mut Vec<f64>) {
+    assert!(
+        c.len() <= MAX_COEFFS,
+        "a polynomial of order {}",
+        c.len() - 1
+    );
+    let mut roots = Buf::new();
+    roots_into(c, lo, hi, &mut roots);
+    out.extend_from_slice(roots.as_slice());
+}
+
+/// Calls `f` on each real root of `c` (at most 16 coefficients) in `[lo, hi]`, ascending,
+/// without allocating.
+pub fn each_root_in(c: &[f64], lo: f64, hi: f64, mut f: impl FnMut(f64)) {
+    assert!(
+        c.len() <= MAX_COEFFS,
+        "a polynomial of order {}",
+        c.len() - 1
+    );
+    let mut roots = Buf::new();
+    roots_into(c, lo, hi, &mut roots);
+    for &t in roots.as_slice() {
+        f(t);
+    }
+}
+
+fn roots_into(c: &[f64], lo: f64, hi: f64, out: &mut Buf) {
     let c = trim(c);
     match c.len() {
         0 | 1 => {}
@@ -77,7 +134,7 @@ pub fn roots_in(c: &[f64], lo: f64, hi: f64, out: &mut Vec<f64>) {
         3 => {
             if let Some((a, b)) = crate::math::solve_quadratic(c[2], c[1], c[0]) {
                 for t in [a, b] {
-                    if t >= lo && t <= hi && out.last() != Some(&t) {
+                    if t >= lo && t <= hi && out.last() != Some(t) {
                         out.push(t);
                     }
                 }
@@ -85,15 +142,21 @@ pub fn roots_in(c: &[f64], lo: f64, hi: f64, out: &mut Vec<f64>) {
         }
         _ => {
             let dc = derivative(c);
-            let mut crit = Vec::with_capacity(4);
-            roots_in(&dc, lo, hi, &mut crit);
-            let mut points = Vec::with_capacity(crit.len() + 2);
+            let dc = dc.as_slice();
+            let mut crit = Buf::new();
+            roots_into(dc, lo, hi, &mut crit);
+            let mut points = Buf::new();
             points.push(lo);
-            points.extend(crit.iter().copied().filter(|&t| t > lo && t < hi));
+            for &t in crit.as_slice() {
+                if t > lo && t < hi {
+                    points.push(t);
+                }
+            }
             points.push(hi);
-            let start = out.len();
-            let push = |t: f64, out: &mut Vec<f64>| {
-                if out.len() == start || (t - out[out.len() - 1]).abs() > 1e-12 * t.abs().max(1.0) {
+            let points = points.as_slice();
+            let start = out.n;
+            let push = |t: f64, out: &mut Buf| {
+                if out.n == start || (t - out.v[out.n - 1]).abs() > 1e-12 * t.abs().max(1.0) {
                     out.push(t);
                 }
             };
@@ -105,7 +168,7 @@ pub fn roots_in(c: &[f64], lo: f64, hi: f64, out: &mut Vec<f64>) {
                 let (a, b) = (w[0], w[1]);
                 let (fb, eb) = eval(c, b);
                 if fa.abs() > ea && fb.abs() > eb && (fa < 0.0) != (fb < 0.0) {
-                    push(refine(c, &dc, a, b, fa), out);
+                    push(refine(c, dc, a, b, fa), out);
                 } else if fb.abs() <= eb {
                     // A root at the piece's end: a crossing there, or a tangency at a
                     // critical point.

@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use glam::{DVec2, DVec3};
 
-use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Quadric, Sphere, Text};
+use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
 use super::{Torus, Triangle, mesh::Mesh};
 use crate::math::{Aabb, Ray};
 
@@ -140,6 +140,8 @@ shapes! {
     Text(Arc<Text>) "text",
     /// `poly`, `cubic`, `quartic`: shared, as its terms may be many.
     Poly(Arc<Poly>) "poly",
+    /// Shared, as its curve may be long.
+    Prism(Arc<Prism>) "prism",
 }
 
 impl Shape {

@@ -7,7 +7,7 @@ use std::ops::AddAssign;
 use crate::geometry::Shape;
 
 /// The shapes counted separately, in the order of `Stats::tests`.
-pub const SHAPE_NAMES: [&str; 11] = Shape::NAMES;
+pub const SHAPE_NAMES: [&str; Shape::NAMES.len()] = Shape::NAMES;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {

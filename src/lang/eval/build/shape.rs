@@ -9,7 +9,10 @@ use super::object::{ObjectEntry, ObjectOrLight};
 use crate::diag::SourceRef;
 use crate::diag::{Code, Diagnostic};
 use crate::geometry::polynomial;
-use crate::geometry::{BoxShape, Cone, Disc, Plane, Poly, Quadric, Shape, Sphere, Torus, Triangle};
+use crate::geometry::prism::{Spline, Sweep};
+use crate::geometry::{
+    BoxShape, Cone, Disc, Plane, Poly, Prism, Quadric, Shape, Sphere, Torus, Triangle,
+};
 use crate::lang::ast::{Block, Element, Expr};
 use crate::scene::{CsgOp, Geometry, Object};
 
@@ -21,6 +24,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("poly", |ev, b| ev.primitive(b, poly)),
     ObjectEntry::new("cubic", |ev, b| ev.primitive(b, poly)),
     ObjectEntry::new("quartic", |ev, b| ev.primitive(b, poly)),
+    ObjectEntry::new("prism", |ev, b| ev.primitive(b, prism)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -52,10 +56,16 @@ const SHAPE_FLAGS: &[(&str, SetFlag)] = &[
             c.open = true;
             true
         }
+        Shape::Prism(p) => {
+            std::sync::Arc::make_mut(p).open = true;
+            true
+        }
         _ => false,
     }),
     // The careful root finder is the only one.
-    ("sturm", |s| matches!(s, Shape::Torus(_) | Shape::Poly(_))),
+    ("sturm", |s| {
+        matches!(s, Shape::Torus(_) | Shape::Poly(_) | Shape::Prism(_))
+    }),
     // A smooth triangle or mesh says so before its modifiers; this is for the shapes that take
     // it as a flag.
     ("smooth", |_| false),
@@ -180,6 +190,79 @@ fn poly(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
     // POV-Ray's `sturm` asks for the careful root finder Prism always uses.
     ev.take_flag("sturm")?;
     Ok(Geometry::Shape(Shape::Poly(std::sync::Arc::new(poly))))
+}
+
+/// `prism { [spline] [sweep] h1, h2, n, <x, z>, ... }`.
+fn prism(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let mut spline = Spline::Linear;
+    let mut sweep = Sweep::Linear;
+    loop {
+        let found = [
+            ("linear_spline", Some(Spline::Linear), None),
+            ("quadratic_spline", Some(Spline::Quadratic), None),
+            ("cubic_spline", Some(Spline::Cubic), None),
+            ("bezier_spline", Some(Spline::Bezier), None),
+            ("linear_sweep", None, Some(Sweep::Linear)),
+            ("conic_sweep", None, Some(Sweep::Conic)),
+        ]
+        .into_iter()
+        .find(|(k, ..)| matches!(ev.peek(), Ok(Some(Element::Keyword(w))) if w.name == *k));
+        let Some((k, sp, sw)) = found else { break };
+        ev.take_flag(k)?;
+        spline = sp.unwrap_or(spline);
+        sweep = sw.unwrap_or(sweep);
+    }
+    let h1 = ev.expect_float("the prism's first height")?;
+    ev.skip_comma()?;
+    let h2 = ev.expect_float("the prism's second height")?;
+    ev.skip_comma()?;
+    let e = ev.expect_expr("the number of points", "5")?;
+    let n = ev.float(&e, "the number of points")?;
+    let min = spline.min_points();
+    let name = match spline {
+        Spline::Linear => "linear_spline",
+        Spline::Quadratic => "quadratic_spline",
+        Spline::Cubic => "cubic_spline",
+        Spline::Bezier => "bezier_spline",
+    };
+    let whole = n.fract() == 0.0 && n >= min as f64 && n <= 1e7;
+    if !whole || (spline == Spline::Bezier && n % 4.0 != 0.0) {
+        let want = if spline == Spline::Bezier {
+            "a multiple of 4 points (each piece its own 4)".to_string()
+        } else {
+            format!("at least {min} points")
+        };
+        return Err(Diagnostic::error(
+            Code::EvalDegenerateShape,
+            format!("a {name} prism takes {want}, found {n}"),
+        )
+        .at(e.span(), "this number of points")
+        .help(match spline {
+            Spline::Linear => "a linear_spline prism is a closed polygon: three points or more",
+            Spline::Quadratic => {
+                "a quadratic_spline curve is a control point, then its points, the first again"
+            }
+            Spline::Cubic => {
+                "a cubic_spline curve is a control point, its points, the first again, a control point"
+            }
+            Spline::Bezier => "each bezier_spline piece is 4 points: end, control, control, end",
+        }));
+    }
+    let mut points = Vec::with_capacity(n as usize);
+    for _ in 0..n as usize {
+        ev.skip_comma()?;
+        let p = ev.expect_vector("a point of the prism's curve, <x, z>")?;
+        points.push(glam::DVec2::new(p.x, p.y));
+    }
+    let prism = Prism::new(spline, sweep, h1, h2, &points).ok_or_else(|| {
+        Diagnostic::error(
+            Code::EvalDegenerateShape,
+            format!("the prism's {} points make no curve", points.len()),
+        )
+        .at(b.keyword.span, "this prism")
+        .help("close each curve by giving its first point again")
+    })?;
+    Ok(Geometry::Shape(Shape::Prism(std::sync::Arc::new(prism))))
 }
 
 fn box_shape(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {

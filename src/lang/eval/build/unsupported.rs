@@ -14,7 +14,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "blob",
     "lathe",
     "sor",
-    "prism",
     "superellipsoid",
     "julia_fractal",
     "bicubic_patch",

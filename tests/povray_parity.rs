@@ -168,6 +168,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("62_looks_like", "62_looks_like", 320, 240, Aa::Off),
     ("63_prism", "63_prism", 320, 240, Aa::Off),
     ("64_prism_splines", "64_prism_splines", 320, 240, Aa::Off),
+    ("65_lathe", "65_lathe", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

@@ -10,7 +10,7 @@ use glam::{DVec2, DVec3};
 use prism::geometry::prism::{Spline, Sweep};
 use prism::geometry::text::{Glyph, Segment};
 use prism::geometry::{
-    BoxShape, Cone, Disc, Plane, Poly, Prism, Quadric, Shape, Sphere, Text, Torus, Triangle,
+    BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Text, Torus, Triangle,
 };
 use prism::math::Ray;
 use prism::render::optics::{fresnel, refract};
@@ -77,6 +77,8 @@ sphere {{ <1.2, 1, 0.5>*K + S, K pigment {{ color rgb 0.3 }} finish {{ reflectio
 sphere {{ <0, 0.5, -1.5>*K + S, 0.5*K pigment {{ color rgbf <1, 1, 1, 0.9> }} interior {{ ior 1.5 }} }}
 box {{ <1.8, 0, -1.8>*K + S, <2.6, 0.8, -1>*K + S pigment {{ color rgb <0.2, 0.5, 0.9> }} }}
 torus {{ 0.5*K, 0.15*K rotate x*60 translate <-2.3, 0.6, -1.5>*K + S pigment {{ color rgb <0.9, 0.8, 0.1> }} }}
+lathe {{ cubic_spline 6, <0, -0.2>, <0.2, 0>, <0.35, 0.3>, <0.15, 0.6>, <0.25, 0.9>, <0, 1>
+  scale K translate <-0.6, 0, -2.4>*K + S pigment {{ color rgb <0.9, 0.5, 0.9> }} }}
 prism {{ cubic_spline 0, 0.6, 7, <0.5, 0>, <0, 0.5>, <-0.5, 0>, <0, -0.4>, <0.5, 0>, <0, 0.5>, <-0.5, 0>
   scale K translate <0.3, 0, -2.2>*K + S pigment {{ color rgb <0.3, 0.9, 0.4> }} }}
 ",
@@ -478,6 +480,7 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
             wall.min(cap)
         }
         Shape::Prism(pr) => pr.residual(p),
+        Shape::Lathe(l) => l.residual(p),
         Shape::Triangle(_) | Shape::Mesh(_) => 0.0,
         Shape::Text(t) => {
             // On a cap's plane, or on a wall: within the caps and on one of the (straight)
@@ -558,6 +561,9 @@ fn shapes(k: f64) -> Vec<Shape> {
         prism_of(Spline::Cubic, Sweep::Linear, k),
         prism_of(Spline::Bezier, Sweep::Conic, k),
         prism_of(Spline::Quadratic, Sweep::Linear, k),
+        lathe_of(Spline::Cubic, k),
+        lathe_of(Spline::Bezier, k),
+        lathe_of(Spline::Linear, k),
     ]
 }
 
@@ -606,6 +612,35 @@ fn prism_of(spline: Spline, sweep: Sweep, k: f64) -> Shape {
     };
     Shape::Prism(std::sync::Arc::new(
         Prism::new(spline, sweep, h0, h1, &points).expect("a closed curve"),
+    ))
+}
+
+/// A vase-like lathe `k` high: a profile of the spline's kind from the axis out and back.
+fn lathe_of(spline: Spline, k: f64) -> Shape {
+    let v = |r: f64, y: f64| DVec2::new(r, y) * k;
+    let points = match spline {
+        Spline::Bezier => vec![
+            v(0.0, -0.5),
+            v(0.6, -0.5),
+            v(0.7, 0.0),
+            v(0.3, 0.2),
+            v(0.3, 0.2),
+            v(0.1, 0.3),
+            v(0.5, 0.5),
+            v(0.0, 0.5),
+        ],
+        _ => vec![
+            v(0.0, -0.7),
+            v(0.05, -0.5),
+            v(0.6, -0.4),
+            v(0.3, 0.0),
+            v(0.45, 0.4),
+            v(0.02, 0.5),
+            v(0.0, 0.7),
+        ],
+    };
+    Shape::Lathe(std::sync::Arc::new(
+        Lathe::new(spline, &points).expect("a curve"),
     ))
 }
 

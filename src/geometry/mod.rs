@@ -4,8 +4,10 @@
 //! Rays given to shapes have unit direction; callers in other spaces convert `t`.
 
 pub mod boxes;
+pub mod curve;
 pub mod cylinder;
 pub mod disc;
+pub mod lathe;
 pub mod mesh;
 pub mod plane;
 pub mod poly;
@@ -25,6 +27,7 @@ use glam::{DVec2, DVec3};
 pub use boxes::BoxShape;
 pub use cylinder::Cone;
 pub use disc::Disc;
+pub use lathe::Lathe;
 pub use plane::Plane;
 pub use polynomial::Poly;
 pub use prism::Prism;

@@ -11,7 +11,7 @@ use std::sync::Arc;
 use glam::{DVec2, DVec3};
 
 use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
-use super::{Torus, Triangle, mesh::Mesh};
+use super::{Lathe, Torus, Triangle, mesh::Mesh};
 use crate::math::{Aabb, Ray};
 
 /// A shape in its own space. Rays have unit direction.
@@ -142,6 +142,8 @@ shapes! {
     Poly(Arc<Poly>) "poly",
     /// Shared, as its curve may be long.
     Prism(Arc<Prism>) "prism",
+    /// Shared, as a prism is.
+    Lathe(Arc<Lathe>) "lathe",
 }
 
 impl Shape {

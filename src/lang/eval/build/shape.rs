@@ -11,7 +11,7 @@ use crate::diag::{Code, Diagnostic};
 use crate::geometry::polynomial;
 use crate::geometry::prism::{Spline, Sweep};
 use crate::geometry::{
-    BoxShape, Cone, Disc, Plane, Poly, Prism, Quadric, Shape, Sphere, Torus, Triangle,
+    BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Torus, Triangle,
 };
 use crate::lang::ast::{Block, Element, Expr};
 use crate::scene::{CsgOp, Geometry, Object};
@@ -25,6 +25,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("cubic", |ev, b| ev.primitive(b, poly)),
     ObjectEntry::new("quartic", |ev, b| ev.primitive(b, poly)),
     ObjectEntry::new("prism", |ev, b| ev.primitive(b, prism)),
+    ObjectEntry::new("lathe", |ev, b| ev.primitive(b, lathe)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -64,7 +65,10 @@ const SHAPE_FLAGS: &[(&str, SetFlag)] = &[
     }),
     // The careful root finder is the only one.
     ("sturm", |s| {
-        matches!(s, Shape::Torus(_) | Shape::Poly(_) | Shape::Prism(_))
+        matches!(
+            s,
+            Shape::Torus(_) | Shape::Poly(_) | Shape::Prism(_) | Shape::Lathe(_)
+        )
     }),
     // A smooth triangle or mesh says so before its modifiers; this is for the shapes that take
     // it as a flag.
@@ -192,8 +196,9 @@ fn poly(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
     Ok(Geometry::Shape(Shape::Poly(std::sync::Arc::new(poly))))
 }
 
-/// `prism { [spline] [sweep] h1, h2, n, <x, z>, ... }`.
-fn prism(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+/// The spline (and, for a prism, sweep) keywords before a prism's or a lathe's numbers, in any
+/// order.
+fn spline_and_sweep(ev: &mut Evaluator<'_>, sweeps: bool) -> EResult<(Spline, Sweep)> {
     let mut spline = Spline::Linear;
     let mut sweep = Sweep::Linear;
     loop {
@@ -206,12 +211,85 @@ fn prism(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
             ("conic_sweep", None, Some(Sweep::Conic)),
         ]
         .into_iter()
+        .filter(|(_, _, sw)| sweeps || sw.is_none())
         .find(|(k, ..)| matches!(ev.peek(), Ok(Some(Element::Keyword(w))) if w.name == *k));
-        let Some((k, sp, sw)) = found else { break };
+        let Some((k, sp, sw)) = found else {
+            return Ok((spline, sweep));
+        };
         ev.take_flag(k)?;
         spline = sp.unwrap_or(spline);
         sweep = sw.unwrap_or(sweep);
     }
+}
+
+fn spline_name(spline: Spline) -> &'static str {
+    match spline {
+        Spline::Linear => "linear_spline",
+        Spline::Quadratic => "quadratic_spline",
+        Spline::Cubic => "cubic_spline",
+        Spline::Bezier => "bezier_spline",
+    }
+}
+
+/// `n` points `<a, b>`, each after an optional comma.
+fn points_2d(ev: &mut Evaluator<'_>, n: usize, what: &str) -> EResult<Vec<glam::DVec2>> {
+    let mut points = Vec::with_capacity(n);
+    for _ in 0..n {
+        ev.skip_comma()?;
+        let p = ev.expect_vector(what)?;
+        points.push(glam::DVec2::new(p.x, p.y));
+    }
+    Ok(points)
+}
+
+/// `lathe { [spline] n, <r, y>, ... }`.
+fn lathe(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let (spline, _) = spline_and_sweep(ev, false)?;
+    let e = ev.expect_expr("the number of points", "5")?;
+    let n = ev.float(&e, "the number of points")?;
+    let min = match spline {
+        Spline::Linear => 2,
+        Spline::Quadratic => 3,
+        Spline::Cubic => 4,
+        Spline::Bezier => 4,
+    };
+    let name = spline_name(spline);
+    if n.fract() != 0.0
+        || n < f64::from(min)
+        || n > 1e7
+        || (spline == Spline::Bezier && n % 4.0 != 0.0)
+    {
+        let want = if spline == Spline::Bezier {
+            "a multiple of 4 points (each piece its own 4)".to_string()
+        } else {
+            format!("at least {min} points")
+        };
+        return Err(Diagnostic::error(
+            Code::EvalDegenerateShape,
+            format!("a {name} lathe takes {want}, found {n}"),
+        )
+        .at(e.span(), "this number of points")
+        .help("a lathe's points are <radius, height>, the curve turned about the y axis"));
+    }
+    let points = points_2d(
+        ev,
+        n as usize,
+        "a point of the lathe's curve, <radius, height>",
+    )?;
+    let lathe = Lathe::new(spline, &points).ok_or_else(|| {
+        Diagnostic::error(
+            Code::EvalDegenerateShape,
+            "the lathe's points make no curve",
+        )
+        .at(b.keyword.span, "this lathe")
+        .help("give the points of the curve, <radius, height>")
+    })?;
+    Ok(Geometry::Shape(Shape::Lathe(std::sync::Arc::new(lathe))))
+}
+
+/// `prism { [spline] [sweep] h1, h2, n, <x, z>, ... }`.
+fn prism(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let (spline, sweep) = spline_and_sweep(ev, true)?;
     let h1 = ev.expect_float("the prism's first height")?;
     ev.skip_comma()?;
     let h2 = ev.expect_float("the prism's second height")?;
@@ -219,12 +297,7 @@ fn prism(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
     let e = ev.expect_expr("the number of points", "5")?;
     let n = ev.float(&e, "the number of points")?;
     let min = spline.min_points();
-    let name = match spline {
-        Spline::Linear => "linear_spline",
-        Spline::Quadratic => "quadratic_spline",
-        Spline::Cubic => "cubic_spline",
-        Spline::Bezier => "bezier_spline",
-    };
+    let name = spline_name(spline);
     let whole = n.fract() == 0.0 && n >= min as f64 && n <= 1e7;
     if !whole || (spline == Spline::Bezier && n % 4.0 != 0.0) {
         let want = if spline == Spline::Bezier {
@@ -248,12 +321,7 @@ fn prism(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
             Spline::Bezier => "each bezier_spline piece is 4 points: end, control, control, end",
         }));
     }
-    let mut points = Vec::with_capacity(n as usize);
-    for _ in 0..n as usize {
-        ev.skip_comma()?;
-        let p = ev.expect_vector("a point of the prism's curve, <x, z>")?;
-        points.push(glam::DVec2::new(p.x, p.y));
-    }
+    let points = points_2d(ev, n as usize, "a point of the prism's curve, <x, z>")?;
     let prism = Prism::new(spline, sweep, h1, h2, &points).ok_or_else(|| {
         Diagnostic::error(
             Code::EvalDegenerateShape,

@@ -7,10 +7,13 @@ mod common;
 
 use common::*;
 use glam::{DVec2, DVec3};
+use prism::geometry::blob::Component;
 use prism::geometry::prism::{Spline, Sweep};
 use prism::geometry::text::{Glyph, Segment};
+use prism::geometry::transform::Transform;
 use prism::geometry::{
-    BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Text, Torus, Triangle,
+    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Text, Torus,
+    Triangle,
 };
 use prism::math::Ray;
 use prism::render::optics::{fresnel, refract};
@@ -79,6 +82,9 @@ box {{ <1.8, 0, -1.8>*K + S, <2.6, 0.8, -1>*K + S pigment {{ color rgb <0.2, 0.5
 torus {{ 0.5*K, 0.15*K rotate x*60 translate <-2.3, 0.6, -1.5>*K + S pigment {{ color rgb <0.9, 0.8, 0.1> }} }}
 lathe {{ cubic_spline 6, <0, -0.2>, <0.2, 0>, <0.35, 0.3>, <0.15, 0.6>, <0.25, 0.9>, <0, 1>
   scale K translate <-0.6, 0, -2.4>*K + S pigment {{ color rgb <0.9, 0.5, 0.9> }} }}
+blob {{ threshold 0.5 sphere {{ <0, 0, 0>, 0.4, 1 }} sphere {{ <0.3, 0.2, 0>, 0.3, 1 }}
+  cylinder {{ <-0.3, 0, 0>, <0, 0, 0.3>, 0.2, 2 }}
+  scale K translate <1.9, 0.35, -2.6>*K + S pigment {{ color rgb <0.9, 0.6, 0.3> }} }}
 prism {{ cubic_spline 0, 0.6, 7, <0.5, 0>, <0, 0.5>, <-0.5, 0>, <0, -0.4>, <0.5, 0>, <0, 0.5>, <-0.5, 0>
   scale K translate <0.3, 0, -2.2>*K + S pigment {{ color rgb <0.3, 0.9, 0.4> }} }}
 ",
@@ -481,6 +487,10 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
         }
         Shape::Prism(pr) => pr.residual(p),
         Shape::Lathe(l) => l.residual(p),
+        Shape::Blob(b) => {
+            let (v, g) = b.field(p);
+            (v - b.threshold()).abs() / g.length().max(f64::MIN_POSITIVE)
+        }
         Shape::Triangle(_) | Shape::Mesh(_) => 0.0,
         Shape::Text(t) => {
             // On a cap's plane, or on a wall: within the caps and on one of the (straight)
@@ -564,6 +574,7 @@ fn shapes(k: f64) -> Vec<Shape> {
         lathe_of(Spline::Cubic, k),
         lathe_of(Spline::Bezier, k),
         lathe_of(Spline::Linear, k),
+        blob_of(k),
     ]
 }
 
@@ -612,6 +623,24 @@ fn prism_of(spline: Spline, sweep: Sweep, k: f64) -> Shape {
     };
     Shape::Prism(std::sync::Arc::new(
         Prism::new(spline, sweep, h0, h1, &points).expect("a closed curve"),
+    ))
+}
+
+/// Three spheres, a cylinder and a negative sphere, one of them stretched and turned, `k` across.
+fn blob_of(k: f64) -> Shape {
+    let v = |x, y, z| DVec3::new(x, y, z) * k;
+    let mut stretched = Component::sphere(v(0.3, 0.0, 0.0), 0.4 * k, 1.0);
+    stretched.transform(&Transform::scale(DVec3::new(1.5, 0.7, 1.0)));
+    stretched.transform(&Transform::rotate(DVec3::new(0.0, 0.0, 30.0)));
+    let components = vec![
+        Component::sphere(v(-0.4, 0.1, 0.0), 0.5 * k, 1.0),
+        stretched,
+        Component::sphere(v(0.0, 0.4, 0.2), 0.35 * k, 1.5),
+        Component::cylinder(v(-0.5, -0.5, 0.0), v(0.5, -0.4, 0.3), 0.3 * k, 2.0).expect("a length"),
+        Component::sphere(v(0.0, 0.0, 0.0), 0.25 * k, -1.0),
+    ];
+    Shape::Blob(std::sync::Arc::new(
+        Blob::new(components, 0.4).expect("components"),
     ))
 }
 

@@ -10,8 +10,8 @@ use std::sync::Arc;
 
 use glam::{DVec2, DVec3};
 
+use super::{Blob, Lathe, Torus, Triangle, mesh::Mesh};
 use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
-use super::{Lathe, Torus, Triangle, mesh::Mesh};
 use crate::math::{Aabb, Ray};
 
 /// A shape in its own space. Rays have unit direction.
@@ -144,6 +144,8 @@ shapes! {
     Prism(Arc<Prism>) "prism",
     /// Shared, as a prism is.
     Lathe(Arc<Lathe>) "lathe",
+    /// Shared: its components may be thousands.
+    Blob(Arc<Blob>) "blob",
 }
 
 impl Shape {

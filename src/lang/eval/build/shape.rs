@@ -8,10 +8,11 @@ use super::super::{EResult, Evaluator};
 use super::object::{ObjectEntry, ObjectOrLight};
 use crate::diag::SourceRef;
 use crate::diag::{Code, Diagnostic};
+use crate::geometry::blob::Component;
 use crate::geometry::polynomial;
 use crate::geometry::prism::{Spline, Sweep};
 use crate::geometry::{
-    BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Torus, Triangle,
+    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Torus, Triangle,
 };
 use crate::lang::ast::{Block, Element, Expr};
 use crate::scene::{CsgOp, Geometry, Object};
@@ -26,6 +27,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("quartic", |ev, b| ev.primitive(b, poly)),
     ObjectEntry::new("prism", |ev, b| ev.primitive(b, prism)),
     ObjectEntry::new("lathe", |ev, b| ev.primitive(b, lathe)),
+    ObjectEntry::new("blob", |ev, b| ev.primitive(b, blob)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -67,7 +69,7 @@ const SHAPE_FLAGS: &[(&str, SetFlag)] = &[
     ("sturm", |s| {
         matches!(
             s,
-            Shape::Torus(_) | Shape::Poly(_) | Shape::Prism(_) | Shape::Lathe(_)
+            Shape::Torus(_) | Shape::Poly(_) | Shape::Prism(_) | Shape::Lathe(_) | Shape::Blob(_)
         )
     }),
     // A smooth triangle or mesh says so before its modifiers; this is for the shapes that take
@@ -240,6 +242,125 @@ fn points_2d(ev: &mut Evaluator<'_>, n: usize, what: &str) -> EResult<Vec<glam::
         points.push(glam::DVec2::new(p.x, p.y));
     }
     Ok(points)
+}
+
+/// `blob { [threshold T] sphere { <c>, r, [strength] S } cylinder { <a>, <b>, r, [strength] S }
+/// component S, r, <c> ... [sturm] [hierarchy] }`: the components come before the modifiers.
+fn blob(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let mut threshold = 1.0;
+    let mut components = Vec::new();
+    loop {
+        match ev.peek()? {
+            Some(Element::Keyword(k)) if k.name == "threshold" => {
+                ev.advance();
+                threshold = ev.expect_float("the blob's threshold")?;
+            }
+            Some(Element::Keyword(k)) if k.name == "component" => {
+                ev.advance();
+                let strength = ev.expect_float("the component's strength")?;
+                ev.skip_comma()?;
+                let radius = ev.expect_float("the component's radius")?;
+                ev.skip_comma()?;
+                let centre = ev.expect_vector("the component's centre")?;
+                components.push(Component::sphere(centre, radius, strength));
+            }
+            Some(Element::Keyword(k)) if matches!(k.name, "sturm" | "hierarchy") => {
+                ev.advance();
+                if k.name == "hierarchy" {
+                    ev.optional_float(1.0)?;
+                }
+            }
+            Some(Element::Block(c)) if matches!(c.keyword.name, "sphere" | "cylinder") => {
+                ev.advance();
+                components.push(ev.blob_component(&c)?);
+            }
+            _ => break,
+        }
+    }
+    let blob = Blob::new(components, threshold).ok_or_else(|| {
+        Diagnostic::error(Code::EvalDegenerateShape, "a blob needs a component")
+            .at(b.keyword.span, "this blob")
+            .help("give it spheres or cylinders, like sphere { <0, 0, 0>, 1, strength 1 }")
+    })?;
+    Ok(Geometry::Shape(Shape::Blob(std::sync::Arc::new(blob))))
+}
+
+impl Evaluator<'_> {
+    /// A blob's `sphere { }` or `cylinder { }` component, with its own transforms.
+    fn blob_component(&mut self, b: &Block) -> EResult<Component> {
+        self.in_block(b, |ev| {
+            let mut c = if b.keyword.name == "sphere" {
+                let centre = ev.expect_vector("the component's centre")?;
+                ev.skip_comma()?;
+                let radius = ev.expect_float("the component's radius")?;
+                ev.skip_comma()?;
+                ev.take_flag("strength")?;
+                let strength = ev.expect_float("the component's strength")?;
+                Component::sphere(centre, radius, strength)
+            } else {
+                let a = ev.expect_vector("the component's first end")?;
+                ev.skip_comma()?;
+                let e = ev.expect_expr("the component's second end", "<1, 0, 0>")?;
+                let end = ev.vector(&e, "the component's second end")?;
+                ev.skip_comma()?;
+                let radius = ev.expect_float("the component's radius")?;
+                ev.skip_comma()?;
+                ev.take_flag("strength")?;
+                let strength = ev.expect_float("the component's strength")?;
+                Component::cylinder(a, end, radius, strength).ok_or_else(|| {
+                    Diagnostic::error(
+                        Code::EvalDegenerateShape,
+                        "a blob's cylinder has both ends in one place",
+                    )
+                    .at(e.span(), "the same point as the first end")
+                    .help("give the cylinder a length, or make it a sphere")
+                })?
+            };
+            while let Some(el) = ev.next()? {
+                match &el {
+                    Element::Block(t) if t.keyword.name == "transform" => {
+                        let t = ev.transform_block(t)?;
+                        c.transform(&t);
+                    }
+                    Element::Block(t)
+                        if matches!(
+                            t.keyword.name,
+                            "texture" | "pigment" | "normal" | "finish"
+                        ) =>
+                    {
+                        ev.report(
+                            Diagnostic::error(
+                                Code::UnsupportedFeature,
+                                "a texture on a blob's component is a POV-Ray feature Prism \
+                                 does not support",
+                            )
+                            .at(t.keyword.span, "not supported")
+                            .feature("blob component texture")
+                            .help("give the texture to the whole blob"),
+                        );
+                    }
+                    Element::Keyword(k) => match ev.transform_modifier(k)? {
+                        Some(t) => c.transform(&t),
+                        None => {
+                            return Err(ev.unexpected(
+                                &el,
+                                b.keyword.name,
+                                &["translate", "rotate", "scale", "matrix", "transform"],
+                            ));
+                        }
+                    },
+                    _ => {
+                        return Err(ev.unexpected(
+                            &el,
+                            b.keyword.name,
+                            &["translate", "rotate", "scale", "matrix", "transform"],
+                        ));
+                    }
+                }
+            }
+            Ok(c)
+        })
+    }
 }
 
 /// `lathe { [spline] n, <r, y>, ... }`.

@@ -64,7 +64,7 @@ impl Component {
     pub fn transform(&mut self, t: &Transform) {
         self.transform = Some(match &self.transform {
             Some(old) => old.then(t),
-            None => t.clone(),
+            None => *t,
         });
     }
 

@@ -12,8 +12,8 @@ use prism::geometry::prism::{Spline, Sweep};
 use prism::geometry::text::{Glyph, Segment};
 use prism::geometry::transform::Transform;
 use prism::geometry::{
-    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Text, Torus,
-    Triangle,
+    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Superellipsoid,
+    Text, Torus, Triangle,
 };
 use prism::math::Ray;
 use prism::render::optics::{fresnel, refract};
@@ -82,6 +82,7 @@ box {{ <1.8, 0, -1.8>*K + S, <2.6, 0.8, -1>*K + S pigment {{ color rgb <0.2, 0.5
 torus {{ 0.5*K, 0.15*K rotate x*60 translate <-2.3, 0.6, -1.5>*K + S pigment {{ color rgb <0.9, 0.8, 0.1> }} }}
 lathe {{ cubic_spline 6, <0, -0.2>, <0.2, 0>, <0.35, 0.3>, <0.15, 0.6>, <0.25, 0.9>, <0, 1>
   scale K translate <-0.6, 0, -2.4>*K + S pigment {{ color rgb <0.9, 0.5, 0.9> }} }}
+superellipsoid {{ <0.3, 2> scale 0.3*K translate <-1.8, 0.3, -2.8>*K + S pigment {{ color rgb <0.4, 0.7, 0.9> }} }}
 blob {{ threshold 0.5 sphere {{ <0, 0, 0>, 0.4, 1 }} sphere {{ <0.3, 0.2, 0>, 0.3, 1 }}
   cylinder {{ <-0.3, 0, 0>, <0, 0, 0.3>, 0.2, 2 }}
   scale K translate <1.9, 0.35, -2.6>*K + S pigment {{ color rgb <0.9, 0.6, 0.3> }} }}
@@ -487,6 +488,9 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
         }
         Shape::Prism(pr) => pr.residual(p),
         Shape::Lathe(l) => l.residual(p),
+        Shape::Superellipsoid(e) => {
+            e.value(p).abs() / e.gradient(p).length().max(f64::MIN_POSITIVE)
+        }
         Shape::Blob(b) => {
             let (v, g) = b.field(p);
             (v - b.threshold()).abs() / g.length().max(f64::MIN_POSITIVE)
@@ -575,6 +579,9 @@ fn shapes(k: f64) -> Vec<Shape> {
         lathe_of(Spline::Bezier, k),
         lathe_of(Spline::Linear, k),
         blob_of(k),
+        // Unit-sized in their own space at every k: seen small or huge.
+        Shape::Superellipsoid(Superellipsoid::new(0.3, 2.5).expect("positive")),
+        Shape::Superellipsoid(Superellipsoid::new(2.5, 0.4).expect("positive")),
     ]
 }
 

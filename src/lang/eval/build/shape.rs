@@ -12,7 +12,8 @@ use crate::geometry::blob::Component;
 use crate::geometry::polynomial;
 use crate::geometry::prism::{Spline, Sweep};
 use crate::geometry::{
-    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Torus, Triangle,
+    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Superellipsoid,
+    Torus, Triangle,
 };
 use crate::lang::ast::{Block, Element, Expr};
 use crate::scene::{CsgOp, Geometry, Object};
@@ -28,6 +29,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("prism", |ev, b| ev.primitive(b, prism)),
     ObjectEntry::new("lathe", |ev, b| ev.primitive(b, lathe)),
     ObjectEntry::new("blob", |ev, b| ev.primitive(b, blob)),
+    ObjectEntry::new("superellipsoid", |ev, b| ev.primitive(b, superellipsoid)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -361,6 +363,24 @@ impl Evaluator<'_> {
             Ok(c)
         })
     }
+}
+
+/// `superellipsoid { <e, n> }`.
+fn superellipsoid(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
+    let e = ev.expect_expr("the superellipsoid's exponents <e, n>", "<0.5, 0.5>")?;
+    let v = ev.vector(&e, "the superellipsoid's exponents <e, n>")?;
+    let s = Superellipsoid::new(v.x, v.y).ok_or_else(|| {
+        Diagnostic::error(
+            Code::EvalDegenerateShape,
+            format!(
+                "a superellipsoid's exponents are above 0, found <{}, {}>",
+                v.x, v.y
+            ),
+        )
+        .at(e.span(), "these exponents")
+        .help("e shapes the x-y section and n the profile along z: 1 is round, near 0 square")
+    })?;
+    Ok(Geometry::Shape(Shape::Superellipsoid(s)))
 }
 
 /// `lathe { [spline] n, <r, y>, ... }`.

@@ -12,7 +12,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "rainbow",
     "height_field",
     "sor",
-    "superellipsoid",
     "julia_fractal",
     "bicubic_patch",
     "polygon",

@@ -219,16 +219,17 @@ impl Superellipsoid {
                     return Some(t);
                 }
                 // Toward the far end the value must fall, or no crossing is ahead.
-                if !(slope * dir < 0.0) {
+                if slope * dir >= 0.0 || slope.is_nan() {
                     return None;
                 }
                 let next = t - v / slope;
-                if !((next - t) * dir > 0.0) || !(next > t0 && next < t1) {
-                    return if (next - t) * dir <= 0.0 {
-                        Some(t)
-                    } else {
-                        None
-                    };
+                let step = (next - t) * dir;
+                if step.is_nan() || next <= t0 || next >= t1 {
+                    return None;
+                }
+                if step <= 0.0 {
+                    // No step forward left: converged.
+                    return Some(t);
                 }
                 if (next - t).abs() <= 4.0 * f64::EPSILON * t.abs().max(t1 - t0) {
                     return Some(next);

@@ -171,6 +171,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("65_lathe", "65_lathe", 320, 240, Aa::Off),
     ("66_blob", "66_blob", 320, 240, Aa::Off),
     ("67_superellipsoid", "67_superellipsoid", 320, 240, Aa::Off),
+    ("68_polygon", "68_polygon", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

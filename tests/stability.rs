@@ -12,8 +12,8 @@ use prism::geometry::prism::{Spline, Sweep};
 use prism::geometry::text::{Glyph, Segment};
 use prism::geometry::transform::Transform;
 use prism::geometry::{
-    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Superellipsoid,
-    Text, Torus, Triangle,
+    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Polygon, Prism, Quadric, Shape, Sphere,
+    Superellipsoid, Text, Torus, Triangle,
 };
 use prism::math::Ray;
 use prism::render::optics::{fresnel, refract};
@@ -488,6 +488,10 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
         }
         Shape::Prism(pr) => pr.residual(p),
         Shape::Lathe(l) => l.residual(p),
+        Shape::Polygon(pg) => {
+            let (n, d) = pg.plane();
+            (n.dot(p) - d).abs()
+        }
         Shape::Superellipsoid(e) => {
             e.value(p).abs() / e.gradient(p).length().max(f64::MIN_POSITIVE)
         }
@@ -579,6 +583,7 @@ fn shapes(k: f64) -> Vec<Shape> {
         lathe_of(Spline::Bezier, k),
         lathe_of(Spline::Linear, k),
         blob_of(k),
+        polygon_of(k),
         // Unit-sized in their own space at every k: seen small or huge.
         Shape::Superellipsoid(Superellipsoid::new(0.3, 2.5).expect("positive")),
         Shape::Superellipsoid(Superellipsoid::new(2.5, 0.4).expect("positive")),
@@ -631,6 +636,23 @@ fn prism_of(spline: Spline, sweep: Sweep, k: f64) -> Shape {
     Shape::Prism(std::sync::Arc::new(
         Prism::new(spline, sweep, h0, h1, &points).expect("a closed curve"),
     ))
+}
+
+/// A tilted polygon `k` across with a hole.
+fn polygon_of(k: f64) -> Shape {
+    let t = |x: f64, y: f64| DVec3::new(x, y, 0.3 * x - 0.2 * y) * k;
+    let points = [
+        t(-1.0, -1.0),
+        t(1.0, -0.8),
+        t(0.9, 1.0),
+        t(-0.8, 0.9),
+        t(-1.0, -1.0),
+        t(-0.3, -0.3),
+        t(0.3, -0.3),
+        t(0.0, 0.4),
+        t(-0.3, -0.3),
+    ];
+    Shape::Polygon(std::sync::Arc::new(Polygon::new(&points).expect("flat")))
 }
 
 /// Three spheres, a cylinder and a negative sphere, one of them stretched and turned, `k` across.

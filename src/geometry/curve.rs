@@ -215,3 +215,61 @@ pub(super) fn encloses(pieces: &[Piece], q: DVec2) -> bool {
         % 2
         == 1
 }
+
+/// Makes the pieces of the curve from the points, as POV-Ray reads them: a sub-curve ends
+/// where its first point comes again (a linear spline's last one is closed if it is not); a
+/// quadratic sub-curve has a control point before its first, a cubic one also one after its
+/// last; Bézier points come four to a piece.
+pub(super) fn closed_pieces(spline: Spline, p: &[DVec2]) -> Vec<Piece> {
+    let mut out = Vec::new();
+    match spline {
+        Spline::Linear => {
+            let mut start = 0;
+            let mut j = 0;
+            while j + 1 < p.len() {
+                out.push(Piece::line(p[j], p[j + 1]));
+                if p[j + 1] == p[start] {
+                    start = j + 2;
+                    j += 2;
+                } else {
+                    j += 1;
+                }
+            }
+            if start < p.len() && p[p.len() - 1] != p[start] {
+                out.push(Piece::line(p[p.len() - 1], p[start]));
+            }
+        }
+        Spline::Quadratic => {
+            let mut first = 1;
+            let mut j = 1;
+            while j + 1 < p.len() {
+                out.push(Piece::quadratic(p[j - 1], p[j], p[j + 1]));
+                if p[j + 1] == p[first] {
+                    first = j + 3;
+                    j += 3;
+                } else {
+                    j += 1;
+                }
+            }
+        }
+        Spline::Cubic => {
+            let mut first = 1;
+            let mut j = 1;
+            while j + 2 < p.len() {
+                out.push(Piece::cubic(p[j - 1], p[j], p[j + 1], p[j + 2]));
+                if p[j + 1] == p[first] {
+                    first = j + 4;
+                    j += 4;
+                } else {
+                    j += 1;
+                }
+            }
+        }
+        Spline::Bezier => {
+            for q in p.chunks_exact(4) {
+                out.push(Piece::bezier(q[0], q[1], q[2], q[3]));
+            }
+        }
+    }
+    out
+}

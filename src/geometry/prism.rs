@@ -22,64 +22,6 @@ pub enum Sweep {
     Conic,
 }
 
-/// Makes the pieces of the curve from the points, as POV-Ray reads them: a sub-curve ends
-/// where its first point comes again (a linear spline's last one is closed if it is not); a
-/// quadratic sub-curve has a control point before its first, a cubic one also one after its
-/// last; Bézier points come four to a piece.
-fn pieces(spline: Spline, p: &[DVec2]) -> Vec<Piece> {
-    let mut out = Vec::new();
-    match spline {
-        Spline::Linear => {
-            let mut start = 0;
-            let mut j = 0;
-            while j + 1 < p.len() {
-                out.push(Piece::line(p[j], p[j + 1]));
-                if p[j + 1] == p[start] {
-                    start = j + 2;
-                    j += 2;
-                } else {
-                    j += 1;
-                }
-            }
-            if start < p.len() && p[p.len() - 1] != p[start] {
-                out.push(Piece::line(p[p.len() - 1], p[start]));
-            }
-        }
-        Spline::Quadratic => {
-            let mut first = 1;
-            let mut j = 1;
-            while j + 1 < p.len() {
-                out.push(Piece::quadratic(p[j - 1], p[j], p[j + 1]));
-                if p[j + 1] == p[first] {
-                    first = j + 3;
-                    j += 3;
-                } else {
-                    j += 1;
-                }
-            }
-        }
-        Spline::Cubic => {
-            let mut first = 1;
-            let mut j = 1;
-            while j + 2 < p.len() {
-                out.push(Piece::cubic(p[j - 1], p[j], p[j + 1], p[j + 2]));
-                if p[j + 1] == p[first] {
-                    first = j + 4;
-                    j += 4;
-                } else {
-                    j += 1;
-                }
-            }
-        }
-        Spline::Bezier => {
-            for q in p.chunks_exact(4) {
-                out.push(Piece::bezier(q[0], q[1], q[2], q[3]));
-            }
-        }
-    }
-    out
-}
-
 #[derive(Clone, Debug, PartialEq)]
 pub struct Prism {
     pieces: Vec<Piece>,
@@ -103,7 +45,7 @@ impl Prism {
     /// A prism of the given points (the 2D vectors' x and y are the curve's x and z). `None`
     /// when they make no curve.
     pub fn new(spline: Spline, sweep: Sweep, h1: f64, h2: f64, points: &[DVec2]) -> Option<Prism> {
-        let pieces = pieces(spline, points);
+        let pieces = curve::closed_pieces(spline, points);
         if pieces.is_empty() {
             return None;
         }
@@ -497,7 +439,7 @@ mod tests {
     fn the_splines_pass_through_their_points() {
         let pts = |v: &[(f64, f64)]| v.iter().map(|&(x, z)| DVec2::new(x, z)).collect::<Vec<_>>();
         // Quadratic: control point, then a closed curve.
-        let q = pieces(
+        let q = curve::closed_pieces(
             Spline::Quadratic,
             &pts(&[
                 (1.0, -1.0),
@@ -513,7 +455,7 @@ mod tests {
         assert_eq!(q[0].at(1.0), DVec2::new(6.0, 0.0));
         assert_eq!(q[0].tangent(0.0), DVec2::new(2.5, 0.5));
         // Cubic: a control point at each end.
-        let c = pieces(
+        let c = curve::closed_pieces(
             Spline::Cubic,
             &pts(&[
                 (1.0, -1.0),
@@ -530,7 +472,7 @@ mod tests {
         assert_eq!(c[1].at(1.0), DVec2::new(6.0, 8.0));
         assert_eq!(c[1].tangent(0.0), DVec2::new(3.0, 4.0));
         // Bézier: ends and controls.
-        let b = pieces(
+        let b = curve::closed_pieces(
             Spline::Bezier,
             &pts(&[(0.0, 0.0), (1.0, 2.0), (3.0, 2.0), (4.0, 0.0)]),
         );

@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use glam::{DVec2, DVec3};
 
-use super::{Blob, Lathe, Superellipsoid, Torus, Triangle, mesh::Mesh};
+use super::{Blob, Lathe, Polygon, Superellipsoid, Torus, Triangle, mesh::Mesh};
 use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
 use crate::math::{Aabb, Ray};
 
@@ -147,6 +147,8 @@ shapes! {
     /// Shared: its components may be thousands.
     Blob(Arc<Blob>) "blob",
     Superellipsoid(Superellipsoid) "superellipsoid",
+    /// Shared, as its outline may be long.
+    Polygon(Arc<Polygon>) "polygon",
 }
 
 impl Shape {

@@ -9,11 +9,12 @@ use super::object::{ObjectEntry, ObjectOrLight};
 use crate::diag::SourceRef;
 use crate::diag::{Code, Diagnostic};
 use crate::geometry::blob::Component;
+use crate::geometry::polygon::PolygonError;
 use crate::geometry::polynomial;
 use crate::geometry::prism::{Spline, Sweep};
 use crate::geometry::{
-    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Prism, Quadric, Shape, Sphere, Superellipsoid,
-    Torus, Triangle,
+    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Polygon, Prism, Quadric, Shape, Sphere,
+    Superellipsoid, Torus, Triangle,
 };
 use crate::lang::ast::{Block, Element, Expr};
 use crate::scene::{CsgOp, Geometry, Object};
@@ -30,6 +31,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("lathe", |ev, b| ev.primitive(b, lathe)),
     ObjectEntry::new("blob", |ev, b| ev.primitive(b, blob)),
     ObjectEntry::new("superellipsoid", |ev, b| ev.primitive(b, superellipsoid)),
+    ObjectEntry::new("polygon", |ev, b| ev.primitive(b, polygon)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -363,6 +365,43 @@ impl Evaluator<'_> {
             Ok(c)
         })
     }
+}
+
+/// `polygon { n, <p1>, <p2>, ... }` (2D points lie at z = 0).
+fn polygon(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let e = ev.expect_expr("the number of points", "4")?;
+    let n = ev.float(&e, "the number of points")?;
+    if n.fract() != 0.0 || !(3.0..=1e7).contains(&n) {
+        return Err(Diagnostic::error(
+            Code::EvalDegenerateShape,
+            format!("a polygon takes at least 3 points, found {n}"),
+        )
+        .at(e.span(), "this number of points")
+        .help("give the corners, and the first again to close each sub-polygon"));
+    }
+    let mut points = Vec::with_capacity(n as usize);
+    for _ in 0..n as usize {
+        ev.skip_comma()?;
+        points.push(ev.expect_vector("a corner of the polygon")?);
+    }
+    let polygon = Polygon::new(&points).map_err(|why| {
+        let (msg, help) = match why {
+            PolygonError::NoArea => (
+                "the polygon's points are all on one line",
+                "give corners that span an area",
+            ),
+            PolygonError::NotFlat => (
+                "the polygon's points are not in one plane",
+                "a polygon is flat: for a bent surface use a mesh",
+            ),
+        };
+        Diagnostic::error(Code::EvalDegenerateShape, msg)
+            .at(b.keyword.span, "this polygon")
+            .help(help)
+    })?;
+    Ok(Geometry::Shape(Shape::Polygon(std::sync::Arc::new(
+        polygon,
+    ))))
 }
 
 /// `superellipsoid { <e, n> }`.

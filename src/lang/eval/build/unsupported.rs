@@ -14,7 +14,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "sor",
     "julia_fractal",
     "bicubic_patch",
-    "polygon",
     "sphere_sweep",
     "parametric",
     "function",

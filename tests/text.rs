@@ -95,3 +95,30 @@ fn a_text_scene_renders_as_povray_renders_it() {
         m.1 * 100.0
     );
 }
+
+/// A macro of an installed include file that names a font finds it beside itself, through the
+/// installer's link (Debian links POV-Ray's fonts into its include folder from
+/// /usr/share/fonts), as `shapes.inc`'s `Bevelled_Text` does.
+#[test]
+fn a_macro_in_an_include_file_finds_the_fonts_beside_it() {
+    let Some(libs) = fonts() else { return };
+    let dir = std::env::temp_dir().join(format!("prism-text-macro-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("scene.pov");
+    std::fs::write(
+        &scene,
+        "#include \"shapes.inc\"\n\
+         object { Bevelled_Text(\"crystal.ttf\", \"P\", 2, 45, 0.02, 0.2, 0, no) }\n",
+    )
+    .unwrap();
+    let options = prism::LoadOptions {
+        library_paths: libs,
+        ..prism::LoadOptions::default()
+    };
+    let loaded = prism::load(prism::Input::File(&scene), &options);
+    let _ = std::fs::remove_dir_all(&dir);
+    if let Err(f) = loaded {
+        let msgs: Vec<String> = f.diagnostics.iter().map(|d| d.plain(&f.sources)).collect();
+        panic!("the scene did not load:\n{}", msgs.join("\n"));
+    }
+}

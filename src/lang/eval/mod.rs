@@ -544,7 +544,15 @@ impl<'s> Evaluator<'s> {
             .parent()
             .map(Path::to_path_buf)
             .unwrap_or_else(|| PathBuf::from("."));
-        let candidates = std::iter::once((here, false))
+        // The including file may itself be in an installed include folder (a macro of
+        // shapes.inc naming a font): that folder's links are trusted there too.
+        let here_installed = std::fs::canonicalize(&here).is_ok_and(|h| {
+            self.options
+                .library_paths
+                .iter()
+                .any(|l| std::fs::canonicalize(&l.dir).is_ok_and(|d| d == h))
+        });
+        let candidates = std::iter::once((here, here_installed))
             .chain(
                 self.options
                     .include_paths

@@ -113,6 +113,28 @@ impl Piece {
         Piece::new([a.x, k1.x, k2.x, k3.x], [a.y, k1.y, k2.y, k3.y])
     }
 
+    /// How far `q` is from the piece: the nearest of 256 samples, then Newton's method on
+    /// (C(s) - q) . C'(s). For tests of the shapes made from pieces, not for rays.
+    pub(super) fn distance_to(&self, q: DVec2) -> f64 {
+        let mut s = (0..=256)
+            .map(|i| f64::from(i) / 256.0)
+            .min_by(|&a, &b| {
+                (self.at(a) - q)
+                    .length_squared()
+                    .total_cmp(&(self.at(b) - q).length_squared())
+            })
+            .unwrap_or(0.0);
+        for _ in 0..20 {
+            let (c, d, dd) = (self.at(s) - q, self.tangent(s), self.curvature(s));
+            let h = d.dot(d) + c.dot(dd);
+            if h == 0.0 {
+                break;
+            }
+            s = (s - c.dot(d) / h).clamp(0.0, 1.0);
+        }
+        (self.at(s) - q).length()
+    }
+
     /// The second derivative.
     pub(super) fn curvature(&self, s: f64) -> DVec2 {
         DVec2::new(

@@ -150,34 +150,15 @@ impl Lathe {
     }
 
     /// How far `p` is from the surface, about (for tests of the intersection): the distance
-    /// in the half-plane through the axis from `(r, y)` to the nearest point of the curve.
+    /// in the half-plane through the axis from `(r, y)` to the nearest point of the curve (of
+    /// its mirror image, for negative radii).
     pub fn residual(&self, p: DVec3) -> f64 {
         let q = DVec2::new((p.x * p.x + p.z * p.z).sqrt(), p.y);
+        // A negative radius turns to the same surface: the mirrored point is as near.
+        let mirrored = DVec2::new(-q.x, q.y);
         self.pieces
             .iter()
-            .map(|piece| {
-                let mut s = (0..=256)
-                    .map(|i| f64::from(i) / 256.0)
-                    .min_by(|&a, &b| {
-                        let da =
-                            DVec2::new(curve::eval(&piece.x, a).abs(), curve::eval(&piece.z, a));
-                        let db =
-                            DVec2::new(curve::eval(&piece.x, b).abs(), curve::eval(&piece.z, b));
-                        (da - q)
-                            .length_squared()
-                            .total_cmp(&(db - q).length_squared())
-                    })
-                    .unwrap_or(0.0);
-                for _ in 0..20 {
-                    let (c, d, dd) = (piece.at(s) - q, piece.tangent(s), piece.curvature(s));
-                    let h = d.dot(d) + c.dot(dd);
-                    if h == 0.0 {
-                        break;
-                    }
-                    s = (s - c.dot(d) / h).clamp(0.0, 1.0);
-                }
-                (piece.at(s) - q).length()
-            })
+            .map(|piece| piece.distance_to(q).min(piece.distance_to(mirrored)))
             .fold(f64::INFINITY, f64::min)
     }
 }
@@ -186,12 +167,7 @@ impl Primitive for Lathe {
     fn crossings(&self, ray: &Ray) -> Crossings {
         let mut hits = Vec::new();
         self.all(ray, &mut |h| hits.push(h));
-        hits.sort_by(|a, b| a.t.total_cmp(&b.t));
-        let mut out = Crossings::default();
-        for h in hits.into_iter().take(4) {
-            out.push(h);
-        }
-        out
+        Crossings::first_four(hits)
     }
 
     fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {

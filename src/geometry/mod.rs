@@ -106,6 +106,16 @@ impl Crossings {
         self.hits[..self.len].iter().map(|h| h.expect("below len"))
     }
 
+    /// The nearest four of any number of crossings.
+    pub fn first_four(mut hits: Vec<LocalHit>) -> Crossings {
+        hits.sort_by(|a, b| a.t.total_cmp(&b.t));
+        let mut out = Crossings::default();
+        for h in hits.into_iter().take(4) {
+            out.push(h);
+        }
+        out
+    }
+
     /// Ascending `t`.
     pub fn sort(&mut self) {
         self.hits[..self.len].sort_by(|a, b| {

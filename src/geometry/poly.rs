@@ -96,14 +96,7 @@ fn refine(c: &[f64], dc: &[f64], mut a: f64, mut b: f64, mut fa: f64) -> f64 {
 
 /// Appends the real roots of `c` (ascending coefficients, at most 16) in `[lo, hi]`, ascending.
 pub fn roots_in(c: &[f64], lo: f64, hi: f64, out: &mut Vec<f64>) {
-    assert!(
-        c.len() <= MAX_COEFFS,
-        "a polynomial of order {}",
-        c.len() - 1
-    );
-    let mut roots = Buf::new();
-    roots_into(c, lo, hi, &mut roots);
-    out.extend_from_slice(roots.as_slice());
+    each_root_in(c, lo, hi, |t| out.push(t));
 }
 
 /// Calls `f` on each real root of `c` (at most 16 coefficients) in `[lo, hi]`, ascending,

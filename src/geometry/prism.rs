@@ -135,29 +135,11 @@ impl Prism {
             Sweep::Linear => 1.0,
             Sweep::Conic => p.y.abs(),
         };
-        let mut best = f64::INFINITY;
-        for piece in &self.pieces {
-            // The nearest of 256 samples, then Newton's method on (C(s) - q) . C'(s).
-            let mut s = (0..=256)
-                .map(|i| f64::from(i) / 256.0)
-                .min_by(|&a, &b| {
-                    (piece.at(a) - q)
-                        .length_squared()
-                        .total_cmp(&(piece.at(b) - q).length_squared())
-                })
-                .unwrap_or(0.0);
-            for _ in 0..20 {
-                let (c, d) = (piece.at(s) - q, piece.tangent(s));
-                let dd = piece.curvature(s);
-                let g = c.dot(d);
-                let h = d.dot(d) + c.dot(dd);
-                if h == 0.0 {
-                    break;
-                }
-                s = (s - g / h).clamp(0.0, 1.0);
-            }
-            best = best.min((piece.at(s) - q).length());
-        }
+        let best = self
+            .pieces
+            .iter()
+            .map(|piece| piece.distance_to(q))
+            .fold(f64::INFINITY, f64::min);
         caps.min(best * scale)
     }
 
@@ -306,12 +288,7 @@ impl Primitive for Prism {
     fn crossings(&self, ray: &Ray) -> Crossings {
         let mut hits = Vec::new();
         self.each(ray, &mut |h| hits.push(h));
-        hits.sort_by(|a, b| a.t.total_cmp(&b.t));
-        let mut out = Crossings::default();
-        for h in hits.into_iter().take(4) {
-            out.push(h);
-        }
-        out
+        Crossings::first_four(hits)
     }
 
     fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {

@@ -323,12 +323,7 @@ impl Primitive for Text {
     fn crossings(&self, ray: &Ray) -> Crossings {
         let mut hits = Vec::new();
         self.each_crossing(ray, f64::NEG_INFINITY, f64::INFINITY, &mut |h| hits.push(h));
-        hits.sort_by(|a, b| a.t.total_cmp(&b.t));
-        let mut out = Crossings::default();
-        for h in hits.into_iter().take(4) {
-            out.push(h);
-        }
-        out
+        Crossings::first_four(hits)
     }
 
     /// Inside the outline and between the caps (the caps count inside).

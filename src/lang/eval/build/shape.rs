@@ -237,6 +237,34 @@ fn spline_name(spline: Spline) -> &'static str {
     }
 }
 
+/// A prism's or a lathe's number of points: whole, at least `min`, and for a Bézier spline a
+/// multiple of 4, as POV-Ray requires.
+fn point_count(
+    ev: &mut Evaluator<'_>,
+    spline: Spline,
+    min: usize,
+    shape: &str,
+    help: &str,
+) -> EResult<usize> {
+    let e = ev.expect_expr("the number of points", "5")?;
+    let n = ev.float(&e, "the number of points")?;
+    let whole = n.fract() == 0.0 && n >= min as f64 && n <= 1e7;
+    if whole && (spline != Spline::Bezier || n % 4.0 == 0.0) {
+        return Ok(n as usize);
+    }
+    let want = if spline == Spline::Bezier {
+        "a multiple of 4 points (each piece its own 4)".to_string()
+    } else {
+        format!("at least {min} points")
+    };
+    Err(Diagnostic::error(
+        Code::EvalDegenerateShape,
+        format!("a {} {shape} takes {want}, found {n}", spline_name(spline)),
+    )
+    .at(e.span(), "this number of points")
+    .help(help.to_string()))
+}
+
 /// `n` points `<a, b>`, each after an optional comma.
 fn points_2d(ev: &mut Evaluator<'_>, n: usize, what: &str) -> EResult<Vec<glam::DVec2>> {
     let mut points = Vec::with_capacity(n);
@@ -425,37 +453,20 @@ fn superellipsoid(ev: &mut Evaluator<'_>, _: &Block) -> EResult<Geometry> {
 /// `lathe { [spline] n, <r, y>, ... }`.
 fn lathe(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
     let (spline, _) = spline_and_sweep(ev, false)?;
-    let e = ev.expect_expr("the number of points", "5")?;
-    let n = ev.float(&e, "the number of points")?;
     let min = match spline {
         Spline::Linear => 2,
         Spline::Quadratic => 3,
         Spline::Cubic => 4,
         Spline::Bezier => 4,
     };
-    let name = spline_name(spline);
-    if n.fract() != 0.0
-        || n < f64::from(min)
-        || n > 1e7
-        || (spline == Spline::Bezier && n % 4.0 != 0.0)
-    {
-        let want = if spline == Spline::Bezier {
-            "a multiple of 4 points (each piece its own 4)".to_string()
-        } else {
-            format!("at least {min} points")
-        };
-        return Err(Diagnostic::error(
-            Code::EvalDegenerateShape,
-            format!("a {name} lathe takes {want}, found {n}"),
-        )
-        .at(e.span(), "this number of points")
-        .help("a lathe's points are <radius, height>, the curve turned about the y axis"));
-    }
-    let points = points_2d(
+    let n = point_count(
         ev,
-        n as usize,
-        "a point of the lathe's curve, <radius, height>",
+        spline,
+        min,
+        "lathe",
+        "a lathe's points are <radius, height>, the curve turned about the y axis",
     )?;
+    let points = points_2d(ev, n, "a point of the lathe's curve, <radius, height>")?;
     let lathe = Lathe::new(spline, &points).ok_or_else(|| {
         Diagnostic::error(
             Code::EvalDegenerateShape,
@@ -474,34 +485,18 @@ fn prism(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
     ev.skip_comma()?;
     let h2 = ev.expect_float("the prism's second height")?;
     ev.skip_comma()?;
-    let e = ev.expect_expr("the number of points", "5")?;
-    let n = ev.float(&e, "the number of points")?;
-    let min = spline.min_points();
-    let name = spline_name(spline);
-    let whole = n.fract() == 0.0 && n >= min as f64 && n <= 1e7;
-    if !whole || (spline == Spline::Bezier && n % 4.0 != 0.0) {
-        let want = if spline == Spline::Bezier {
-            "a multiple of 4 points (each piece its own 4)".to_string()
-        } else {
-            format!("at least {min} points")
-        };
-        return Err(Diagnostic::error(
-            Code::EvalDegenerateShape,
-            format!("a {name} prism takes {want}, found {n}"),
-        )
-        .at(e.span(), "this number of points")
-        .help(match spline {
-            Spline::Linear => "a linear_spline prism is a closed polygon: three points or more",
-            Spline::Quadratic => {
-                "a quadratic_spline curve is a control point, then its points, the first again"
-            }
-            Spline::Cubic => {
-                "a cubic_spline curve is a control point, its points, the first again, a control point"
-            }
-            Spline::Bezier => "each bezier_spline piece is 4 points: end, control, control, end",
-        }));
-    }
-    let points = points_2d(ev, n as usize, "a point of the prism's curve, <x, z>")?;
+    let help = match spline {
+        Spline::Linear => "a linear_spline prism is a closed polygon: three points or more",
+        Spline::Quadratic => {
+            "a quadratic_spline curve is a control point, then its points, the first again"
+        }
+        Spline::Cubic => {
+            "a cubic_spline curve is a control point, its points, the first again, a control point"
+        }
+        Spline::Bezier => "each bezier_spline piece is 4 points: end, control, control, end",
+    };
+    let n = point_count(ev, spline, spline.min_points(), "prism", help)?;
+    let points = points_2d(ev, n, "a point of the prism's curve, <x, z>")?;
     let prism = Prism::new(spline, sweep, h1, h2, &points).ok_or_else(|| {
         Diagnostic::error(
             Code::EvalDegenerateShape,

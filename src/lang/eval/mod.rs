@@ -534,6 +534,22 @@ impl<'s> Evaluator<'s> {
     // Files
     // -----------------------------------------------------------------------------------------
 
+    /// " (found as PATH)" for a file `name` that `resolve_file` found somewhere other than
+    /// beside the file naming it, for messages about reading it; empty if it was beside.
+    pub(crate) fn found_as(&self, name: &str, span: Span, path: &Path) -> String {
+        let beside = self
+            .sources
+            .file(span.file)
+            .path
+            .parent()
+            .map(|d| d.join(name));
+        if beside.as_deref() == Some(path) {
+            String::new()
+        } else {
+            format!(" (found as {})", path.display())
+        }
+    }
+
     /// Finds a file named in the scene: beside the including file, then in the include paths.
     /// Returns the path and whether it is the bundled library's.
     pub(crate) fn resolve_file(&self, name: &str, span: Span) -> EResult<Resolved> {

@@ -210,17 +210,7 @@ impl Evaluator<'_> {
         }
         let img = Image::load(&path, format, gamma, assumed, legacy).map_err(|e| {
             // The name as the scene wrote it, and where it was found if not beside the scene.
-            let beside = self
-                .sources
-                .file(span.file)
-                .path
-                .parent()
-                .map(|d| d.join(name));
-            let found = if beside.as_deref() == Some(path.as_path()) {
-                String::new()
-            } else {
-                format!(" (found as {})", path.display())
-            };
+            let found = self.found_as(name, span, &path);
             Diagnostic::error(
                 Code::IoImage,
                 format!("cannot read the image `{name}`{found}: {}", e.0),

@@ -107,17 +107,7 @@ impl Evaluator<'_> {
             .and_then(Font::new)
             .map_err(|e| {
                 // Where it was found, if not beside the scene.
-                let beside = self
-                    .sources
-                    .file(span.file)
-                    .path
-                    .parent()
-                    .map(|d| d.join(name));
-                let found = if beside.as_deref() == Some(path.as_path()) {
-                    String::new()
-                } else {
-                    format!(" (found as {})", path.display())
-                };
+                let found = self.found_as(name, span, &path);
                 Diagnostic::error(
                     Code::IoFont,
                     format!("cannot read the font `{name}`{found}: {e}"),

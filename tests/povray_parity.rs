@@ -172,6 +172,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("66_blob", "66_blob", 320, 240, Aa::Off),
     ("67_superellipsoid", "67_superellipsoid", 320, 240, Aa::Off),
     ("68_polygon", "68_polygon", 320, 240, Aa::Off),
+    ("69_sor", "69_sor", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

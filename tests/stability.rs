@@ -12,7 +12,7 @@ use prism::geometry::prism::{Spline, Sweep};
 use prism::geometry::text::{Glyph, Segment};
 use prism::geometry::transform::Transform;
 use prism::geometry::{
-    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Polygon, Prism, Quadric, Shape, Sphere,
+    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Polygon, Prism, Quadric, Shape, Sor, Sphere,
     Superellipsoid, Text, Torus, Triangle,
 };
 use prism::math::Ray;
@@ -86,6 +86,8 @@ superellipsoid {{ <0.3, 2> scale 0.3*K translate <-1.8, 0.3, -2.8>*K + S pigment
 blob {{ threshold 0.5 sphere {{ <0, 0, 0>, 0.4, 1 }} sphere {{ <0.3, 0.2, 0>, 0.3, 1 }}
   cylinder {{ <-0.3, 0, 0>, <0, 0, 0.3>, 0.2, 2 }}
   scale K translate <1.9, 0.35, -2.6>*K + S pigment {{ color rgb <0.9, 0.6, 0.3> }} }}
+sor {{ 6, <0.1, -0.1>, <0.25, 0>, <0.3, 0.3>, <0.12, 0.6>, <0.2, 0.8>, <0.3, 1>
+  scale K translate <2.4, 0, -2.2>*K + S pigment {{ color rgb <0.6, 0.9, 0.7> }} }}
 prism {{ cubic_spline 0, 0.6, 7, <0.5, 0>, <0, 0.5>, <-0.5, 0>, <0, -0.4>, <0.5, 0>, <0, 0.5>, <-0.5, 0>
   scale K translate <0.3, 0, -2.2>*K + S pigment {{ color rgb <0.3, 0.9, 0.4> }} }}
 ",
@@ -488,6 +490,7 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
         }
         Shape::Prism(pr) => pr.residual(p),
         Shape::Lathe(l) => l.residual(p),
+        Shape::Sor(s) => s.residual(p),
         Shape::Polygon(pg) => {
             let (n, d) = pg.plane();
             (n.dot(p) - d).abs()
@@ -582,6 +585,7 @@ fn shapes(k: f64) -> Vec<Shape> {
         lathe_of(Spline::Cubic, k),
         lathe_of(Spline::Bezier, k),
         lathe_of(Spline::Linear, k),
+        sor_of(k),
         blob_of(k),
         polygon_of(k),
         // Unit-sized in their own space at every k: seen small or huge.
@@ -699,6 +703,23 @@ fn lathe_of(spline: Spline, k: f64) -> Shape {
     };
     Shape::Lathe(std::sync::Arc::new(
         Lathe::new(spline, &points).expect("a curve"),
+    ))
+}
+
+/// A vase-like sor `k` high, narrow at the base (its cap a small disc) and pinched at the neck.
+fn sor_of(k: f64) -> Shape {
+    let v = |r: f64, y: f64| DVec2::new(r, y) * k;
+    let points = [
+        v(0.0, -0.7),
+        v(0.1, -0.5),
+        v(0.6, -0.3),
+        v(0.25, 0.1),
+        v(0.4, 0.4),
+        v(0.5, 0.5),
+        v(0.3, 0.7),
+    ];
+    Shape::Sor(std::sync::Arc::new(
+        Sor::new(&points).expect("rising heights"),
     ))
 }
 

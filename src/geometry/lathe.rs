@@ -3,12 +3,13 @@
 //! A point of the surface is at distance `r(s)` from the axis at height `h(s)`. Along a ray the
 //! squared distance from the axis is a quadratic in t and the height is linear, so with `t`
 //! taken from the height, a crossing is a root in `s` of a polynomial of twice the curve's
-//! degree (six for a cubic piece); a level ray takes its `s` from the height alone.
+//! degree (six for a cubic piece); a level ray takes its `s` from the height alone (the algebra
+//! of a ray against a turned surface, shared with the sor, is `revolution.rs`).
 
 use glam::{DVec2, DVec3};
 
 use super::curve::{self, Piece, Spline};
-use super::poly::each_root_in;
+use super::revolution::{self, AxisRay};
 use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray};
 
@@ -17,17 +18,6 @@ pub struct Lathe {
     /// `x` the radius, `z` the height.
     pieces: Vec<Piece>,
     aabb: Aabb,
-}
-
-/// Ascending coefficients of the product of two polynomials.
-fn mul(a: &[f64], b: &[f64]) -> [f64; 7] {
-    let mut out = [0.0; 7];
-    for (i, &x) in a.iter().enumerate() {
-        for (j, &y) in b.iter().enumerate() {
-            out[i + j] += x * y;
-        }
-    }
-    out
 }
 
 impl Lathe {
@@ -57,75 +47,24 @@ impl Lathe {
 
     /// Calls `f` with the piece and the curve's parameter of every crossing, and its `t`.
     fn candidates(&self, ray: &Ray, f: &mut impl FnMut(usize, f64, f64)) {
-        let (o, d) = (ray.origin, ray.dir);
         let inf = f64::INFINITY;
-        let Some((ta, tb)) = self.aabb.ray_range(o, d.recip(), -inf, inf) else {
+        let Some((ta, tb)) = self.aabb.ray_range(ray.origin, ray.dir.recip(), -inf, inf) else {
             return;
         };
-        // Squared distance from the axis: a t² + b t + c.
-        let a = d.x * d.x + d.z * d.z;
-        let b = 2.0 * (o.x * d.x + o.z * d.z);
-        let c = o.x * o.x + o.z * o.z;
+        let axis = AxisRay::new(ray);
         // The stretch of heights and the nearest approach to the axis inside the bounds.
-        let (ya, yb) = (o.y + ta * d.y, o.y + tb * d.y);
+        let (ya, yb) = (ray.at(ta).y, ray.at(tb).y);
         let (ylo, yhi) = (ya.min(yb), ya.max(yb));
-        let closest = if a > 0.0 {
-            (-b / (2.0 * a)).clamp(ta, tb)
-        } else {
-            ta
-        };
-        let near2 = (a * closest * closest + b * closest + c).max(0.0);
+        let near = axis.nearest2(ta, tb).sqrt();
         let pad = 1e-9 * self.aabb.extent().max_element();
-        let level = d.y * d.y <= 1e-18 * a;
         for (i, p) in self.pieces.iter().enumerate() {
             let rmax = p.min.x.abs().max(p.max.x.abs());
-            if p.max.y < ylo - pad || p.min.y > yhi + pad || near2.sqrt() > rmax + pad {
+            if p.max.y < ylo - pad || p.min.y > yhi + pad || near > rmax + pad {
                 continue;
             }
             let deg = p.degree;
-            if level {
-                // Level: the height picks s, the distance from the axis picks t.
-                let hc = [p.z[0] - o.y, p.z[1], p.z[2], p.z[3]];
-                each_root_in(&hc[..=deg], 0.0, 1.0, |s| {
-                    if s >= 1.0 {
-                        return;
-                    }
-                    let r = curve::eval(&p.x, s);
-                    if let Some((t0, t1)) = crate::math::solve_quadratic(a, b, c - r * r) {
-                        f(i, s, t0);
-                        f(i, s, t1);
-                    }
-                });
-                continue;
-            }
-            // a (h - oy)² + b (h - oy) dy + (c - r²) dy² = 0, in s.
-            let h = [p.z[0] - o.y, p.z[1], p.z[2], p.z[3]];
-            let hh = mul(&h[..=deg], &h[..=deg]);
-            let rr = mul(&p.x[..=deg], &p.x[..=deg]);
-            let mut poly = [0.0; 7];
-            for k in 0..=2 * deg {
-                let hk = if k <= deg { h[k] } else { 0.0 };
-                poly[k] = a * hh[k] + b * d.y * hk - d.y * d.y * rr[k];
-            }
-            poly[0] += c * d.y * d.y;
-            each_root_in(&poly[..=2 * deg], 0.0, 1.0, |s| {
-                if s >= 1.0 {
-                    return;
-                }
-                let ty = (curve::eval(&p.z, s) - o.y) / d.y;
-                // Nearly level rays: the distance from the axis gives t more precisely.
-                let t = if d.y * d.y < a {
-                    let r = curve::eval(&p.x, s);
-                    match crate::math::solve_quadratic(a, b, c - r * r) {
-                        Some((t0, t1)) if (t0 - ty).abs() < (t1 - ty).abs() => t0,
-                        Some((_, t1)) => t1,
-                        None => ty,
-                    }
-                } else {
-                    ty
-                };
-                f(i, s, t);
-            });
+            let rr = revolution::mul(&p.x[..=deg], &p.x[..=deg]);
+            axis.crossings(&p.z[..=deg], &rr[..=2 * deg], |s, t| f(i, s, t));
         }
     }
 

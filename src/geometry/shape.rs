@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use glam::{DVec2, DVec3};
 
-use super::{Blob, Lathe, Polygon, Superellipsoid, Torus, Triangle, mesh::Mesh};
+use super::{Blob, Lathe, Polygon, Sor, Superellipsoid, Torus, Triangle, mesh::Mesh};
 use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
 use crate::math::{Aabb, Ray};
 
@@ -144,6 +144,8 @@ shapes! {
     Prism(Arc<Prism>) "prism",
     /// Shared, as a prism is.
     Lathe(Arc<Lathe>) "lathe",
+    /// Shared, as a lathe is.
+    Sor(Arc<Sor>) "sor",
     /// Shared: its components may be thousands.
     Blob(Arc<Blob>) "blob",
     Superellipsoid(Superellipsoid) "superellipsoid",

@@ -12,8 +12,9 @@ use crate::geometry::blob::Component;
 use crate::geometry::polygon::PolygonError;
 use crate::geometry::polynomial;
 use crate::geometry::prism::{Spline, Sweep};
+use crate::geometry::sor::SorError;
 use crate::geometry::{
-    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Polygon, Prism, Quadric, Shape, Sphere,
+    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Polygon, Prism, Quadric, Shape, Sor, Sphere,
     Superellipsoid, Torus, Triangle,
 };
 use crate::lang::ast::{Block, Element, Expr};
@@ -29,6 +30,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("quartic", |ev, b| ev.primitive(b, poly)),
     ObjectEntry::new("prism", |ev, b| ev.primitive(b, prism)),
     ObjectEntry::new("lathe", |ev, b| ev.primitive(b, lathe)),
+    ObjectEntry::new("sor", |ev, b| ev.primitive(b, sor)),
     ObjectEntry::new("blob", |ev, b| ev.primitive(b, blob)),
     ObjectEntry::new("superellipsoid", |ev, b| ev.primitive(b, superellipsoid)),
     ObjectEntry::new("polygon", |ev, b| ev.primitive(b, polygon)),
@@ -67,13 +69,22 @@ const SHAPE_FLAGS: &[(&str, SetFlag)] = &[
             std::sync::Arc::make_mut(p).open = true;
             true
         }
+        Shape::Sor(s) => {
+            std::sync::Arc::make_mut(s).open = true;
+            true
+        }
         _ => false,
     }),
     // The careful root finder is the only one.
     ("sturm", |s| {
         matches!(
             s,
-            Shape::Torus(_) | Shape::Poly(_) | Shape::Prism(_) | Shape::Lathe(_) | Shape::Blob(_)
+            Shape::Torus(_)
+                | Shape::Poly(_)
+                | Shape::Prism(_)
+                | Shape::Lathe(_)
+                | Shape::Sor(_)
+                | Shape::Blob(_)
         )
     }),
     // A smooth triangle or mesh says so before its modifiers; this is for the shapes that take
@@ -237,29 +248,34 @@ fn spline_name(spline: Spline) -> &'static str {
     }
 }
 
-/// A prism's or a lathe's number of points: whole, at least `min`, and for a Bézier spline a
-/// multiple of 4, as POV-Ray requires.
+/// A prism's, a lathe's or a sor's number of points: whole, at least `min`, and for a Bézier
+/// spline a multiple of 4, as POV-Ray requires.
 fn point_count(
     ev: &mut Evaluator<'_>,
-    spline: Spline,
+    spline: Option<Spline>,
     min: usize,
     shape: &str,
     help: &str,
 ) -> EResult<usize> {
     let e = ev.expect_expr("the number of points", "5")?;
     let n = ev.float(&e, "the number of points")?;
+    let bezier = spline == Some(Spline::Bezier);
     let whole = n.fract() == 0.0 && n >= min as f64 && n <= 1e7;
-    if whole && (spline != Spline::Bezier || n % 4.0 == 0.0) {
+    if whole && (!bezier || n % 4.0 == 0.0) {
         return Ok(n as usize);
     }
-    let want = if spline == Spline::Bezier {
+    let want = if bezier {
         "a multiple of 4 points (each piece its own 4)".to_string()
     } else {
         format!("at least {min} points")
     };
+    let what = match spline {
+        Some(spline) => format!("{} {shape}", spline_name(spline)),
+        None => shape.to_string(),
+    };
     Err(Diagnostic::error(
         Code::EvalDegenerateShape,
-        format!("a {} {shape} takes {want}, found {n}", spline_name(spline)),
+        format!("a {what} takes {want}, found {n}"),
     )
     .at(e.span(), "this number of points")
     .help(help.to_string()))
@@ -461,7 +477,7 @@ fn lathe(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
     };
     let n = point_count(
         ev,
-        spline,
+        Some(spline),
         min,
         "lathe",
         "a lathe's points are <radius, height>, the curve turned about the y axis",
@@ -495,7 +511,7 @@ fn prism(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
         }
         Spline::Bezier => "each bezier_spline piece is 4 points: end, control, control, end",
     };
-    let n = point_count(ev, spline, spline.min_points(), "prism", help)?;
+    let n = point_count(ev, Some(spline), spline.min_points(), "prism", help)?;
     let points = points_2d(ev, n, "a point of the prism's curve, <x, z>")?;
     let prism = Prism::new(spline, sweep, h1, h2, &points).ok_or_else(|| {
         Diagnostic::error(
@@ -631,4 +647,35 @@ fn triangle(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
             Geometry::Csg(CsgOp::Union, Vec::new())
         }
     })
+}
+
+/// `sor { n, <r, h>, ... }`: the radius as a function of the height, the first and last points
+/// only setting the end slopes.
+fn sor(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let help = "a sor's points are <radius, height>, the heights rising from the second point to \
+                the last but one";
+    let n = point_count(ev, None, 4, "sor", help)?;
+    let points = points_2d(ev, n, "a point of the sor's curve, <radius, height>")?;
+    let sor = Sor::new(&points).map_err(|e| {
+        let message = match e {
+            SorError::TooFew => "a sor takes at least 4 points".to_string(),
+            SorError::NotRising(i) => format!(
+                "the sor's heights must rise from point {} to point {}, found {} then {}",
+                i + 1,
+                i + 2,
+                points[i].y,
+                points[i + 1].y
+            ),
+            SorError::NoSlope(i) => format!(
+                "the neighbours of the sor's point {} are at one height ({}), so its slope is \
+                 undefined",
+                i + 1,
+                points[i - 1].y
+            ),
+        };
+        Diagnostic::error(Code::EvalDegenerateShape, message)
+            .at(b.keyword.span, "this sor")
+            .help(help)
+    })?;
+    Ok(Geometry::Shape(Shape::Sor(std::sync::Arc::new(sor))))
 }

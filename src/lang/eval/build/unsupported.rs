@@ -11,7 +11,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "photons",
     "rainbow",
     "height_field",
-    "sor",
     "julia_fractal",
     "bicubic_patch",
     "sphere_sweep",

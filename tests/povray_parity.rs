@@ -173,6 +173,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("67_superellipsoid", "67_superellipsoid", 320, 240, Aa::Off),
     ("68_polygon", "68_polygon", 320, 240, Aa::Off),
     ("69_sor", "69_sor", 320, 240, Aa::Off),
+    ("70_height_field", "70_height_field", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

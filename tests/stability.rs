@@ -12,8 +12,8 @@ use prism::geometry::prism::{Spline, Sweep};
 use prism::geometry::text::{Glyph, Segment};
 use prism::geometry::transform::Transform;
 use prism::geometry::{
-    Blob, BoxShape, Cone, Disc, Lathe, Plane, Poly, Polygon, Prism, Quadric, Shape, Sor, Sphere,
-    Superellipsoid, Text, Torus, Triangle,
+    Blob, BoxShape, Cone, Disc, HeightField, Lathe, Plane, Poly, Polygon, Prism, Quadric, Shape,
+    Sor, Sphere, Superellipsoid, Text, Torus, Triangle,
 };
 use prism::math::Ray;
 use prism::render::optics::{fresnel, refract};
@@ -86,6 +86,8 @@ superellipsoid {{ <0.3, 2> scale 0.3*K translate <-1.8, 0.3, -2.8>*K + S pigment
 blob {{ threshold 0.5 sphere {{ <0, 0, 0>, 0.4, 1 }} sphere {{ <0.3, 0.2, 0>, 0.3, 1 }}
   cylinder {{ <-0.3, 0, 0>, <0, 0, 0.3>, 0.2, 2 }}
   scale K translate <1.9, 0.35, -2.6>*K + S pigment {{ color rgb <0.9, 0.6, 0.3> }} }}
+height_field {{ function 24, 24 {{ 0.5 + 0.4 * sin(x * 6) * cos(y * 5) }} smooth translate <-0.5, 0, -0.5>
+  scale <0.8, 0.4, 0.8>*K translate <-2.6, 0, 0.8>*K + S pigment {{ color rgb <0.7, 0.8, 0.5> }} }}
 sor {{ 6, <0.1, -0.1>, <0.25, 0>, <0.3, 0.3>, <0.12, 0.6>, <0.2, 0.8>, <0.3, 1>
   scale K translate <2.4, 0, -2.2>*K + S pigment {{ color rgb <0.6, 0.9, 0.7> }} }}
 prism {{ cubic_spline 0, 0.6, 7, <0.5, 0>, <0, 0.5>, <-0.5, 0>, <0, -0.4>, <0.5, 0>, <0, 0.5>, <-0.5, 0>
@@ -491,6 +493,7 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
         Shape::Prism(pr) => pr.residual(p),
         Shape::Lathe(l) => l.residual(p),
         Shape::Sor(s) => s.residual(p),
+        Shape::HeightField(f) => f.residual(p),
         Shape::Polygon(pg) => {
             let (n, d) = pg.plane();
             (n.dot(p) - d).abs()
@@ -591,6 +594,7 @@ fn shapes(k: f64) -> Vec<Shape> {
         // Unit-sized in their own space at every k: seen small or huge.
         Shape::Superellipsoid(Superellipsoid::new(0.3, 2.5).expect("positive")),
         Shape::Superellipsoid(Superellipsoid::new(2.5, 0.4).expect("positive")),
+        height_field_of(),
     ]
 }
 
@@ -703,6 +707,20 @@ fn lathe_of(spline: Spline, k: f64) -> Shape {
     };
     Shape::Lathe(std::sync::Arc::new(
         Lathe::new(spline, &points).expect("a curve"),
+    ))
+}
+
+/// A 40 × 30 field of two waves, smooth: unit-sized in its own space.
+fn height_field_of() -> Shape {
+    let (w, h) = (40, 30);
+    let heights = (0..w * h)
+        .map(|k| {
+            let (x, z) = ((k % w) as f64 / 39.0, (k / w) as f64 / 29.0);
+            (32768.0 + 30000.0 * (x * 7.0).sin() * (z * 5.0).cos()) as u16
+        })
+        .collect();
+    Shape::HeightField(std::sync::Arc::new(
+        HeightField::new(w, h, heights, 0.0, true).expect("a grid"),
     ))
 }
 

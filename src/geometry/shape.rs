@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use glam::{DVec2, DVec3};
 
-use super::{Blob, Lathe, Polygon, Sor, Superellipsoid, Torus, Triangle, mesh::Mesh};
+use super::{Blob, HeightField, Lathe, Polygon, Sor, Superellipsoid, Torus, Triangle, mesh::Mesh};
 use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
 use crate::math::{Aabb, Ray};
 
@@ -44,8 +44,21 @@ pub trait Primitive {
     /// Bounds in the shape's space; infinite for unbounded shapes.
     fn bounds(&self) -> Aabb;
 
+    /// Bounds of the shape's inside, where it reaches beyond its surface (a height field's
+    /// goes down without end): what an intersection it is part of may show.
+    fn solid_bounds(&self) -> Aabb {
+        self.bounds()
+    }
+
     /// The surface coordinates of a hit (POV-Ray's `uv_mapping`), for shapes that have them.
     fn surface_uv(&self, _hit: &LocalHit) -> Option<DVec2> {
+        None
+    }
+
+    /// The shading normal of a hit in another space, for a shape that blends normals there
+    /// (as POV-Ray blends a smooth height field's, each corner's taken to the world first):
+    /// `to` takes an object-space normal across. `None`: the hit's own `shading`, taken across.
+    fn shading_in(&self, _hit: &LocalHit, _to: &dyn Fn(DVec3) -> DVec3) -> Option<DVec3> {
         None
     }
 }
@@ -113,11 +126,25 @@ macro_rules! shapes {
                 }
             }
 
+            /// Object-space bounds of the inside: see `Primitive::solid_bounds`.
+            pub fn solid_bounds(&self) -> Aabb {
+                match self {
+                    $(Shape::$variant(s) => s.solid_bounds(),)*
+                }
+            }
+
             /// The surface coordinates of a hit on this shape (in its own space) where it has
             /// its own (POV-Ray's uv_mapping); on the others uv is the hit's x and y.
             pub fn surface_uv(&self, h: &LocalHit) -> Option<DVec2> {
                 match self {
                     $(Shape::$variant(s) => s.surface_uv(h),)*
+                }
+            }
+
+            /// See `Primitive::shading_in`.
+            pub fn shading_in(&self, h: &LocalHit, to: &dyn Fn(DVec3) -> DVec3) -> Option<DVec3> {
+                match self {
+                    $(Shape::$variant(s) => s.shading_in(h, to),)*
                 }
             }
         }
@@ -151,6 +178,8 @@ shapes! {
     Superellipsoid(Superellipsoid) "superellipsoid",
     /// Shared, as its outline may be long.
     Polygon(Arc<Polygon>) "polygon",
+    /// Shared: its heights may be millions.
+    HeightField(Arc<HeightField>) "height_field",
 }
 
 impl Shape {

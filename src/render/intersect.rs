@@ -99,7 +99,10 @@ impl Leaf {
                 if h.shading == h.normal {
                     x.normal(h.normal).normalize()
                 } else {
-                    x.normal(h.shading).normalize()
+                    match self.shape.shading_in(&h, &|n| x.normal(n)) {
+                        Some(s) => s,
+                        None => x.normal(h.shading).normalize(),
+                    }
                 },
             ),
         };

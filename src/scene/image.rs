@@ -52,7 +52,7 @@ pub enum Decode {
 }
 
 impl Decode {
-    fn apply(self, c: f64) -> f64 {
+    pub(crate) fn apply(self, c: f64) -> f64 {
         match self {
             Decode::Srgb => srgb_decode(c),
             Decode::Power(e) => c.max(0.0).powf(e),

@@ -138,7 +138,17 @@ impl Object {
     /// The world-space bounds (infinite for unbounded shapes, and for inverted objects: they
     /// are everything outside the shape).
     pub fn bounds(&self) -> Aabb {
-        let own = self.unbounded_bounds();
+        self.bounds_of(false)
+    }
+
+    /// The world-space bounds of the object's inside, which for a height field reaches below
+    /// its surface without end: what an intersection the object is part of may show.
+    pub fn solid_bounds(&self) -> Aabb {
+        self.bounds_of(true)
+    }
+
+    fn bounds_of(&self, solid: bool) -> Aabb {
+        let own = self.unbounded_bounds_of(solid);
         if self.bound.is_empty() {
             return own;
         }
@@ -152,21 +162,33 @@ impl Object {
 
     /// The bounds of what the object shows, before its `bounded_by`.
     pub fn unbounded_bounds(&self) -> Aabb {
-        let own = self.unclipped_bounds();
+        self.unbounded_bounds_of(false)
+    }
+
+    /// Clipping objects bound by their surfaces' bounds, as POV-Ray's do (a shape clipped by a
+    /// height field stops at the field's lowest point).
+    fn unbounded_bounds_of(&self, solid: bool) -> Aabb {
+        let own = self.unclipped_bounds(solid);
         self.clip
             .iter()
             .map(Object::bounds)
             .fold(own, Aabb::intersect)
     }
 
-    fn unclipped_bounds(&self) -> Aabb {
+    fn unclipped_bounds(&self, solid: bool) -> Aabb {
         if self.flags.inverse {
             return Aabb::EVERYTHING;
         }
         match &self.geometry {
+            Geometry::Shape(s) if solid => self.transform.bounds(&s.solid_bounds()),
             Geometry::Shape(s) => self.transform.bounds(&s.bounds()),
             Geometry::Csg(op, children) => {
-                let mut it = children.iter().map(Object::bounds);
+                // An intersection shows its children's surfaces where they are inside the others.
+                let of = |c: &Object| match op {
+                    CsgOp::Intersection => c.solid_bounds(),
+                    _ => c.bounds_of(solid),
+                };
+                let mut it = children.iter().map(of);
                 let first = it.next().unwrap_or(Aabb::EMPTY);
                 match op {
                     CsgOp::Union | CsgOp::Merge => it.fold(first, Aabb::union),

@@ -285,14 +285,25 @@ impl Evaluator<'_> {
             )
             .at(span, "this call is one too many"));
         }
-        let mut frame = Vec::with_capacity(names.len());
-        for (i, n) in names.iter().enumerate() {
-            let v = match args.get(i) {
+        let mut values = Vec::with_capacity(names.len());
+        for i in 0..names.len() {
+            values.push(match args.get(i) {
                 Some(Arg::Expr(e)) => self.float(e, "a function argument")?,
                 None => 0.0,
-            };
-            frame.push((n.clone(), v));
+            });
         }
+        self.run_function(body, &names, &values)
+    }
+
+    /// A function's body evaluated with its parameters `names` set to `values`.
+    pub(super) fn run_function(
+        &mut self,
+        body: &Expr,
+        names: &[Rc<str>],
+        values: &[f64],
+    ) -> EResult<Value> {
+        let frame: Vec<(Rc<str>, f64)> =
+            names.iter().cloned().zip(values.iter().copied()).collect();
         let scope_depth = self.scopes.depth();
         self.scopes.push();
         for (n, v) in &frame {

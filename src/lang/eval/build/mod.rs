@@ -12,6 +12,7 @@ mod csg;
 mod finish;
 mod fog;
 mod global_settings;
+mod height_field;
 mod image;
 mod interior;
 mod light;

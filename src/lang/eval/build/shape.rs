@@ -34,6 +34,9 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("blob", |ev, b| ev.primitive(b, blob)),
     ObjectEntry::new("superellipsoid", |ev, b| ev.primitive(b, superellipsoid)),
     ObjectEntry::new("polygon", |ev, b| ev.primitive(b, polygon)),
+    ObjectEntry::new("height_field", |ev, b| {
+        ev.primitive(b, |ev, b| ev.height_field(b))
+    }),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),

@@ -86,6 +86,8 @@ superellipsoid {{ <0.3, 2> scale 0.3*K translate <-1.8, 0.3, -2.8>*K + S pigment
 blob {{ threshold 0.5 sphere {{ <0, 0, 0>, 0.4, 1 }} sphere {{ <0.3, 0.2, 0>, 0.3, 1 }}
   cylinder {{ <-0.3, 0, 0>, <0, 0, 0.3>, 0.2, 2 }}
   scale K translate <1.9, 0.35, -2.6>*K + S pigment {{ color rgb <0.9, 0.6, 0.3> }} }}
+julia_fractal {{ <-0.083, 0, -0.83, -0.025> max_iteration 8 precision 15
+  scale 0.3*K translate <2.6, 0.5, 0.6>*K + S pigment {{ color rgb <0.9, 0.9, 0.6> }} }}
 height_field {{ function 24, 24 {{ 0.5 + 0.4 * sin(x * 6) * cos(y * 5) }} smooth translate <-0.5, 0, -0.5>
   scale <0.8, 0.4, 0.8>*K translate <-2.6, 0, 0.8>*K + S pigment {{ color rgb <0.7, 0.8, 0.5> }} }}
 sor {{ 6, <0.1, -0.1>, <0.25, 0>, <0.3, 0.3>, <0.12, 0.6>, <0.2, 0.8>, <0.3, 1>
@@ -494,6 +496,7 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
         Shape::Lathe(l) => l.residual(p),
         Shape::Sor(s) => s.residual(p),
         Shape::HeightField(f) => f.residual(p),
+        Shape::Julia(j) => j.residual(p),
         Shape::Polygon(pg) => {
             let (n, d) = pg.plane();
             (n.dot(p) - d).abs()
@@ -873,4 +876,52 @@ fn random_scenes_render_without_nan_or_infinity() {
         assert!(all_finite(&f, 24, 18), "seed {seed}:\n{text}");
         assert!(s.deepest <= 8, "seed {seed}: level {}", s.deepest);
     }
+}
+
+/// A julia fractal met from every side: hits are on the inside side within 1e-6 of the
+/// surface, with unit normals, and a ray starting at a hit passes out through it (no crossing
+/// nearer than 1e-4, as POV-Ray has it), for both algebras.
+#[test]
+fn rays_at_a_julia_fractal_stop_at_its_surface() {
+    use prism::geometry::Primitive;
+    use prism::geometry::julia::{Algebra, JuliaFn};
+    let fractals = [
+        (
+            Algebra::Quaternion,
+            JuliaFn::Sqr,
+            [-0.083, 0.0, -0.83, -0.025],
+        ),
+        (Algebra::Quaternion, JuliaFn::Cube, [-0.03, 0.5, -0.2, -0.5]),
+        (
+            Algebra::Hypercomplex,
+            JuliaFn::Sqr,
+            [-0.745, 0.0, 0.113, 0.05],
+        ),
+    ];
+    let mut hits = 0;
+    for (algebra, func, c) in fractals {
+        let j = prism::geometry::Julia::new(c, algebra, func, 8, 20.0, [0.0, 0.0, 0.0, 1.0], 0.0)
+            .expect("a legal function");
+        for k in 0..200 {
+            let a = k as f64 * 2.399963;
+            let z = 1.0 - 2.0 * (k as f64 + 0.5) / 200.0;
+            let r = (1.0 - z * z).sqrt();
+            let dir = -DVec3::new(r * a.cos(), z, r * a.sin());
+            let ray = Ray::new(-dir * 5.0, dir);
+            let Some(h) = j.intersect(&ray, 0.0, f64::INFINITY) else {
+                continue;
+            };
+            hits += 1;
+            assert!(h.point.is_finite() && (h.normal.length() - 1.0).abs() < 1e-12);
+            assert!(j.inside(h.point), "{algebra:?} {func:?}: the hit is inside");
+            assert!(
+                j.residual(h.point) <= 1e-6,
+                "{algebra:?} {func:?}: {}",
+                j.residual(h.point)
+            );
+            let out = Ray::new(h.point, -dir);
+            assert!(j.intersect(&out, 0.0, f64::INFINITY).is_none());
+        }
+    }
+    assert!(hits > 300, "{hits} of 600 rays hit");
 }

@@ -10,7 +10,9 @@ use std::sync::Arc;
 
 use glam::{DVec2, DVec3};
 
-use super::{Blob, HeightField, Lathe, Polygon, Sor, Superellipsoid, Torus, Triangle, mesh::Mesh};
+use super::{
+    Blob, HeightField, Julia, Lathe, Polygon, Sor, Superellipsoid, Torus, Triangle, mesh::Mesh,
+};
 use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
 use crate::math::{Aabb, Ray};
 
@@ -180,6 +182,7 @@ shapes! {
     Polygon(Arc<Polygon>) "polygon",
     /// Shared: its heights may be millions.
     HeightField(Arc<HeightField>) "height_field",
+    Julia(Julia) "julia_fractal",
 }
 
 impl Shape {

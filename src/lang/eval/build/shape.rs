@@ -37,6 +37,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("height_field", |ev, b| {
         ev.primitive(b, |ev, b| ev.height_field(b))
     }),
+    ObjectEntry::new("julia_fractal", |ev, b| ev.primitive(b, julia)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -681,4 +682,94 @@ fn sor(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
             .help(help)
     })?;
     Ok(Geometry::Shape(Shape::Sor(std::sync::Arc::new(sor))))
+}
+
+/// A 4-D vector (a float fills all four).
+fn vector4(ev: &mut Evaluator<'_>, what: &str) -> EResult<[f64; 4]> {
+    let e = ev.expect_expr(what, "<0.1, 0.2, 0.3, 0.4>")?;
+    match ev.eval(&e)? {
+        crate::lang::eval::value::Value::Float(f) => Ok([f; 4]),
+        crate::lang::eval::value::Value::Vector(v) => {
+            let c = v.values();
+            Ok([0, 1, 2, 3].map(|i| c.get(i).copied().unwrap_or(0.0)))
+        }
+        other => Err(
+            crate::lang::eval::expr::type_error("a 4-D vector", &other, e.span())
+                .help(format!("{what} is a 4-D vector, like <0.1, 0.2, 0.3, 0.4>")),
+        ),
+    }
+}
+
+/// `julia_fractal { <c> [quaternion | hypercomplex] [sqr | cube | ... | pwr(a, b)]
+/// [max_iteration N] [precision P] [slice <s>, d] }`: the words in any order, the last winning.
+fn julia(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    use crate::geometry::julia::{Algebra, JuliaFn};
+    let c = vector4(ev, "the julia parameter")?;
+    let (mut algebra, mut func, mut func_span) = (Algebra::Quaternion, JuliaFn::Sqr, None);
+    let (mut iterations, mut precision) = (20usize, 20.0);
+    let (mut slice, mut distance) = ([0.0, 0.0, 0.0, 1.0], 0.0);
+    while let Some(Element::Keyword(k)) = ev.peek()? {
+        match k.name {
+            "quaternion" => algebra = Algebra::Quaternion,
+            "hypercomplex" => algebra = Algebra::Hypercomplex,
+            "max_iteration" | "precision" | "slice" | "pwr" => {}
+            name => match JuliaFn::from_keyword(name) {
+                Some(f) => {
+                    func = f;
+                    func_span = Some(k.span);
+                }
+                None => break,
+            },
+        }
+        ev.advance();
+        match k.name {
+            "max_iteration" => {
+                let n = ev.expect_float("the most iterations")?.floor();
+                iterations = if n >= 1.0 { n.min(1e6) as usize } else { 1 };
+            }
+            "precision" => precision = ev.expect_float("the precision")?,
+            "slice" => {
+                let at = ev.peek()?.map_or(k.span, |e| e.span());
+                let s = vector4(ev, "the slice's 4-D normal")?;
+                ev.skip_comma()?;
+                distance = ev.expect_float("the slice's distance")?;
+                let zero = s.iter().map(|v| v * v).sum::<f64>() < 1e-10;
+                if zero || s[3].abs() < 1e-10 {
+                    return Err(Diagnostic::error(
+                        Code::EvalDegenerateShape,
+                        if zero {
+                            "the slice's normal is zero".to_string()
+                        } else {
+                            "the slice's normal has no fourth component, so it cuts no 3-D slice"
+                                .to_string()
+                        },
+                    )
+                    .at(at, "this normal")
+                    .help("the slice is the 3-D space s · <x, y, z, w> = d: give s a fourth component"));
+                }
+                slice = s;
+            }
+            "pwr" => {
+                ev.expect_op("(", "to start pwr's exponent")?;
+                let a = ev.expect_float("the exponent's real part")?;
+                ev.skip_comma()?;
+                let bb = ev.expect_float("the exponent's imaginary part")?;
+                ev.expect_op(")", "to close pwr's exponent")?;
+                func = JuliaFn::Pwr(a, bb);
+                func_span = Some(k.span);
+            }
+            _ => {}
+        }
+    }
+    let julia =
+        crate::geometry::Julia::new(c, algebra, func, iterations, precision, slice, distance)
+            .ok_or_else(|| {
+                Diagnostic::error(
+                    Code::EvalDegenerateShape,
+                    "quaternion julia fractals take only sqr and cube",
+                )
+                .at(func_span.unwrap_or(b.keyword.span), "this function")
+                .help("write `hypercomplex` for the other functions")
+            })?;
+    Ok(Geometry::Shape(Shape::Julia(julia)))
 }

@@ -10,7 +10,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "radiosity",
     "photons",
     "rainbow",
-    "julia_fractal",
     "bicubic_patch",
     "sphere_sweep",
     "parametric",

@@ -280,11 +280,36 @@ pub struct Julia {
     escape: f64,
 }
 
-/// The iterates of one point, `z_0 … z_k`.
+/// The iterates of one point, `z_0 … z_(len − 1)`, in room for all the steps.
 struct Orbit {
     z: Vec<Q>,
+    len: usize,
     /// Whether the point stayed bounded for all the steps.
     inside: bool,
+}
+
+impl Orbit {
+    fn for_steps(n: usize) -> Orbit {
+        Orbit {
+            z: vec![[0.0; 4]; n + 1],
+            len: 0,
+            inside: false,
+        }
+    }
+
+    fn iterates(&self) -> &[Q] {
+        &self.z[..self.len]
+    }
+}
+
+fn quaternion_size(q: &Q) -> f64 {
+    let [x, y, z, w] = *q;
+    (y * y + z * z + w * w) + x * x
+}
+
+fn hyper_sqr_size(q: &Q) -> f64 {
+    let [x, y, z, w] = *q;
+    (x * x + w * w) + (y * y + z * z)
 }
 
 impl Julia {
@@ -339,19 +364,31 @@ impl Julia {
 
     /// `|z|²` as the escape test sums it (the order matters only at the last bit, in dust).
     fn size(&self, q: &Q) -> f64 {
-        let [x, y, z, w] = *q;
         match (self.algebra, self.func) {
-            (Algebra::Quaternion, _) => (y * y + z * z + w * w) + x * x,
-            (Algebra::Hypercomplex, JuliaFn::Sqr) => (x * x + w * w) + (y * y + z * z),
-            _ => x * x + y * y + z * z + w * w,
+            (Algebra::Quaternion, _) => quaternion_size(q),
+            (Algebra::Hypercomplex, JuliaFn::Sqr) => hyper_sqr_size(q),
+            _ => norm2(q),
         }
     }
 
-    /// One step of the map, `f(z) + c`.
-    fn map(&self, q: &Q) -> Q {
-        let c = &self.c;
-        let f = match (self.algebra, self.func) {
-            (Algebra::Quaternion, JuliaFn::Sqr) => {
+    /// `f(z)` for the functions of a complex variable, on the hypercomplex number's halves.
+    fn transcendental(&self, q: &Q) -> Q {
+        let [x, y, z, w] = *q;
+        let a = capply(self.func, (x - w, y + z));
+        let b = capply(self.func, (x + w, y - z));
+        [
+            (a.0 + b.0) / 2.0,
+            (a.1 + b.1) / 2.0,
+            (a.1 - b.1) / 2.0,
+            (b.0 - a.0) / 2.0,
+        ]
+    }
+
+    /// The iterates from `z0`, stopping where one escapes (tested before each step); the map
+    /// chosen once, outside the loop.
+    fn orbit(&self, z0: Q, out: &mut Orbit) {
+        match (self.algebra, self.func) {
+            (Algebra::Quaternion, JuliaFn::Sqr) => self.run(z0, out, quaternion_size, |q| {
                 let [x, y, z, w] = *q;
                 [
                     x * x - (y * y + z * z + w * w),
@@ -359,43 +396,40 @@ impl Julia {
                     2.0 * x * z,
                     2.0 * x * w,
                 ]
-            }
-            (Algebra::Quaternion, _) => {
+            }),
+            (Algebra::Quaternion, _) => self.run(z0, out, quaternion_size, |q| {
                 let [x, y, z, w] = *q;
                 let u2 = y * y + z * z + w * w;
                 let k = 3.0 * x * x - u2;
                 [x * (x * x - 3.0 * u2), k * y, k * z, k * w]
+            }),
+            (Algebra::Hypercomplex, JuliaFn::Sqr) => {
+                self.run(z0, out, hyper_sqr_size, |q| hmul(q, q))
             }
             // POV-Ray's hypercomplex cube squares.
-            (Algebra::Hypercomplex, JuliaFn::Sqr | JuliaFn::Cube) => hmul(q, q),
-            (Algebra::Hypercomplex, JuliaFn::Reciprocal) => hrecip(q),
-            (Algebra::Hypercomplex, f) => {
-                let [x, y, z, w] = *q;
-                let a = capply(f, (x - w, y + z));
-                let b = capply(f, (x + w, y - z));
-                [
-                    (a.0 + b.0) / 2.0,
-                    (a.1 + b.1) / 2.0,
-                    (a.1 - b.1) / 2.0,
-                    (b.0 - a.0) / 2.0,
-                ]
-            }
-        };
-        [f[0] + c[0], f[1] + c[1], f[2] + c[2], f[3] + c[3]]
+            (Algebra::Hypercomplex, JuliaFn::Cube) => self.run(z0, out, norm2, |q| hmul(q, q)),
+            (Algebra::Hypercomplex, JuliaFn::Reciprocal) => self.run(z0, out, norm2, hrecip),
+            (Algebra::Hypercomplex, _) => self.run(z0, out, norm2, |q| self.transcendental(q)),
+        }
     }
 
-    /// The iterates from `z0`, stopping where one escapes (tested before each step).
-    fn orbit(&self, z0: Q, out: &mut Orbit) {
-        out.z.clear();
-        out.z.push(z0);
-        for _ in 0..self.iterations {
-            let last = *out.z.last().expect("z0");
-            if self.size(&last) > self.escape {
+    #[inline(always)]
+    fn run(&self, z0: Q, out: &mut Orbit, size: impl Fn(&Q) -> f64, f: impl Fn(&Q) -> Q) {
+        let c = self.c;
+        let (first, rest) = out.z[..=self.iterations].split_at_mut(1);
+        first[0] = z0;
+        let mut last = z0;
+        for (k, slot) in rest.iter_mut().enumerate() {
+            if size(&last) > self.escape {
+                out.len = k + 1;
                 out.inside = false;
                 return;
             }
-            out.z.push(self.map(&last));
+            let q = f(&last);
+            last = [q[0] + c[0], q[1] + c[1], q[2] + c[2], q[3] + c[3]];
+            *slot = last;
         }
+        out.len = self.iterations + 1;
         out.inside = true;
     }
 
@@ -413,17 +447,18 @@ impl Julia {
             return (true, self.step);
         }
         // It escaped at step i, |z_(i−1)|² beyond the bound.
-        let i = orbit.z.len();
-        let last = orbit.z[i - 1];
+        let z = orbit.iterates();
+        let i = z.len();
+        let last = z[i - 1];
         let ne = self.size(&last);
         let sigma = match self.algebra {
             Algebra::Quaternion => {
                 let b: f64 = if self.func == JuliaFn::Sqr { 2.0 } else { 3.0 };
-                let prod: f64 = orbit.z[..i - 1].iter().map(|q| norm2(q).sqrt()).product();
+                let prod: f64 = z[..i - 1].iter().map(|q| norm2(q).sqrt()).product();
                 b.powi(-(i as i32)) * ne.ln() / prod
             }
             Algebra::Hypercomplex => {
-                let n = self.hyper_normal(&orbit.z, i - 1);
+                let n = self.hyper_normal(z, i - 1);
                 let s = n.dot(dir);
                 if s < -HT {
                     let big = -2.0 * s;
@@ -451,18 +486,8 @@ impl Julia {
                     let r2 = hmul(&r, &r);
                     r2.map(|v| -v)
                 }
-                f => {
-                    // POV-Ray multiplies by the function's value, not its derivative.
-                    let [x, y, zz, w] = *zi;
-                    let a = capply(f, (x - w, y + zz));
-                    let b = capply(f, (x + w, y - zz));
-                    [
-                        (a.0 + b.0) / 2.0,
-                        (a.1 + b.1) / 2.0,
-                        (a.1 - b.1) / 2.0,
-                        (b.0 - a.0) / 2.0,
-                    ]
-                }
+                // POV-Ray multiplies by the function's value, not its derivative.
+                _ => self.transcendental(zi),
             };
             p = hmul(&p, &g);
         }
@@ -541,10 +566,7 @@ impl Julia {
         if t1 < FT {
             return;
         }
-        let mut orbit = Orbit {
-            z: Vec::with_capacity(self.iterations + 1),
-            inside: false,
-        };
+        let mut orbit = Orbit::for_steps(self.iterations);
         let mut t = t0.max(FT);
         let mut q = o + d * t;
         let (mut state, mut sigma) = self.probe(q, d, &mut orbit);
@@ -596,7 +618,7 @@ impl Julia {
                 // iterates it has, as this one is.
                 self.orbit(self.start(p, false), &mut orbit);
             }
-            let n = self.normal(&orbit.z);
+            let n = self.normal(orbit.iterates());
             if !f(tp, p, n) {
                 return;
             }
@@ -609,10 +631,7 @@ impl Julia {
 
     /// Whether `p` (in the fractal's space) is inside, by POV-Ray's plain test.
     fn contains(&self, p: DVec3) -> bool {
-        let mut orbit = Orbit {
-            z: Vec::with_capacity(self.iterations + 1),
-            inside: false,
-        };
+        let mut orbit = Orbit::for_steps(self.iterations);
         self.plain(p, &mut orbit)
     }
 

@@ -128,7 +128,11 @@ pub(in crate::lang::eval) fn is_pattern_keyword(word: &str) -> bool {
 pub(super) fn starts_pattern(el: &Element) -> bool {
     match el {
         Element::Keyword(k) => is_pattern_keyword(k.name),
-        Element::Block(b) => matches!(entry(b.keyword.name), Some(Entry::InBraces)),
+        // A pattern Prism lacks that takes braces (`slope { ... }`): reported as that.
+        Element::Block(b) => matches!(
+            entry(b.keyword.name),
+            Some(Entry::InBraces | Entry::Unsupported)
+        ),
         _ => false,
     }
 }
@@ -325,6 +329,14 @@ impl Evaluator<'_> {
                 Ok(Read::Pattern(Pattern::new(Kind::ImagePattern(Arc::new(
                     image,
                 )))))
+            }
+            Element::Block(b) if matches!(entry(b.keyword.name), Some(Entry::Unsupported)) => {
+                let read = self.read_pattern(&b.keyword)?;
+                self.in_block(b, |ev| {
+                    while ev.next()?.is_some() {}
+                    Ok(())
+                })?;
+                Ok(read)
             }
             _ => Ok(Read::No),
         }

@@ -436,7 +436,8 @@ impl<'a> Tracer<'a> {
                             dist * (1.0 - 1e-9) - offset_distance(light.position, DVec3::ZERO);
                         lc *= self.shadow::<FX>(origin, l, tmax);
                     }
-                    if lc.max_element() <= 0.0 {
+                    // Shadowed out (a negative light, which darkens, is not).
+                    if lc == DVec3::ZERO {
                         continue;
                     }
                 }
@@ -879,7 +880,8 @@ fn light_at(light: &Light, p: DVec3) -> Option<(DVec3, f64, DVec3)> {
         }
         lc *= k;
     }
-    (lc.max_element() > 0.0).then_some((l, dist, lc))
+    // A light of negative colour takes light away, as POV-Ray's do: only none is nothing.
+    (lc != DVec3::ZERO).then_some((l, dist, lc))
 }
 
 /// The interior fade over a distance travelled inside the innermost container of `inside`.

@@ -176,6 +176,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("70_height_field", "70_height_field", 320, 240, Aa::Off),
     ("71_julia_fractal", "71_julia_fractal", 320, 240, Aa::Off),
     ("72_negative_light", "72_negative_light", 320, 240, Aa::Off),
+    ("73_pigment_over", "73_pigment_over", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

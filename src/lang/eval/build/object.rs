@@ -170,8 +170,13 @@ impl Evaluator<'_> {
                             let t = self.transform_block(b)?;
                             obj.transform(&t);
                         }
+                        // Changes the pigment the object's texture has, as in a texture.
                         "pigment" => {
-                            let p = self.pigment_block(b)?;
+                            let base = match obj.texture.as_ref() {
+                                Some(t) => t.pigment.clone(),
+                                None => self.defaults.plain_texture().pigment,
+                            };
+                            let p = self.pigment_over(b, &base)?;
                             self.texture_mut(obj).pigment = p;
                         }
                         "normal" => {

@@ -54,11 +54,26 @@ impl Evaluator<'_> {
         self.in_block(b, |ev| ev.pigment_body())
     }
 
+    /// A `pigment { ... }` in a texture that has one already: as POV-Ray reads it, the block
+    /// changes that pigment (`texture { T pigment { octaves 3 rotate 90*z } }`) unless it
+    /// starts with a pigment or colour of its own.
+    pub(in crate::lang::eval) fn pigment_over(
+        &mut self,
+        b: &Block,
+        base: &Pigment,
+    ) -> EResult<Pigment> {
+        self.in_block(b, |ev| ev.pigment_body_from(base.clone()))
+    }
+
     /// What a pigment's braces hold (a pigment map's entries hold the same, without braces).
     fn pigment_body(&mut self) -> EResult<Pigment> {
+        self.pigment_body_from(Pigment::default())
+    }
+
+    fn pigment_body_from(&mut self, base: Pigment) -> EResult<Pigment> {
         let ev = self;
         let unsupported_before = ev.unsupported_uses;
-        let mut p = Pigment::default();
+        let mut p = base;
         let mut mods = Mods::default();
         let mut map: Option<(MapGiven, Span)> = None;
         // The list after an index pattern (`checker rgb 1 rgb 0`).

@@ -92,7 +92,7 @@ impl Evaluator<'_> {
                             let m = ev.transform_block(bb)?;
                             t.transform(&m);
                         }
-                        "pigment" => t.pigment = ev.pigment_block(bb)?,
+                        "pigment" => t.pigment = ev.pigment_over(bb, &t.pigment)?,
                         "normal" => t.normal = ev.normal_over(bb, t.normal.as_deref())?,
                         "finish" => t.finish = ev.finish_block(bb, t.finish)?,
                         k if UNSUPPORTED.contains(&k) => ev.report(unsupported(&bb.keyword)),

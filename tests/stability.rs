@@ -508,7 +508,7 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
             let (v, g) = b.field(p);
             (v - b.threshold()).abs() / g.length().max(f64::MIN_POSITIVE)
         }
-        Shape::Triangle(_) | Shape::Mesh(_) => 0.0,
+        Shape::Triangle(_) | Shape::Mesh(_) | Shape::Bicubic(_) => 0.0,
         Shape::Text(t) => {
             // On a cap's plane, or on a wall: within the caps and on one of the (straight)
             // segments, seen along z.

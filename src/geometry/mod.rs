@@ -3,6 +3,7 @@
 //!
 //! Rays given to shapes have unit direction; callers in other spaces convert `t`.
 
+pub mod bicubic;
 pub mod blob;
 pub mod boxes;
 pub mod curve;
@@ -31,6 +32,7 @@ pub mod triangle;
 
 use glam::{DVec2, DVec3};
 
+pub use bicubic::Bicubic;
 pub use blob::Blob;
 pub use boxes::BoxShape;
 pub use cylinder::Cone;

@@ -11,7 +11,8 @@ use std::sync::Arc;
 use glam::{DVec2, DVec3};
 
 use super::{
-    Blob, HeightField, Julia, Lathe, Polygon, Sor, Superellipsoid, Torus, Triangle, mesh::Mesh,
+    Bicubic, Blob, HeightField, Julia, Lathe, Polygon, Sor, Superellipsoid, Torus, Triangle,
+    mesh::Mesh,
 };
 use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
 use crate::math::{Aabb, Ray};
@@ -183,11 +184,25 @@ shapes! {
     /// Shared: its heights may be millions.
     HeightField(Arc<HeightField>) "height_field",
     Julia(Julia) "julia_fractal",
+    /// Shared: its triangles may be thousands.
+    Bicubic(Arc<Bicubic>) "bicubic_patch",
 }
 
 impl Shape {
     pub fn name(&self) -> &'static str {
         Self::NAMES[self.index()]
+    }
+
+    /// The shape as it must be drawn seen through `to_world`, where that changes it (a
+    /// bicubic patch is cut by how flat it looks there, as POV-Ray cuts it); `None` for the
+    /// rest.
+    pub fn seen_through(&self, to_world: &super::transform::Transform) -> Option<Shape> {
+        match self {
+            Shape::Bicubic(b) => b
+                .seen_through(to_world)
+                .map(|b| Shape::Bicubic(Arc::new(b))),
+            _ => None,
+        }
     }
 }
 

@@ -289,7 +289,9 @@ impl Builder {
                     || textures.inner.is_some_and(|t| t.uses_uv())
                     || obj.mesh_textures.iter().any(|t| t.uses_uv());
                 Part::Leaf(Leaf {
-                    shape: shape.clone(),
+                    shape: shape
+                        .seen_through(&obj.transform)
+                        .unwrap_or_else(|| shape.clone()),
                     xform: (!obj.transform.is_identity()).then_some(obj.transform),
                     material,
                     inside_material,

@@ -38,6 +38,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
         ev.primitive(b, |ev, b| ev.height_field(b))
     }),
     ObjectEntry::new("julia_fractal", |ev, b| ev.primitive(b, julia)),
+    ObjectEntry::new("bicubic_patch", |ev, b| ev.primitive(b, bicubic)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -772,4 +773,71 @@ fn julia(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
                 .help("write `hypercomplex` for the other functions")
             })?;
     Ok(Geometry::Shape(Shape::Julia(julia)))
+}
+
+/// `bicubic_patch { type T [flatness F] [u_steps U] [v_steps V] [accuracy A]
+/// [uv_vectors <a>, <b>, <c>, <d>] <16 points> }`: the words in any order (`uv_vectors` last),
+/// then the points, four to a row.
+fn bicubic(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let mut kind = None;
+    let (mut flatness, mut u_steps, mut v_steps) = (0.0, 0u32, 0u32);
+    let mut uv_vectors = [
+        glam::DVec2::ZERO,
+        glam::DVec2::X,
+        glam::DVec2::ONE,
+        glam::DVec2::Y,
+    ];
+    let steps = |v: f64| if v > 0.0 { v.min(16.0) as u32 } else { 0 };
+    while let Some(Element::Keyword(k)) = ev.peek()? {
+        match k.name {
+            "type" => {
+                ev.advance();
+                kind = Some((ev.expect_float("the patch's type")?, k.span));
+            }
+            "flatness" => {
+                ev.advance();
+                flatness = ev.expect_float("the flatness")?;
+            }
+            "u_steps" => {
+                ev.advance();
+                u_steps = steps(ev.expect_float("the most halvings in u")?);
+            }
+            "v_steps" => {
+                ev.advance();
+                v_steps = steps(ev.expect_float("the most halvings in v")?);
+            }
+            // POV-Ray reads it and does nothing with it.
+            "accuracy" => {
+                ev.advance();
+                ev.expect_float("the accuracy")?;
+            }
+            "uv_vectors" => {
+                ev.advance();
+                for (i, uv) in uv_vectors.iter_mut().enumerate() {
+                    if i > 0 {
+                        ev.skip_comma()?;
+                    }
+                    let v = ev.expect_vector("a corner's uv")?;
+                    *uv = glam::DVec2::new(v.x, v.y);
+                }
+                break;
+            }
+            _ => break,
+        }
+    }
+    if kind.is_none_or(|(t, _)| t < 0.0) {
+        return Err(Diagnostic::error(
+            Code::EvalDegenerateShape,
+            "a bicubic patch needs its type, 0 or 1",
+        )
+        .at(kind.map_or(b.keyword.span, |(_, s)| s), "this patch")
+        .help("write `bicubic_patch { type 1 flatness 0.01 u_steps 4 v_steps 4 <16 points> }`"));
+    }
+    let mut points = [[DVec3::ZERO; 4]; 4];
+    for (k, p) in points.iter_mut().flatten().enumerate() {
+        ev.skip_comma()?;
+        *p = ev.expect_vector(&format!("control point {} of 16", k + 1))?;
+    }
+    let patch = crate::geometry::Bicubic::new(points, flatness, u_steps, v_steps, uv_vectors);
+    Ok(Geometry::Shape(Shape::Bicubic(std::sync::Arc::new(patch))))
 }

@@ -10,7 +10,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "radiosity",
     "photons",
     "rainbow",
-    "bicubic_patch",
     "sphere_sweep",
     "parametric",
     "function",

@@ -178,6 +178,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("72_negative_light", "72_negative_light", 320, 240, Aa::Off),
     ("73_pigment_over", "73_pigment_over", 320, 240, Aa::Off),
     ("74_bicubic_patch", "74_bicubic_patch", 320, 240, Aa::Off),
+    ("75_clip_bounds", "75_clip_bounds", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

@@ -108,7 +108,56 @@ impl Primitive for Quadric {
         self.value(p) <= INSIDE_TOLERANCE
     }
 
+    /// POV-Ray's box for a quadric in normal form (no mixed terms): after completing the
+    /// squares, an ellipsoid is bounded on every axis and a cylinder on the two axes across
+    /// it; every other form (and any with mixed terms) is unbounded here. With the object's
+    /// `clipped_by` boxes intersected in, this is what culls rays, as in POV-Ray: a quadric
+    /// clipped by a height field shows nothing where the ray misses the field's box.
     fn bounds(&self) -> Aabb {
+        let eps = 1e-10;
+        let z = |v: f64| if v.abs() < eps { 0.0 } else { v };
+        let (a, e, h) = (z(self.square.x), z(self.square.y), z(self.square.z));
+        let (b, c, f) = (z(self.mixed.x), z(self.mixed.y), z(self.mixed.z));
+        let (d, g, i) = (
+            z(self.linear.x / 2.0),
+            z(self.linear.y / 2.0),
+            z(self.linear.z / 2.0),
+        );
+        let mut j = z(self.constant);
+        if b != 0.0 || c != 0.0 || f != 0.0 {
+            return Aabb::EVERYTHING;
+        }
+        // The centre: where a square term is missing its linear term stays (and then the
+        // forms below, which need the linear terms gone, do not apply).
+        let centre = |sq: f64, lin: f64| if sq != 0.0 { -lin / sq } else { 0.0 };
+        let t = DVec3::new(centre(a, d), centre(e, g), centre(h, i));
+        let rest = |sq: f64, lin: f64| if sq != 0.0 { 0.0 } else { lin };
+        let (d, g, i) = (rest(a, d), rest(e, g), rest(h, i));
+        if d != 0.0 || g != 0.0 || i != 0.0 {
+            return Aabb::EVERYTHING;
+        }
+        j -= a * t.x * t.x + e * t.y * t.y + h * t.z * t.z;
+        let (mut a, mut e, mut h) = (a, e, h);
+        if a < 0.0 {
+            (a, e, h, j) = (-a, -e, -h, -j);
+        }
+        if j >= 0.0 {
+            return Aabb::EVERYTHING;
+        }
+        let half = |sq: f64| {
+            if sq > 0.0 {
+                (-j / sq).sqrt()
+            } else {
+                f64::INFINITY
+            }
+        };
+        let positive = [a, e, h].iter().filter(|&&v| v > 0.0).count();
+        let zero = [a, e, h].iter().filter(|&&v| v == 0.0).count();
+        // An ellipsoid (all three positive) or a cylinder (two positive, one missing).
+        if positive == 3 || (positive == 2 && zero == 1) {
+            let r = DVec3::new(half(a), half(e), half(h));
+            return Aabb::new(t - r, t + r);
+        }
         Aabb::EVERYTHING
     }
 }

@@ -139,7 +139,7 @@ impl Transform {
             return *b;
         }
         if !b.is_finite() {
-            return Aabb::new(DVec3::NEG_INFINITY, DVec3::INFINITY);
+            return self.unbounded_bounds(b);
         }
         let mut out = Aabb::EMPTY;
         for i in 0..8 {
@@ -153,6 +153,29 @@ impl Transform {
         }
         let pad = out.min.abs().max(out.max.abs()).max_element() * 1e-12;
         Aabb::new(out.min - DVec3::splat(pad), out.max + DVec3::splat(pad))
+    }
+
+    /// The bounds of a box infinite along some axis: axis by axis where the transform moves and
+    /// scales each axis on its own (an infinite cylinder translated keeps its finite sides),
+    /// everything otherwise.
+    fn unbounded_bounds(&self, b: &crate::math::Aabb) -> crate::math::Aabb {
+        use crate::math::Aabb;
+        let m = self.fwd.matrix3;
+        let diagonal = m.x_axis.y == 0.0
+            && m.x_axis.z == 0.0
+            && m.y_axis.x == 0.0
+            && m.y_axis.z == 0.0
+            && m.z_axis.x == 0.0
+            && m.z_axis.y == 0.0;
+        if !diagonal || b.is_empty() {
+            return Aabb::new(DVec3::NEG_INFINITY, DVec3::INFINITY);
+        }
+        let s = DVec3::new(m.x_axis.x, m.y_axis.y, m.z_axis.z);
+        let t = self.fwd.translation;
+        // Each end scaled and moved: infinite ends stay infinite (a finite scale is not 0).
+        let end = |v: DVec3| v * s + t;
+        let (p, q) = (end(b.min), end(b.max));
+        Aabb::new(p.min(q), p.max(q))
     }
 
     /// True when the linear part is a rotation times a uniform scale (angles are preserved).
@@ -172,6 +195,24 @@ impl Transform {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_box_infinite_along_one_axis_keeps_its_finite_sides_when_moved_or_scaled() {
+        use crate::math::Aabb;
+        let tube = Aabb::new(
+            DVec3::new(-1.0, f64::NEG_INFINITY, -1.0),
+            DVec3::new(1.0, f64::INFINITY, 1.0),
+        );
+        let t = Transform::translate(DVec3::new(3.0, 1.0, 0.0))
+            .then(&Transform::scale(DVec3::new(2.0, 1.0, -1.0)));
+        let b = t.bounds(&tube);
+        assert_eq!((b.min.x, b.max.x), (4.0, 8.0));
+        assert_eq!((b.min.z, b.max.z), (-1.0, 1.0));
+        assert!(b.min.y == f64::NEG_INFINITY && b.max.y == f64::INFINITY);
+        // Turned, it reaches everywhere.
+        let r = Transform::rotate(DVec3::new(0.0, 0.0, 30.0)).bounds(&tube);
+        assert!(r.min.x == f64::NEG_INFINITY);
+    }
 
     fn close(a: DVec3, b: DVec3) -> bool {
         (a - b).length() < 1e-12

@@ -27,6 +27,11 @@ pub struct Prim {
     pub bounds: Aabb,
     /// Every surface of it is opaque: light never passes.
     pub opaque: bool,
+    /// The object is clipped: its box (the clipping objects' boxes intersected in) may be
+    /// smaller than where its surface shows (a height field's inside goes below its box), and
+    /// POV-Ray tests a ray against each object's own box before the object: a ray that misses
+    /// the box sees nothing of it.
+    pub cull: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -169,6 +174,7 @@ impl Builder {
             },
             bounds,
             opaque,
+            cull: !obj.clip.is_empty(),
         });
     }
 

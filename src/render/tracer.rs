@@ -167,6 +167,17 @@ impl<'a> Tracer<'a> {
         }
     }
 
+    /// Whether the ray meets the primitive's own box (tested only where it can matter, see
+    /// `Prim::cull`): the tree's leaves hold several primitives and test only their union.
+    #[inline]
+    fn in_box(prim: &Prim, ray: &Ray, tmax: f64) -> bool {
+        !prim.cull
+            || prim
+                .bounds
+                .ray_range(ray.origin, ray.dir.recip(), 0.0, tmax)
+                .is_some()
+    }
+
     fn hit_prim(
         stats: &mut Stats,
         scratch: &mut Vec<Hit>,
@@ -202,7 +213,7 @@ impl<'a> Tracer<'a> {
             .traverse(ray.origin, ray.dir, 0.0, tmax, |item, tmax| {
                 let i = p.finite[item as usize];
                 let prim = &p.prims[i as usize];
-                if !Self::visible(prim, kind) {
+                if !Self::visible(prim, kind) || !Self::in_box(prim, ray, tmax) {
                     return Visit::Continue;
                 }
                 match Self::hit_prim(stats, scratch, prim, i, ray, tmax) {
@@ -235,6 +246,7 @@ impl<'a> Tracer<'a> {
                 let i = p.finite[item as usize];
                 let prim = &p.prims[i as usize];
                 if Self::visible(prim, RayKind::Shadow)
+                    && Self::in_box(prim, ray, tmax)
                     && prim.part.any_hit(ray, tmax, scratch, stats)
                 {
                     hit = true;

@@ -167,12 +167,39 @@ impl Object {
 
     /// Clipping objects bound by their surfaces' bounds, as POV-Ray's do (a shape clipped by a
     /// height field stops at the field's lowest point).
+    ///
+    /// POV-Ray takes the box of the (non-inverted) clipping objects in place of the object's
+    /// own where it is the smaller by volume; it does not intersect the two, except for a
+    /// quadric, whose box it fits inside the clipping box. (A sphere clipped by a height field
+    /// keeps the field's box; a cylinder smaller than the field keeps its own, and shows below
+    /// the field.)
     fn unbounded_bounds_of(&self, solid: bool) -> Aabb {
         let own = self.unclipped_bounds(solid);
-        self.clip
+        if self.clip.is_empty() {
+            return own;
+        }
+        let clip = self
+            .clip
             .iter()
+            .filter(|c| !c.flags.inverse)
             .map(Object::bounds)
-            .fold(own, Aabb::intersect)
+            .fold(Aabb::EVERYTHING, Aabb::intersect);
+        if matches!(&self.geometry, Geometry::Shape(Shape::Quadric(_))) {
+            return own.intersect(clip);
+        }
+        let volume = |b: &Aabb| {
+            let d = b.max - b.min;
+            if d.x < 0.0 || d.y < 0.0 || d.z < 0.0 {
+                0.0
+            } else {
+                d.x * d.y * d.z
+            }
+        };
+        if volume(&clip) < volume(&own) {
+            clip
+        } else {
+            own
+        }
     }
 
     fn unclipped_bounds(&self, solid: bool) -> Aabb {

@@ -12,7 +12,7 @@
 //! - u runs along the written rows of four, v down them; `uv_mapping` reads `(v, u)` through
 //!   the `uv_vectors`. A patch has no inside. Types 0 and 1 are the same.
 
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use glam::{DVec2, DVec3};
 
@@ -30,9 +30,9 @@ pub struct Bicubic {
     u_steps: u32,
     v_steps: u32,
     uv_vectors: [DVec2; 4],
-    /// The triangles, cut as the patch is seen through `cut_for` (the identity until the
-    /// object's transforms are known).
-    mesh: Arc<Mesh>,
+    /// The triangles, cut as the patch is seen through `cut_for`: made when the object's
+    /// transform is known (`seen_through`, at prepare), or when first needed.
+    mesh: OnceLock<Arc<Mesh>>,
     cut_for: Transform,
 }
 
@@ -142,28 +142,32 @@ impl Bicubic {
         v_steps: u32,
         uv_vectors: [DVec2; 4],
     ) -> Bicubic {
-        let mut b = Bicubic {
+        Bicubic {
             points,
             flatness,
             u_steps: u_steps.min(16),
             v_steps: v_steps.min(16),
             uv_vectors,
-            mesh: Arc::new(Mesh::new(Vec::new(), Vec::new(), Vec::new(), None)),
+            mesh: OnceLock::new(),
             cut_for: Transform::IDENTITY,
-        };
-        b.mesh = Arc::new(b.cut(&Transform::IDENTITY));
-        b
+        }
+    }
+
+    fn mesh(&self) -> &Mesh {
+        self.mesh.get_or_init(|| Arc::new(self.cut(&self.cut_for)))
     }
 
     /// The same patch cut as it is seen through `to_world` (POV-Ray measures flatness there),
-    /// or `None` where that is how it is cut already.
+    /// or `None` where it is cut so already.
     pub fn seen_through(&self, to_world: &Transform) -> Option<Bicubic> {
-        if *to_world == self.cut_for {
+        if *to_world == self.cut_for && self.mesh.get().is_some() {
             return None;
         }
-        let mut b = self.clone();
-        b.mesh = Arc::new(self.cut(to_world));
-        b.cut_for = *to_world;
+        let b = Bicubic {
+            mesh: OnceLock::from(Arc::new(self.cut(to_world))),
+            cut_for: *to_world,
+            ..self.clone()
+        };
         Some(b)
     }
 
@@ -290,23 +294,21 @@ impl Bicubic {
 
     /// The number of flat triangles the patch is cut into.
     pub fn triangles(&self) -> usize {
-        self.mesh.attrs.len()
+        self.mesh().attrs.len()
     }
 }
 
 impl Primitive for Bicubic {
     fn crossings(&self, ray: &Ray) -> Crossings {
-        let mut hits = Vec::new();
-        self.mesh.all(ray, &mut |h| hits.push(h));
-        Crossings::first_four(hits)
+        Crossings::gather(|f| self.all(ray, f))
     }
 
     fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
-        self.mesh.intersect(ray, tmin, tmax)
+        self.mesh().intersect(ray, tmin, tmax)
     }
 
     fn all(&self, ray: &Ray, f: &mut dyn FnMut(LocalHit)) {
-        self.mesh.all(ray, f);
+        self.mesh().all(ray, f);
     }
 
     /// A patch has no inside.

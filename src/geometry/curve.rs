@@ -52,7 +52,7 @@ pub(super) fn eval(c: &[f64; 4], s: f64) -> f64 {
     ((c[3] * s + c[2]) * s + c[1]) * s + c[0]
 }
 
-fn slope(c: &[f64; 4], s: f64) -> f64 {
+pub(super) fn slope(c: &[f64; 4], s: f64) -> f64 {
     (3.0 * c[3] * s + 2.0 * c[2]) * s + c[1]
 }
 

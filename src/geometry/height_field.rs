@@ -348,38 +348,35 @@ fn dda(
         if next >= t1 {
             return false;
         }
-        if tx <= tz {
-            if g.d.x > 0.0 {
-                ix += 1;
-                if ix >= nx {
-                    return false;
-                }
-            } else {
-                if ix == 0 {
-                    return false;
-                }
-                ix -= 1;
-            }
-        } else if g.d.z > 0.0 {
-            iz += 1;
-            if iz >= nz {
-                return false;
-            }
+        let stepped = if tx <= tz {
+            step(&mut ix, g.d.x, nx)
         } else {
-            if iz == 0 {
-                return false;
-            }
-            iz -= 1;
+            step(&mut iz, g.d.z, nz)
+        };
+        if !stepped {
+            return false;
         }
         t = next;
     }
 }
 
+/// Moves square index `i` one along a ray of direction `d` on its axis; false where that
+/// leaves the `n` squares.
+fn step(i: &mut usize, d: f64, n: usize) -> bool {
+    if d > 0.0 {
+        *i += 1;
+        *i < n
+    } else if *i == 0 {
+        false
+    } else {
+        *i -= 1;
+        true
+    }
+}
+
 impl Primitive for HeightField {
     fn crossings(&self, ray: &Ray) -> Crossings {
-        let mut hits = Vec::new();
-        self.all(ray, &mut |h| hits.push(h));
-        Crossings::first_four(hits)
+        Crossings::gather(|f| self.all(ray, f))
     }
 
     fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {

@@ -64,27 +64,10 @@ pub enum JuliaFn {
 
 impl JuliaFn {
     pub fn from_keyword(k: &str) -> Option<JuliaFn> {
-        use JuliaFn::*;
-        Some(match k {
-            "sqr" => Sqr,
-            "cube" => Cube,
-            "reciprocal" => Reciprocal,
-            "exp" => Exp,
-            "ln" => Ln,
-            "sin" => Sin,
-            "asin" => Asin,
-            "cos" => Cos,
-            "acos" => Acos,
-            "tan" => Tan,
-            "atan" => Atan,
-            "sinh" => Sinh,
-            "asinh" => Asinh,
-            "cosh" => Cosh,
-            "acosh" => Acosh,
-            "tanh" => Tanh,
-            "atanh" => Atanh,
-            _ => return None,
-        })
+        FUNCTIONS
+            .iter()
+            .find(|(name, _)| *name == k)
+            .map(|&(_, f)| f)
     }
 
     /// The functions of a complex variable, applied to the hypercomplex number's two halves.
@@ -92,6 +75,30 @@ impl JuliaFn {
         !matches!(self, JuliaFn::Sqr | JuliaFn::Cube | JuliaFn::Reciprocal)
     }
 }
+
+/// The functions by keyword (`pwr` takes its exponent, and is read apart).
+pub const FUNCTIONS: [(&str, JuliaFn); 17] = {
+    use JuliaFn::*;
+    [
+        ("sqr", Sqr),
+        ("cube", Cube),
+        ("reciprocal", Reciprocal),
+        ("exp", Exp),
+        ("ln", Ln),
+        ("sin", Sin),
+        ("asin", Asin),
+        ("cos", Cos),
+        ("acos", Acos),
+        ("tan", Tan),
+        ("atan", Atan),
+        ("sinh", Sinh),
+        ("asinh", Asinh),
+        ("cosh", Cosh),
+        ("acosh", Acosh),
+        ("tanh", Tanh),
+        ("atanh", Atanh),
+    ]
+};
 
 type Q = [f64; 4];
 
@@ -712,27 +719,8 @@ mod tests {
 
     #[test]
     fn every_hypercomplex_function_marches_without_nan() {
-        use JuliaFn::*;
-        for f in [
-            Sqr,
-            Cube,
-            Reciprocal,
-            Exp,
-            Ln,
-            Sin,
-            Asin,
-            Cos,
-            Acos,
-            Tan,
-            Atan,
-            Sinh,
-            Asinh,
-            Cosh,
-            Acosh,
-            Tanh,
-            Atanh,
-            Pwr(2.0, 0.5),
-        ] {
+        let every = FUNCTIONS.iter().map(|&(_, f)| f);
+        for f in every.chain([JuliaFn::Pwr(2.0, 0.5)]) {
             let j = Julia::new(
                 [0.4, 0.3, -0.2, 0.1],
                 Algebra::Hypercomplex,

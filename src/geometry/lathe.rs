@@ -104,9 +104,7 @@ impl Lathe {
 
 impl Primitive for Lathe {
     fn crossings(&self, ray: &Ray) -> Crossings {
-        let mut hits = Vec::new();
-        self.all(ray, &mut |h| hits.push(h));
-        Crossings::first_four(hits)
+        Crossings::gather(|f| self.all(ray, f))
     }
 
     fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {

@@ -115,6 +115,14 @@ impl Crossings {
         self.hits[..self.len].iter().map(|h| h.expect("below len"))
     }
 
+    /// The nearest four of the crossings `each` calls back with: a shape's `crossings` from
+    /// its `all` (`Crossings::gather(|f| self.all(ray, f))`).
+    pub fn gather(each: impl FnOnce(&mut dyn FnMut(LocalHit))) -> Crossings {
+        let mut hits = Vec::new();
+        each(&mut |h| hits.push(h));
+        Crossings::first_four(hits)
+    }
+
     /// The nearest four of any number of crossings.
     pub fn first_four(mut hits: Vec<LocalHit>) -> Crossings {
         hits.sort_by(|a, b| a.t.total_cmp(&b.t));

@@ -286,9 +286,7 @@ struct Candidate {
 
 impl Primitive for Prism {
     fn crossings(&self, ray: &Ray) -> Crossings {
-        let mut hits = Vec::new();
-        self.each(ray, &mut |h| hits.push(h));
-        Crossings::first_four(hits)
+        Crossings::gather(|f| self.all(ray, f))
     }
 
     fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {

@@ -10,6 +10,7 @@
 
 use glam::{DVec2, DVec3};
 
+use super::curve;
 use super::revolution::AxisRay;
 use super::{Crossings, LocalHit, Primitive};
 use crate::math::{Aabb, Ray};
@@ -24,14 +25,6 @@ struct Stretch {
     /// The smallest and largest radii along it.
     rmin: f64,
     rmax: f64,
-}
-
-fn cubic(c: &[f64; 4], s: f64) -> f64 {
-    ((c[3] * s + c[2]) * s + c[1]) * s + c[0]
-}
-
-fn cubic_slope(c: &[f64; 4], s: f64) -> f64 {
-    (3.0 * c[3] * s + 2.0 * c[2]) * s + c[1]
 }
 
 /// What is wrong with a sor's points.
@@ -99,8 +92,8 @@ impl Sor {
             if let Some((s0, s1)) = crate::math::solve_quadratic(a, b, c) {
                 for s in [s0, s1] {
                     if (0.0..=1.0).contains(&s) {
-                        widest = widest.max(cubic(&rr, s));
-                        narrowest = narrowest.min(cubic(&rr, s));
+                        widest = widest.max(curve::eval(&rr, s));
+                        narrowest = narrowest.min(curve::eval(&rr, s));
                     }
                 }
             }
@@ -181,7 +174,7 @@ impl Sor {
 
     fn curve_hit(&self, ray: &Ray, i: usize, s: f64, t: f64) -> Option<LocalHit> {
         let st = &self.stretches[i];
-        let rr = cubic(&st.rr, s);
+        let rr = curve::eval(&st.rr, s);
         if rr < 0.0 {
             return None;
         }
@@ -194,7 +187,7 @@ impl Sor {
             DVec3::X
         };
         // The gradient of x² + z² - rr(h): (2 r e, -d(rr)/dh).
-        let drr = cubic_slope(&st.rr, s) / st.dh;
+        let drr = curve::slope(&st.rr, s) / st.dh;
         let normal = (e * (2.0 * r) - DVec3::Y * drr).try_normalize()?;
         let point = DVec3::new(e.x * r, st.h0 + s * st.dh, e.z * r);
         Some(LocalHit::new(t, point, normal, DVec2::ZERO, i as u32))
@@ -214,7 +207,7 @@ impl Sor {
         let curve = match self.stretch_at(p.y) {
             Some(st) => {
                 let s = (p.y - st.h0) / st.dh;
-                (rho - cubic(&st.rr, s).max(0.0).sqrt()).abs()
+                (rho - curve::eval(&st.rr, s).max(0.0).sqrt()).abs()
             }
             None => f64::INFINITY,
         };
@@ -226,9 +219,7 @@ impl Sor {
 
 impl Primitive for Sor {
     fn crossings(&self, ray: &Ray) -> Crossings {
-        let mut hits = Vec::new();
-        self.each(ray, &mut |h| hits.push(h));
-        Crossings::first_four(hits)
+        Crossings::gather(|f| self.all(ray, f))
     }
 
     fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
@@ -250,7 +241,7 @@ impl Primitive for Sor {
         let Some(st) = self.stretch_at(p.y) else {
             return false;
         };
-        p.x * p.x + p.z * p.z <= cubic(&st.rr, (p.y - st.h0) / st.dh)
+        p.x * p.x + p.z * p.z <= curve::eval(&st.rr, (p.y - st.h0) / st.dh)
     }
 
     fn bounds(&self) -> Aabb {

@@ -321,9 +321,7 @@ impl Primitive for Text {
 
     /// Every crossing along the ray's line, nearest four.
     fn crossings(&self, ray: &Ray) -> Crossings {
-        let mut hits = Vec::new();
-        self.each_crossing(ray, f64::NEG_INFINITY, f64::INFINITY, &mut |h| hits.push(h));
-        Crossings::first_four(hits)
+        Crossings::gather(|f| self.all(ray, f))
     }
 
     /// Inside the outline and between the caps (the caps count inside).

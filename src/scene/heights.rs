@@ -103,7 +103,7 @@ fn red_green(r: u8, g: u8) -> u16 {
 
 /// A 16-bit colour's height: its grey by POV-Ray's weights, each channel read in single
 /// precision.
-fn grey16(r: u16, g: u16, b: u16) -> u16 {
+pub(crate) fn grey16(r: u16, g: u16, b: u16) -> u16 {
     let n = |v: u16| f64::from(v as f32 / 65535.0f32);
     (65535.0 * (0.297 * n(r) + 0.589 * n(g) + 0.114 * n(b))) as u16
 }

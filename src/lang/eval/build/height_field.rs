@@ -6,7 +6,7 @@ use std::rc::Rc;
 
 use glam::{DVec2, DVec3};
 
-use super::super::{EResult, Evaluator, Resolved};
+use super::super::{EResult, Evaluator};
 use crate::diag::{Code, Diagnostic, Span};
 use crate::geometry::{HeightField, Shape};
 use crate::lang::ast::FunctionBody;
@@ -29,10 +29,9 @@ fn quantise(v: f64) -> u16 {
     }
 }
 
-/// A pigment's height: each channel quantised, then their grey by POV-Ray's weights.
+/// A pigment's height: each channel quantised, then their grey as a 16-bit colour file's.
 fn pigment_height(rgb: DVec3) -> u16 {
-    let n = |c: f64| f64::from(f32::from(quantise(c)) / 65535.0f32);
-    (65535.0 * (0.297 * n(rgb.x) + 0.589 * n(rgb.y) + 0.114 * n(rgb.z))) as u16
+    heights::grey16(quantise(rgb.x), quantise(rgb.y), quantise(rgb.z))
 }
 
 impl Evaluator<'_> {
@@ -143,15 +142,7 @@ impl Evaluator<'_> {
                         gamma = Some(Decode::Srgb);
                         continue;
                     }
-                    let g = self.expect_float("the image's gamma")?;
-                    if g <= 0.0 || !g.is_finite() {
-                        return Err(Diagnostic::error(
-                            Code::EvalGamma,
-                            "an image gamma must be positive",
-                        )
-                        .at(k.span, "this gamma"));
-                    }
-                    gamma = Some(Decode::Power(g));
+                    gamma = Some(self.image_gamma(k.span)?);
                 }
                 Some(Element::Keyword(k)) if k.name == "premultiplied" => {
                     self.advance();
@@ -169,29 +160,9 @@ impl Evaluator<'_> {
         format: HeightFormat,
         gamma: Option<Decode>,
     ) -> EResult<Heights> {
-        let path = match self.resolve_file(name, span)? {
-            Resolved::File(p) => p,
-            Resolved::Library(_) => {
-                return Err(Diagnostic::error(
-                    Code::IoNotFound,
-                    format!("cannot find the image `{name}`"),
-                )
-                .at(span, "this file")
-                .help("put the image beside the scene or in an --include-path folder"));
-            }
-        };
-        heights::load(&path, format, gamma).map_err(|e| {
-            let found = self.found_as(name, span, &path);
-            Diagnostic::error(
-                Code::IoImage,
-                format!("cannot read the image `{name}`{found}: {}", e.0),
-            )
-            .at(span, "this image")
-            .help(format!(
-                "the file must be a readable {} image",
-                format!("{format:?}").to_ascii_uppercase()
-            ))
-        })
+        let path = self.image_path(name, span)?;
+        heights::load(&path, format, gamma)
+            .map_err(|e| self.image_read_error(name, span, &path, &e, &format!("{format:?}")))
     }
 
     /// `function W, H { ... }`: the function (of x and y) or pigment sampled on a `W × H` grid,

@@ -8,7 +8,9 @@ use super::super::{EResult, Evaluator, Resolved};
 use crate::diag::Span;
 use crate::diag::{Code, Diagnostic};
 use crate::lang::ast::{Block, Element};
-use crate::scene::image::{Decode, Image, ImageFormat, ImageMap, Interpolation, MapType};
+use crate::scene::image::{
+    Decode, Image, ImageError, ImageFormat, ImageMap, Interpolation, MapType,
+};
 use crate::scene::pattern::image_pattern::{ImagePattern, ImageUse};
 
 impl Evaluator<'_> {
@@ -110,17 +112,7 @@ impl Evaluator<'_> {
                                 .help(format!("write `{} all amount` for the whole image", k.name)));
                             }
                         }
-                        "gamma" => {
-                            let g = ev.expect_float("the image's gamma")?;
-                            if g <= 0.0 || !g.is_finite() {
-                                return Err(Diagnostic::error(
-                                    Code::EvalGamma,
-                                    "an image gamma must be positive",
-                                )
-                                .at(k.span, "this gamma"));
-                            }
-                            gamma = Some(Decode::Power(g));
-                        }
+                        "gamma" => gamma = Some(ev.image_gamma(k.span)?),
                         _ => {
                             if !extra(ev, &el)? {
                                 return Err(ev.unexpected(&el, what, &valid));
@@ -184,17 +176,7 @@ impl Evaluator<'_> {
         gamma: Option<Decode>,
         data: bool,
     ) -> EResult<Arc<Image>> {
-        let path: PathBuf = match self.resolve_file(name, span)? {
-            Resolved::File(p) => p,
-            Resolved::Library(_) => {
-                return Err(Diagnostic::error(
-                    Code::IoNotFound,
-                    format!("cannot find the image `{name}`"),
-                )
-                .at(span, "this file")
-                .help("put the image beside the scene or in an --include-path folder"));
-            }
-        };
+        let path = self.image_path(name, span)?;
         let (gamma, assumed) = if data {
             (gamma.or(Some(Decode::Linear)), 1.0)
         } else {
@@ -208,22 +190,60 @@ impl Evaluator<'_> {
         if let Some(img) = self.images.get(&key) {
             return Ok(img.clone());
         }
-        let img = Image::load(&path, format, gamma, assumed, legacy).map_err(|e| {
-            // The name as the scene wrote it, and where it was found if not beside the scene.
-            let found = self.found_as(name, span, &path);
-            Diagnostic::error(
-                Code::IoImage,
-                format!("cannot read the image `{name}`{found}: {}", e.0),
-            )
-            .at(span, "this image")
-            .help(format!(
-                "the file must be a readable {} image",
-                format!("{format:?}").to_ascii_uppercase()
-            ))
-        })?;
+        let img = Image::load(&path, format, gamma, assumed, legacy)
+            .map_err(|e| self.image_read_error(name, span, &path, &e, &format!("{format:?}")))?;
         let img = Arc::new(img);
         self.images.insert(key, img.clone());
         Ok(img)
+    }
+}
+
+impl Evaluator<'_> {
+    /// An image file's path, found as an include is (a file, never the bundled library).
+    pub(super) fn image_path(&self, name: &str, span: Span) -> EResult<PathBuf> {
+        match self.resolve_file(name, span)? {
+            Resolved::File(p) => Ok(p),
+            Resolved::Library(_) => Err(Diagnostic::error(
+                Code::IoNotFound,
+                format!("cannot find the image `{name}`"),
+            )
+            .at(span, "this file")
+            .help("put the image beside the scene or in an --include-path folder")),
+        }
+    }
+
+    /// The error for the image `name`, found at `path`, that a reader of `kind` could not read:
+    /// the name as the scene wrote it, and where it was found if not beside the scene.
+    pub(super) fn image_read_error(
+        &self,
+        name: &str,
+        span: Span,
+        path: &std::path::Path,
+        e: &ImageError,
+        kind: &str,
+    ) -> Diagnostic {
+        let found = self.found_as(name, span, path);
+        Diagnostic::error(
+            Code::IoImage,
+            format!("cannot read the image `{name}`{found}: {}", e.0),
+        )
+        .at(span, "this image")
+        .help(format!(
+            "the file must be a readable {} image",
+            kind.to_ascii_uppercase()
+        ))
+    }
+
+    /// An image's `gamma G`, after the keyword at `at`: a positive number.
+    pub(super) fn image_gamma(&mut self, at: Span) -> EResult<Decode> {
+        let g = self.expect_float("the image's gamma")?;
+        if g <= 0.0 || !g.is_finite() {
+            return Err(
+                Diagnostic::error(Code::EvalGamma, "an image gamma must be positive")
+                    .at(at, "this gamma"),
+            );
+        }
+        Ok(Decode::Power(g))
     }
 }
 

@@ -327,8 +327,8 @@ fn explain_prints_the_plan() {
 fn check_names_each_unsupported_feature_once() {
     let d = tempfile::tempdir().unwrap();
     // pavement twice in the scene and once through a declared texture that is used; another
-    // declared texture with pavement is never used, which is only a warning; a function normal in the
-    // same object as an pavement, a rainbow, a media, photons.
+    // declared texture with pavement is never used, which is only a warning; an aoi normal in the
+    // same object as a pavement, a rainbow, a media, photons.
     scene(
         d.path(),
         "inc.inc",
@@ -340,7 +340,7 @@ fn check_names_each_unsupported_feature_once() {
         "#include \"inc.inc\"\n\
          camera { location <0, 1, -3> look_at 0 }\n\
          rainbow { angle 42 width 5 distance 100 direction -z color_map { [0 rgb 1] [1 rgb 0] } }\n\
-         sphere { 0, 1 texture { pigment { pavement } normal { function { x } } } }\n\
+         sphere { 0, 1 texture { pigment { pavement } normal { aoi } } }\n\
          sphere { 1, 1 pigment { pavement } interior { media { } } }\n\
          box { 0, 1 photons { target } }\n\
          sphere { 2, 1 texture { T } }\n",
@@ -351,7 +351,7 @@ fn check_names_each_unsupported_feature_once() {
     assert_no_panic(&o);
     let last = e.lines().last().unwrap_or_default();
     assert_eq!(
-        last, "unsupported features used: rainbow, pavement (3 places), function, media, photons",
+        last, "unsupported features used: rainbow, pavement (3 places), aoi, media, photons",
         "{e}"
     );
     // Each is reported as an error once, at its first use; the use of `T` names `T`.

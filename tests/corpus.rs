@@ -115,27 +115,3 @@ fn sample_scenes_that_passed_still_match_pov_ray() {
         failures.join("\n")
     );
 }
-
-/// A sample scene whose declaration fails inside a block a macro opened
-/// (`#declare fn_grad = fn_Gradient(fn_test)`, math.inc) is read on after it, so its later use
-/// of an unsupported `function` pattern is found: it once loaded as valid, its pigments read as
-/// the contents of the abandoned block.
-#[test]
-fn a_declaration_that_fails_in_a_macro_leaves_its_blocks_behind() {
-    let Some(dir) = corpus::examples_dir() else {
-        assert!(
-            std::env::var_os("PRISM_REQUIRE_POVRAY").is_none(),
-            "POV-Ray's sample scenes are not installed"
-        );
-        return;
-    };
-    let scene = dir.join("incdemo/func_gradient.pov");
-    let r = corpus::prism_render(&scene);
-    let features = prism::diag::unsupported_features(&r.diagnostics);
-    assert!(
-        features.iter().any(|(f, _)| *f == "function"),
-        "func_gradient.pov: {:?}",
-        r.diagnostics.iter().map(|d| &d.message).collect::<Vec<_>>()
-    );
-    assert!(r.image.is_err(), "func_gradient.pov rendered");
-}

@@ -1127,3 +1127,22 @@ fn looks_like_puts_a_shadowless_object_at_the_light() {
     );
     assert!(scene.objects.iter().all(|o| o.flags.no_shadow));
 }
+
+/// A declaration that fails inside a block a macro opened is read on after it, so what follows
+/// is checked too (math.inc's `#declare fn_grad = fn_Gradient(fn_test)` once failed so, and the
+/// rest of func_gradient.pov read as the abandoned block's contents and loaded as valid).
+#[test]
+fn a_declaration_that_fails_in_a_macro_leaves_its_blocks_behind() {
+    let text = "#macro Make() sphere { 0, 1 frobnicate 2 } #end\n\
+                #declare A = Make()\n\
+                sphere { 0, 1 pigment { pavement } }\n";
+    let Err(f) = load_text(text, &root()) else {
+        panic!("the scene loaded");
+    };
+    let features = prism::diag::unsupported_features(&f.diagnostics);
+    assert!(
+        features.iter().any(|(f, _)| *f == "pavement"),
+        "{:?}",
+        f.diagnostics.iter().map(|d| &d.message).collect::<Vec<_>>()
+    );
+}

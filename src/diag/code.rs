@@ -61,6 +61,7 @@ codes! {
     EvalExpectedValue = "prism::eval::expected_value",
     EvalExpectedVector = "prism::eval::expected_vector",
     EvalFailedDeclaration = "prism::eval::failed_declaration",
+    EvalFunction = "prism::eval::function",
     EvalFunctionArguments = "prism::eval::function_arguments",
     EvalGamma = "prism::eval::gamma",
     EvalFractal = "prism::eval::fractal",

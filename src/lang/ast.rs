@@ -109,24 +109,6 @@ pub struct LValue {
     pub indices: Vec<Expr>,
 }
 
-/// `function(a, b) { body }`; without parameters the body reads `x`, `y`, `z`.
-#[derive(Debug)]
-pub struct FunctionDef {
-    pub params: Vec<Name>,
-    pub body: FunctionBody,
-    pub span: Span,
-}
-
-#[derive(Debug)]
-pub enum FunctionBody {
-    /// One float expression of the parameters.
-    Expr(Expr),
-    /// `internal(N)`: one of POV-Ray's built-in functions.
-    Internal,
-    /// Anything else: a pattern, a pigment, a vector function.
-    Other,
-}
-
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum UnaryOp {
     Neg,

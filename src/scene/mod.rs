@@ -6,6 +6,7 @@ pub mod camera;
 pub mod colour;
 pub mod fog;
 pub mod font;
+pub mod function;
 pub mod heights;
 pub mod image;
 pub mod light;

@@ -91,7 +91,7 @@ pub(super) fn is_builtin(word: &str) -> bool {
 }
 
 /// The fewest and the most arguments a built-in function takes.
-fn arity(name: &str) -> (usize, usize) {
+pub(super) fn arity(name: &str) -> (usize, usize) {
     match BUILTINS.binary_search_by(|(n, ..)| n.cmp(&name)) {
         Ok(i) => (BUILTINS[i].1, BUILTINS[i].2),
         Err(_) => (0, MANY),

@@ -602,6 +602,8 @@ impl Evaluator<'_> {
     }
 
     fn decl_value(&mut self, head: Span) -> EResult<Value> {
+        // `#declare F = Make_Function(G)`: what the macro writes may be an array or a function.
+        self.expand_macros()?;
         let Some(t) = self.token_peek()? else {
             return Err(Diagnostic::error(
                 Code::ParseSyntax,
@@ -837,63 +839,6 @@ impl Evaluator<'_> {
                 .help("give exactly as many elements as the array's size"));
             }
         }
-    }
-
-    /// `function { expr }` or `function(a, b) { expr }` after `function`.
-    pub(super) fn function_value(&mut self, span: Span) -> EResult<Value> {
-        let mut params = Vec::new();
-        if self.next_is_op("(") {
-            self.raw_advance();
-            if !self.next_token_is(")")? {
-                loop {
-                    params.push(self.directive_name("function (")?);
-                    if self.next_token_is(",")? {
-                        self.raw_advance();
-                    } else {
-                        break;
-                    }
-                }
-            }
-            self.expect_op(")", "to close the function's parameters")?;
-        }
-        let open = self.expect_op("{", "to start the function's body")?;
-        // One float expression is what Prism evaluates; anything else is kept as unsupported.
-        let body = if self.raw_peek().is_some_and(|t| t.is_reserved("internal")) {
-            FunctionBody::Internal
-        } else if self.raw_peek().is_some_and(|t| {
-            matches!(&t.tok, Tok::Reserved(w) if !super::read::reserved_starts_value(w))
-                || t.is_op("}")
-        }) {
-            FunctionBody::Other
-        } else {
-            // A function's names are its parameters (or x, y, z) and what they mean when it
-            // is called: read, not resolved.
-            let resolve = std::mem::replace(&mut self.resolve_names, false);
-            let e = self.parse_full_expr(1);
-            self.resolve_names = resolve;
-            match e {
-                Ok(e) if self.next_is_op("}") => FunctionBody::Expr(e),
-                Ok(_) => FunctionBody::Other,
-                Err(d) => return Err(d),
-            }
-        };
-        // The rest of the body, up to its `}`.
-        let mut depth = 1usize;
-        while depth > 0 {
-            match self.raw_next() {
-                Some(t) if t.is_op("{") => depth += 1,
-                Some(t) if t.is_op("}") => depth -= 1,
-                Some(_) => {}
-                None => {
-                    return Err(
-                        Diagnostic::error(Code::ParseSyntax, "unexpected end of file")
-                            .at(open, "this `{` is never closed")
-                            .help("add the missing `}`"),
-                    );
-                }
-            }
-        }
-        Ok(Value::Function(Rc::new(FunctionDef { params, body, span })))
     }
 
     // -----------------------------------------------------------------------------------------

@@ -1,8 +1,6 @@
 //! Expressions: numbers, vectors, colours and strings, with POV-Ray's promotion rules, and the
 //! coercions the builders ask for ("expected a vector like <1, 2, 3>").
 
-use std::rc::Rc;
-
 use glam::DVec3;
 
 use super::value::{Value, VecN, truthy};
@@ -60,7 +58,7 @@ impl Evaluator<'_> {
                 .cloned()
                 .or_else(|| self.scopes.get(&name.text))
             {
-                Some(Value::Function(f)) => self.call_function(&name.text, &f, args, *span),
+                Some(Value::Function(f)) => self.call_function_value(&name.text, &f, args, *span),
                 // A `spline` or `function` declaration Prism could not make, called.
                 Some(Value::Unsupported(u)) => Err(self.use_of_unsupported(name, &u, *span)),
                 Some(other) => Err(Diagnostic::error(
@@ -102,21 +100,6 @@ impl Evaluator<'_> {
     }
 
     fn constant(&self, c: Constant) -> Value {
-        // Inside a function body, `x`, `y`, `z` (and `u`, `v`, `t`) are its parameters.
-        if let Some(frame) = self.function_args.last() {
-            let name = match c {
-                Constant::X => Some("x"),
-                Constant::Y => Some("y"),
-                Constant::Z => Some("z"),
-                Constant::U => Some("u"),
-                Constant::V => Some("v"),
-                Constant::T => Some("t"),
-                _ => None,
-            };
-            if let Some(&(_, v)) = name.and_then(|n| frame.iter().find(|(p, _)| &**p == n)) {
-                return Value::Float(v);
-            }
-        }
         let v3 = |x, y, z| Value::Vector(VecN::new(&[x, y, z]));
         match c {
             Constant::Pi => Value::Float(std::f64::consts::PI),
@@ -225,99 +208,6 @@ impl Evaluator<'_> {
             }
         }
         Ok(Rgbft::from_array(c))
-    }
-
-    /// A user-defined function: a float expression of float parameters.
-    fn call_function(
-        &mut self,
-        name: &str,
-        f: &FunctionDef,
-        args: &[Arg],
-        span: crate::diag::Span,
-    ) -> EResult<Value> {
-        let unsupported = |why: &str, feature: &str| {
-            Diagnostic::error(
-                Code::UnsupportedFunction,
-                format!("function `{name}` {why}, which Prism does not support"),
-            )
-            .at(span, "called here")
-            .feature(feature)
-            .help("Prism evaluates functions that are one float expression of their parameters")
-        };
-        let body = match &f.body {
-            FunctionBody::Expr(e) => e,
-            FunctionBody::Internal => {
-                return Err(unsupported(
-                    "uses POV-Ray's internal functions",
-                    "internal functions",
-                ));
-            }
-            FunctionBody::Other => {
-                return Err(unsupported(
-                    "is not a single float expression (patterns, pigments or vectors)",
-                    "function of a pattern, pigment or vector",
-                ));
-            }
-        };
-        let names: Vec<Rc<str>> = if f.params.is_empty() {
-            ["x", "y", "z"].iter().map(|&n| Rc::from(n)).collect()
-        } else {
-            f.params.iter().map(|p| p.text.clone()).collect()
-        };
-        if args.len() > names.len() || (!f.params.is_empty() && args.len() < names.len()) {
-            return Err(Diagnostic::error(
-                Code::EvalFunctionArguments,
-                format!(
-                    "function `{name}` takes {} argument(s), found {}",
-                    names.len(),
-                    args.len()
-                ),
-            )
-            .at(span, "this call"));
-        }
-        if self.function_args.len() >= self.options.limits.max_depth {
-            return Err(Diagnostic::error(
-                Code::LimitDepth,
-                format!(
-                    "function calls nest more than {} deep",
-                    self.options.limits.max_depth
-                ),
-            )
-            .at(span, "this call is one too many"));
-        }
-        let mut values = Vec::with_capacity(names.len());
-        for i in 0..names.len() {
-            values.push(match args.get(i) {
-                Some(Arg::Expr(e)) => self.float(e, "a function argument")?,
-                None => 0.0,
-            });
-        }
-        self.run_function(body, &names, &values)
-    }
-
-    /// A function's body evaluated with its parameters `names` set to `values`.
-    pub(super) fn run_function(
-        &mut self,
-        body: &Expr,
-        names: &[Rc<str>],
-        values: &[f64],
-    ) -> EResult<Value> {
-        let frame: Vec<(Rc<str>, f64)> =
-            names.iter().cloned().zip(values.iter().copied()).collect();
-        let scope_depth = self.scopes.depth();
-        self.scopes.push();
-        for (n, v) in &frame {
-            self.scopes.local(n, Value::Float(*v));
-        }
-        self.function_args.push(frame);
-        let result = self.eval(body);
-        self.function_args.pop();
-        self.scopes.truncate(scope_depth);
-        match result? {
-            v @ Value::Float(_) => Ok(v),
-            other => Err(type_error("a float", &other, body.span())
-                .help("a function's body is a float expression")),
-        }
     }
 
     // -----------------------------------------------------------------------------------------
@@ -543,7 +433,7 @@ fn member(v: &Value, name: &Name, span: crate::diag::Span) -> EResult<Value> {
 
 impl Evaluator<'_> {
     /// The error where a declaration that used an unsupported feature is used.
-    fn use_of_unsupported(
+    pub(super) fn use_of_unsupported(
         &self,
         name: &Name,
         u: &super::value::UnsupportedDecl,

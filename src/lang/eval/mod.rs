@@ -17,6 +17,7 @@ mod cursor;
 mod directive;
 mod expr;
 mod files;
+mod function;
 mod mesh;
 pub mod random;
 mod read;
@@ -298,8 +299,8 @@ pub(crate) struct Evaluator<'s> {
     objects_created: usize,
     debug_output: String,
     camera_seen: bool,
-    /// The parameters of the user-defined functions being evaluated, innermost last.
-    function_args: Vec<Vec<(Rc<str>, f64)>>,
+    /// The parameters of the function whose body is being read: names not to resolve.
+    function_params: Vec<Rc<str>>,
     /// Images read so far, by file and decoding: each is read once however many maps use it.
     images: std::collections::HashMap<(PathBuf, String), Arc<crate::scene::image::Image>>,
     /// Fonts read so far, by their canonical path.
@@ -360,7 +361,7 @@ impl<'s> Evaluator<'s> {
             objects_created: 0,
             debug_output: String::new(),
             camera_seen: false,
-            function_args: Vec::new(),
+            function_params: Vec::new(),
             images: Default::default(),
             fonts: Default::default(),
             noise_generator: None,

@@ -564,7 +564,7 @@ impl Evaluator<'_> {
 
     /// Expands the macro calls at the next token, running the directives on the way: what they
     /// stand for is read in their place.
-    fn expand_macros(&mut self) -> EResult<()> {
+    pub(super) fn expand_macros(&mut self) -> EResult<()> {
         loop {
             match self.token_peek()? {
                 Some(Token {
@@ -686,7 +686,10 @@ impl Evaluator<'_> {
                     self.raw_advance();
                     // Its value now, before a look at the next token can end the macro whose
                     // local it may be (see `Expr::Value`).
-                    let value = if self.resolve_names {
+                    // A function's parameter is not resolved (a global of its name is not it).
+                    let value = if self.resolve_names
+                        && !self.function_params.iter().any(|p| **p == *name)
+                    {
                         self.scopes.get(&name)
                     } else {
                         None
@@ -937,11 +940,6 @@ impl Evaluator<'_> {
         .at(self.end_of_input(), "a value is expected here")
         .help("a value is a number, a vector like <1, 2, 3>, a colour like `rgb <1, 0, 0>` or a declared name")
     }
-}
-
-/// Whether a reserved word can begin a value (a colour, a constant, a built-in function).
-pub(super) fn reserved_starts_value(w: &str) -> bool {
-    starts_colour(w) || constant(w).is_some() || is_builtin(w)
 }
 
 /// Whether a reserved word begins a colour: `color`, `rgb` and its kin, or `red`, `green`,

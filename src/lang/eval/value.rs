@@ -7,7 +7,7 @@ use std::rc::Rc;
 use glam::{DVec2, DVec3};
 
 use crate::geometry::transform::Transform;
-use crate::lang::ast::{FunctionDef, MacroDef};
+use crate::lang::ast::MacroDef;
 use crate::scene::{Finish, Interior, Light, Object, Pigment, Rgbft, Texture};
 
 use super::build::CameraSpec;
@@ -97,7 +97,7 @@ pub enum Value {
     Array(Rc<Array>),
     Macro(Rc<MacroDef>),
     /// A user-defined function: `#declare F = function(a) { a * a }`.
-    Function(Rc<FunctionDef>),
+    Function(Rc<super::function::FunctionValue>),
     /// `material { texture { ... } interior { ... } }`: either part may be missing.
     Material(Rc<Material>),
     Sky(Rc<crate::scene::sky::SkySphere>),

@@ -17,6 +17,7 @@ use std::sync::Arc;
 use glam::DVec3;
 
 use super::colour::Rgbft;
+use super::function::Function;
 use super::texture::Pigment;
 use image_pattern::ImagePattern;
 
@@ -83,6 +84,8 @@ pub enum Kind {
     /// `average`: no value of its own; the map's entries are averaged, weighted by their
     /// values.
     Average,
+    /// `function { }`: a user function of the point.
+    Function(Arc<Function>),
     /// `pigment_pattern { }`: a pigment's grey value.
     PigmentPattern(Arc<Pigment>),
     /// `image_pattern { }`: an image's index or grey value.
@@ -257,6 +260,11 @@ impl Pattern {
             Kind::Crackle(c) => c.value(q, g),
             Kind::Fractal(f) => f.value(q),
             Kind::Average => 0.0,
+            Kind::Function(ref f) => {
+                // Wrapped above 1 as a gradient is (so 1 stays 1); below 0 by the shaping.
+                let v = f.at(q);
+                if v > 1.0 { v % 1.0 } else { v }
+            }
             Kind::PigmentPattern(ref p) => pigmented::pigment_pattern(p, q),
             Kind::ImagePattern(ref p) | Kind::BumpMap(ref p) => p.value(q),
             Kind::MaterialMap { ref image, count } => image.material(q, count),

@@ -2,14 +2,12 @@
 //! { float of x, y | pigment { } } [smooth] [water_level L] [hierarchy B] modifiers }`: the
 //! heights from an image, or sampled from a function or a pigment as POV-Ray samples them.
 
-use std::rc::Rc;
-
 use glam::{DVec2, DVec3};
 
+use super::super::function::FunctionValue;
 use super::super::{EResult, Evaluator};
 use crate::diag::{Code, Diagnostic, Span};
 use crate::geometry::{HeightField, Shape};
-use crate::lang::ast::FunctionBody;
 use crate::lang::ast::{Block, Element};
 use crate::lang::eval::value::Value;
 use crate::scene::Geometry;
@@ -205,60 +203,33 @@ impl Evaluator<'_> {
             )
         };
         let mut values = Vec::with_capacity(w * h);
-        let pigment_next = self.raw_peek().is_some_and(|t| t.is_op("{"))
-            && self.raw_peek2().is_some_and(|t| t.is_reserved("pigment"));
-        if pigment_next {
-            let open = self.expect_op("{", "to start the height field's function")?;
-            self.open_level("}", open, open);
-            let before = self.unsupported_uses;
-            let pigment = self.in_level(open, |ev| {
-                let Some(Element::Block(pb)) = ev.next()? else {
-                    unreachable!("`pigment {{` is a block");
-                };
-                ev.pigment_block(&pb)
-            })?;
-            if self.unsupported_uses > before {
-                // The pigment uses a feature Prism lacks, reported already: no heights to take.
-                return Ok(Heights {
-                    width: w,
-                    height: h,
-                    values: vec![0; w * h],
-                });
-            }
-            for j in 0..h {
-                for i in 0..w {
-                    let c = pigment.colour_at(point(i, j), DVec2::ZERO);
-                    values.push(pigment_height(c.rgb));
-                }
-            }
-            return Ok(Heights {
-                width: w,
-                height: h,
-                values,
-            });
-        }
+        let before = self.unsupported_uses;
         let Value::Function(f) = self.function_value(at)? else {
             unreachable!("a function's value is a function");
         };
-        let FunctionBody::Expr(body) = &f.body else {
-            return Err(Diagnostic::error(
-                Code::UnsupportedFunction,
-                "this height field's function is not a single float expression or a pigment, \
-                 which Prism does not support",
-            )
-            .at(at, "this function")
-            .feature("function of a pattern, pigment or vector")
-            .help("write the function as one float expression of x and y, or a pigment"));
-        };
-        let names: Vec<Rc<str>> = ["x", "y", "z"].iter().map(|&n| Rc::from(n)).collect();
+        if self.unsupported_uses > before {
+            // The function uses a feature Prism lacks, reported already: no heights to take.
+            return Ok(Heights {
+                width: w,
+                height: h,
+                values: vec![0; w * h],
+            });
+        }
         for j in 0..h {
             for i in 0..w {
                 let p = point(i, j);
-                let v = match self.run_function(body, &names, &[p.x, p.y, p.z])? {
-                    Value::Float(v) => v,
-                    _ => unreachable!("a function gives a float"),
-                };
-                values.push(quantise(v));
+                values.push(match &*f {
+                    FunctionValue::Float(f) => quantise(f.at(p)),
+                    FunctionValue::Pigment(pg) => pigment_height(pg.colour_at(p, DVec2::ZERO).rgb),
+                    FunctionValue::Transform(_) => {
+                        return Err(Diagnostic::error(
+                            Code::EvalFunction,
+                            "a height field's function gives heights, not points",
+                        )
+                        .at(at, "this function is a transform")
+                        .help("write a float function of x and y, or a pigment"));
+                    }
+                });
             }
         }
         Ok(Heights {

@@ -9,7 +9,6 @@ use super::super::value::Value;
 use super::super::{EResult, Evaluator};
 use super::pattern::{self, MODIFIERS, Mods, Read};
 use super::transform::transform_names;
-use super::unsupported::unsupported;
 use crate::diag::{Code, Diagnostic, Span};
 use crate::lang::ast::{Block, Element};
 use crate::scene::normal::{Normal, NormalMap};
@@ -192,11 +191,6 @@ impl Evaluator<'_> {
                             if size.is_some() {
                                 bump_size = size;
                             }
-                        }
-                        "function" => {
-                            ev.report(unsupported(&bb.keyword));
-                            while ev.next()?.is_some() {}
-                            return Ok(NormalStart::default());
                         }
                         _ => return Err(ev.unexpected(&el, "normal", &normal_takes())),
                     },

@@ -104,7 +104,7 @@ const PATTERNS: &[(&str, Entry)] = &[
     ("object", Entry::Unsupported),
     ("tiling", Entry::Unsupported),
     ("pavement", Entry::Unsupported),
-    ("function", Entry::Unsupported),
+    ("function", Entry::InBraces),
     ("density_file", Entry::Unsupported),
     ("slope", Entry::Unsupported),
     ("aoi", Entry::Unsupported),
@@ -323,6 +323,10 @@ impl Evaluator<'_> {
                 Ok(Read::Pattern(Pattern::new(Kind::PigmentPattern(Arc::new(
                     pigment,
                 )))))
+            }
+            Element::Block(b) if b.keyword.name == "function" => {
+                let f = self.function_block(b)?;
+                Ok(Read::Pattern(Pattern::new(Kind::Function(f))))
             }
             Element::Block(b) if b.keyword.name == "image_pattern" => {
                 let (image, _) = self.image_pattern_block(b)?;

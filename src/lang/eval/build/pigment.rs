@@ -175,7 +175,6 @@ impl Evaluator<'_> {
                     "pigment_pattern" | "image_pattern" => {
                         ev.report(super::unsupported::unsupported(&bb.keyword));
                     }
-                    "function" => ev.report(super::unsupported::unsupported(&bb.keyword)),
                     _ => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),
                 },
                 _ => return Err(ev.unexpected(&el, "pigment", &pigment_takes())),

@@ -12,7 +12,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "rainbow",
     "sphere_sweep",
     "parametric",
-    "function",
     "spline",
     "light_group",
     "subsurface",

@@ -378,6 +378,12 @@ fn render(a: &RenderArgs) -> ExitCode {
         return fail(Code::IoWrite, e.message, &e.help);
     }
     if !a.quiet {
+        print_diagnostics(
+            &prism::render::notes::after_render(&loaded.scene),
+            &loaded.sources,
+        );
+    }
+    if !a.quiet {
         let secs = |a: Instant, b: Instant| (b - a).as_secs_f64();
         eprintln!(
             "{}: {}×{} in {:.2} s, {} rays",

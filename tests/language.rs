@@ -624,8 +624,9 @@ fn limits_end_runaway_scenes() {
         "prism::limit::depth"
     );
     assert_eq!(
+        // A function is declared once its body is read: it cannot call itself.
         error_code("#declare F = function(a) { F(a) }; #declare A = F(1);"),
-        "prism::limit::depth"
+        "prism::eval::undeclared"
     );
 }
 

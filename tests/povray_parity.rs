@@ -179,6 +179,14 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
     ("73_pigment_over", "73_pigment_over", 320, 240, Aa::Off),
     ("74_bicubic_patch", "74_bicubic_patch", 320, 240, Aa::Off),
     ("75_clip_bounds", "75_clip_bounds", 320, 240, Aa::Off),
+    ("76_isosurface", "76_isosurface", 320, 240, Aa::Off),
+    (
+        "77_function_pattern",
+        "77_function_pattern",
+        320,
+        240,
+        Aa::Off,
+    ),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

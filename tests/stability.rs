@@ -94,6 +94,9 @@ sor {{ 6, <0.1, -0.1>, <0.25, 0>, <0.3, 0.3>, <0.12, 0.6>, <0.2, 0.8>, <0.3, 1>
   scale K translate <2.4, 0, -2.2>*K + S pigment {{ color rgb <0.6, 0.9, 0.7> }} }}
 prism {{ cubic_spline 0, 0.6, 7, <0.5, 0>, <0, 0.5>, <-0.5, 0>, <0, -0.4>, <0.5, 0>, <0, 0.5>, <-0.5, 0>
   scale K translate <0.3, 0, -2.2>*K + S pigment {{ color rgb <0.3, 0.9, 0.4> }} }}
+isosurface {{ function {{ x*x + y*y + z*z - 1 + 0.1*sin(9*x) }} contained_by {{ box {{ -1.2, 1.2 }} }}
+  max_gradient 3.5 accuracy 0.0005*K scale 0.35*K translate <1, 0.4, -3.3>*K + S
+  pigment {{ color rgb <0.9, 0.4, 0.2> }} }}
 ",
         shift.x, shift.y, shift.z
     )
@@ -509,6 +512,8 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
             (v - b.threshold()).abs() / g.length().max(f64::MIN_POSITIVE)
         }
         Shape::Triangle(_) | Shape::Mesh(_) | Shape::Bicubic(_) => 0.0,
+        // Found to its accuracy only, as POV-Ray finds it: see the isosurface tests.
+        Shape::Isosurface(_) => 0.0,
         Shape::Text(t) => {
             // On a cap's plane, or on a wall: within the caps and on one of the (straight)
             // segments, seen along z.
@@ -924,4 +929,45 @@ fn rays_at_a_julia_fractal_stop_at_its_surface() {
         }
     }
     assert!(hits > 300, "{hits} of 600 rays hit");
+}
+
+/// An isosurface whose `max_gradient` is too low renders without NaN, and the render says so
+/// with the steepest slope its rays met (POV-Ray found 4.033 on this sphere rendered at 96×72;
+/// a slope along rays, so at least the sphere's 2 at its surface and at most its 6.93 in the
+/// container's corners); one whose `max_gradient` is about right says nothing.
+#[test]
+fn a_too_low_max_gradient_is_reported_with_the_slope_found() {
+    let scene = |g: f64| {
+        format!(
+            "camera {{ location <0, 1.5, -4> look_at 0 angle 40 }}
+             light_source {{ <5, 10, -10> rgb 1 }}
+             isosurface {{ function {{ x*x + y*y + z*z - 1 }} contained_by {{ box {{ -2, 2 }} }}
+               max_gradient {g} pigment {{ rgb <1, 0.6, 0.3> }} }}"
+        )
+    };
+    for (g, warned) in [(2.5, true), (5.5, false)] {
+        let loaded = load_text(&scene(g), &root()).expect("loads");
+        let prepared = prism::prepare(&loaded.scene, &Antialias::off()).expect("prepares");
+        let opts = RenderOptions {
+            width: 96,
+            height: 72,
+            aa: Antialias::off(),
+        };
+        let (film, _) = prism::render(&prepared, &opts, None, None).expect("not cancelled");
+        assert!(
+            film.pixels.iter().all(|p| p.is_finite()),
+            "NaN at max_gradient {g}"
+        );
+        let notes = prism::render::notes::after_render(&loaded.scene);
+        assert_eq!(!notes.is_empty(), warned, "max_gradient {g}: {notes:?}");
+        if warned {
+            let m = &notes[0].message;
+            let found: f64 = m["the steepest gradient found was ".len()..]
+                .split(',')
+                .next()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or_else(|| panic!("no value in {m}"));
+            assert!((2.0..6.93).contains(&found), "{m}");
+        }
+    }
 }

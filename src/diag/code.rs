@@ -145,6 +145,7 @@ codes! {
     RenderThreads = "prism::render::threads",
     RenderTooLarge = "prism::render::too_large",
     RenderUnsupported = "prism::render::unsupported",
+    RenderMaxGradient = "prism::render::max_gradient",
 
     Trace = "prism::trace",
 

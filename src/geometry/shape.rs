@@ -11,8 +11,8 @@ use std::sync::Arc;
 use glam::{DVec2, DVec3};
 
 use super::{
-    Bicubic, Blob, HeightField, Julia, Lathe, Polygon, Sor, Superellipsoid, Torus, Triangle,
-    mesh::Mesh,
+    Bicubic, Blob, HeightField, Isosurface, Julia, Lathe, Polygon, Sor, Superellipsoid, Torus,
+    Triangle, mesh::Mesh,
 };
 use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
 use crate::math::{Aabb, Ray};
@@ -186,6 +186,8 @@ shapes! {
     Julia(Julia) "julia_fractal",
     /// Shared: its triangles may be thousands.
     Bicubic(Arc<Bicubic>) "bicubic_patch",
+    /// Shared, with what rendering learns of its function's slope.
+    Isosurface(Arc<Isosurface>) "isosurface",
 }
 
 impl Shape {
@@ -201,6 +203,9 @@ impl Shape {
             Shape::Bicubic(b) => b
                 .seen_through(to_world)
                 .map(|b| Shape::Bicubic(Arc::new(b))),
+            Shape::Isosurface(i) => i
+                .seen_through(to_world)
+                .map(|i| Shape::Isosurface(Arc::new(i))),
             _ => None,
         }
     }

@@ -4,6 +4,7 @@
 
 pub mod film;
 pub mod intersect;
+pub mod notes;
 pub mod optics;
 pub mod plan;
 mod prepare;

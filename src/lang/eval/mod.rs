@@ -476,7 +476,7 @@ impl<'s> Evaluator<'s> {
         self.diagnostics.push(d);
     }
 
-    fn warn(&mut self, d: Diagnostic) {
+    pub(super) fn warn(&mut self, d: Diagnostic) {
         let mut d = d;
         d.severity = crate::diag::Severity::Warning;
         self.report(d);

@@ -18,6 +18,7 @@ use crate::geometry::{
     Superellipsoid, Torus, Triangle,
 };
 use crate::lang::ast::{Block, Element, Expr};
+use crate::math::Aabb;
 use crate::scene::{CsgOp, Geometry, Object};
 
 /// The primitive shapes. `--stats` counts their tests by `Shape::NAMES` (a cylinder as a cone).
@@ -39,6 +40,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     }),
     ObjectEntry::new("julia_fractal", |ev, b| ev.primitive(b, julia)),
     ObjectEntry::new("bicubic_patch", |ev, b| ev.primitive(b, bicubic)),
+    ObjectEntry::new("isosurface", |ev, b| ev.primitive(b, isosurface)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -76,6 +78,10 @@ const SHAPE_FLAGS: &[(&str, SetFlag)] = &[
         }
         Shape::Sor(s) => {
             std::sync::Arc::make_mut(s).open = true;
+            true
+        }
+        Shape::Isosurface(i) => {
+            std::sync::Arc::make_mut(i).open = true;
             true
         }
         _ => false,
@@ -840,4 +846,165 @@ fn bicubic(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
     }
     let patch = crate::geometry::Bicubic::new(points, flatness, u_steps, v_steps, uv_vectors);
     Ok(Geometry::Shape(Shape::Bicubic(std::sync::Arc::new(patch))))
+}
+
+/// `isosurface { function { F } [contained_by { box { A, B } | sphere { C, R } }]
+/// [threshold T] [accuracy A] [max_gradient G] [evaluate P0, P1, P2] [open]
+/// [max_trace N | all_intersections] }`, with POV-Ray's defaults and its warnings for values
+/// out of range.
+fn isosurface(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    use crate::geometry::isosurface::{Container, Evaluate, Gradients};
+    let function = match ev.next()? {
+        Some(Element::Block(fb)) if fb.keyword.name == "function" => ev.function_block(&fb)?,
+        other => {
+            return Err(Diagnostic::error(
+                Code::EvalExpectedValue,
+                "an isosurface starts with its function",
+            )
+            .at(
+                other.map_or(b.keyword.span, |e| e.span()),
+                "expected `function { ... }` here",
+            )
+            .help("write isosurface { function { x*x + y*y + z*z - 1 } }"));
+        }
+    };
+    if function.params < 3 {
+        return Err(Diagnostic::error(
+            Code::EvalFunctionArguments,
+            "an isosurface's function takes x, y and z",
+        )
+        .at(b.keyword.span, "this isosurface")
+        .help("write its function as a float function of x, y and z"));
+    }
+    let mut iso = crate::geometry::Isosurface {
+        function,
+        container: Container::Box(Aabb::new(DVec3::splat(-1.0), DVec3::ONE)),
+        threshold: 0.0,
+        accuracy: 0.001,
+        max_gradient: 1.1,
+        evaluate: None,
+        open: false,
+        max_trace: 1,
+        to_world: glam::DMat3::IDENTITY,
+        gradients: std::sync::Arc::new(Gradients::default()),
+    };
+    loop {
+        match ev.peek()? {
+            Some(Element::Block(cb)) if cb.keyword.name == "contained_by" => {
+                ev.advance();
+                iso.container = ev.in_block(&cb, |ev| container(ev, &cb))?;
+            }
+            Some(Element::Keyword(k)) => {
+                let warn = |ev: &mut Evaluator<'_>, what: &str| {
+                    ev.warn(
+                        Diagnostic::warning(Code::EvalIgnored, what.to_string())
+                            .at(k.span, "this value")
+                            .help("POV-Ray uses its default here, as Prism does"),
+                    )
+                };
+                match k.name {
+                    "threshold" => {
+                        ev.advance();
+                        iso.threshold = ev.expect_float("the threshold")?;
+                    }
+                    "accuracy" => {
+                        ev.advance();
+                        let a = ev.expect_float("the accuracy")?;
+                        if a > 0.0 {
+                            iso.accuracy = a;
+                        } else {
+                            warn(
+                                ev,
+                                "the isosurface's accuracy is not positive: 0.001 is used",
+                            );
+                        }
+                    }
+                    "max_gradient" => {
+                        ev.advance();
+                        let g = ev.expect_float("the largest gradient")?;
+                        if g > 0.0 {
+                            iso.max_gradient = g;
+                        } else {
+                            warn(
+                                ev,
+                                "the isosurface's max_gradient is not positive: 1.1 is used",
+                            );
+                        }
+                    }
+                    "evaluate" => {
+                        ev.advance();
+                        let min = ev.expect_float("evaluate's least gradient")?;
+                        ev.skip_comma()?;
+                        let grow = ev.expect_float("evaluate's growth factor")?;
+                        ev.skip_comma()?;
+                        let decay = ev.expect_float("evaluate's decay factor")?;
+                        iso.evaluate = Some(Evaluate { min, grow, decay });
+                    }
+                    "open" => {
+                        ev.advance();
+                        iso.open = true;
+                    }
+                    "max_trace" => {
+                        ev.advance();
+                        let n = ev.expect_float("the most roots a ray finds")?;
+                        iso.max_trace = if n > 10.0 {
+                            warn(ev, "an isosurface's max_trace is at most 10: 10 is used");
+                            10
+                        } else if n < 1.0 {
+                            warn(ev, "the isosurface's max_trace is not positive: 1 is used");
+                            1
+                        } else {
+                            n as u32
+                        };
+                    }
+                    "all_intersections" => {
+                        ev.advance();
+                        iso.max_trace = 10;
+                    }
+                    _ => break,
+                }
+            }
+            _ => break,
+        }
+    }
+    Ok(Geometry::Shape(Shape::Isosurface(std::sync::Arc::new(iso))))
+}
+
+/// `contained_by { box { A, B } }` or `contained_by { sphere { C, R } }`: only the shape's
+/// arguments count.
+fn container(
+    ev: &mut Evaluator<'_>,
+    cb: &Block,
+) -> EResult<crate::geometry::isosurface::Container> {
+    use crate::geometry::isosurface::Container;
+    let inner = match ev.next()? {
+        Some(Element::Block(s)) if matches!(s.keyword.name, "box" | "sphere") => s,
+        other => {
+            return Err(Diagnostic::error(
+                Code::EvalExpectedValue,
+                "contained_by takes a box or a sphere",
+            )
+            .at(
+                other.map_or(cb.keyword.span, |e| e.span()),
+                "expected `box { }` or `sphere { }`",
+            )
+            .help("write contained_by { box { -1, 1 } }"));
+        }
+    };
+    ev.in_block(&inner, |ev| {
+        let c = if inner.keyword.name == "box" {
+            let a = ev.expect_vector("the box's first corner")?;
+            ev.skip_comma()?;
+            let b = ev.expect_vector("the box's second corner")?;
+            Container::Box(Aabb::new(a.min(b), a.max(b)))
+        } else {
+            let centre = ev.expect_vector("the sphere's centre")?;
+            ev.skip_comma()?;
+            let radius = ev.expect_float("the sphere's radius")?;
+            Container::Sphere { centre, radius }
+        };
+        // Whatever else the shape says (a texture, a transform) plays no part.
+        while ev.next()?.is_some() {}
+        Ok(c)
+    })
 }

@@ -5,7 +5,6 @@ use crate::lang::ast::Keyword;
 
 /// POV-Ray features Prism does not support: a clear error instead of a syntax error.
 pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
-    "isosurface",
     "media",
     "radiosity",
     "photons",

@@ -141,7 +141,7 @@ impl Evaluator<'_> {
             let e = self.parse_full_expr(1)?;
             let end = self.expect_op(")", "to close `internal(`")?;
             let n = self.float(&e, "the internal function's number")?;
-            let Some(i) = Internal::new(n) else {
+            let Some(i) = Internal::new(n, self.default_generator()) else {
                 return Err(Diagnostic::error(
                     Code::UnsupportedFunction,
                     format!("POV-Ray's internal function {n} is not supported by Prism"),

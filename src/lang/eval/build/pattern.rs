@@ -303,7 +303,7 @@ impl Mods {
 impl Evaluator<'_> {
     /// The noise generator a pattern has unless it names one: the scene's, which is POV-Ray
     /// 3.5's range-corrected one, or the original for a scene of an older `#version`.
-    fn default_generator(&self) -> Generator {
+    pub(in crate::lang::eval) fn default_generator(&self) -> Generator {
         if let Some(g) = self.noise_generator {
             return g;
         }

@@ -1147,3 +1147,17 @@ fn a_declaration_that_fails_in_a_macro_leaves_its_blocks_behind() {
         f.diagnostics.iter().map(|d| &d.message).collect::<Vec<_>>()
     );
 }
+
+/// A colour worked out in an expression takes the components written after it, as a colour
+/// name does (biscuit.pov's `pigment { Orange*0.8 filter 0.6 }`).
+#[test]
+fn a_colour_expression_takes_the_components_after_it() {
+    assert_eq!(
+        debug(
+            "#declare O = color rgb <1, 0.5, 0>;\n\
+             #declare C = O * 0.8 filter 0.6;\n\
+             #debug vstr(5, C, \" \", 0, 2)"
+        ),
+        "0.80 0.40 0.00 0.60 0.00"
+    );
+}

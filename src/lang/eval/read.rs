@@ -508,7 +508,20 @@ impl Evaluator<'_> {
 
     /// An arithmetic expression (POV-Ray's top level: no comparisons).
     pub(super) fn parse_expr(&mut self) -> EResult<Expr> {
-        self.parse_binary(false, 0)
+        let e = self.parse_binary(false, 0)?;
+        // `Orange*0.8 filter 0.6`: a colour worked out, and the components it changes.
+        if matches!(e, Expr::Binary(..) | Expr::Unary(..))
+            && mentions_colour(&e)
+            && self
+                .peek_through()
+                .is_some_and(|t| matches!(&t.tok, Tok::Reserved(w) if component(w).is_some()))
+        {
+            let span = e.span();
+            let mut parts = vec![ColourPart::Base(e)];
+            let end = self.colour_components(&mut parts, true, span, 0)?;
+            return Ok(Expr::Colour(parts, span.to(end)));
+        }
+        Ok(e)
     }
 
     /// An expression where everything is allowed: inside parentheses, a call's argument.
@@ -939,6 +952,17 @@ impl Evaluator<'_> {
         )
         .at(self.end_of_input(), "a value is expected here")
         .help("a value is a number, a vector like <1, 2, 3>, a colour like `rgb <1, 0, 0>` or a declared name")
+    }
+}
+
+/// Whether an expression has a colour among its operands.
+fn mentions_colour(e: &Expr) -> bool {
+    match e {
+        Expr::Colour(..) => true,
+        Expr::Value(_, v, _, _) => matches!(**v, Value::Colour(_)),
+        Expr::Binary(_, a, b, _) => mentions_colour(a) || mentions_colour(b),
+        Expr::Unary(_, a, _) => mentions_colour(a),
+        _ => false,
     }
 }
 

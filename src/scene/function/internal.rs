@@ -1,6 +1,6 @@
 //! POV-Ray's internal functions, `function { internal(N) }`, by the numbers `functions.inc`
-//! declares them with (0 to 78; it names all but 77): each takes x, y, z and its own parameters and returns one
-//! number. Most are implicit surfaces, a polynomial scaled by a "field strength" and clamped;
+//! declares them with (0 to 78; it names all but 77): each takes x, y, z and its own
+//! parameters and returns one number. Most are implicit surfaces, a polynomial scaled by a "field strength" and clamped;
 //! some are distance fields (sphere, torus, rounded box, helices); a few are noise and fractal
 //! noise, computed with Prism's own POV-Ray noise (`pattern::noise`).
 //!

@@ -61,6 +61,13 @@ const KNOWN: &[(&str, &str, &str)] = &[
         "vnormalize(<0, 0, 0>)",
         "a zero vector is an error; POV-Ray answers <0, 0, 0>",
     ),
+    // Rounding.
+    (
+        "15_trace",
+        "csg normal",
+        "POV-Ray's cylinder cap normal comes through the transform of its unit cylinder and has \
+         a negative zero where Prism's has a positive one",
+    ),
 ];
 
 /// Files the scenes write beside themselves, removed after each run.

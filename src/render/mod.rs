@@ -42,6 +42,17 @@ impl Default for RenderOptions {
     }
 }
 
+/// The first surface a ray from `origin` along `dir` meets, as the scene's `trace()` asks it:
+/// the point and the surface's normal there (outward, or inward on an inverted object, not
+/// turned toward the ray).
+pub fn first_hit(p: &Prepared, origin: DVec3, dir: DVec3) -> Option<(DVec3, DVec3)> {
+    let mut tracer = tracer::Tracer::new(p);
+    let ray = crate::math::Ray::new(origin, dir.normalize());
+    tracer
+        .closest(&ray, f64::INFINITY, tracer::RayKind::Camera)
+        .map(|h| (h.point, h.normal))
+}
+
 /// Rendering stopped because it was asked to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Cancelled;

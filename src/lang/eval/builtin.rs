@@ -454,6 +454,7 @@ impl Evaluator<'_> {
                 };
                 vec3(if name == "min_extent" { b.min } else { b.max })
             }
+            "trace" => self.trace_call(args, span)?,
             "inside" => {
                 let inside = match self.arg_value(&args[0])? {
                     Value::Object(o) => {

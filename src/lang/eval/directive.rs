@@ -509,6 +509,7 @@ impl Evaluator<'_> {
             self.string(&msg, "the deprecation message")?;
         }
         let what = if local { "#local" } else { "#declare" };
+        let depth = self.scopes.depth();
         let target = self.lvalue(what)?;
         if !self.next_is_op("=") {
             let end = self.end_of_input();
@@ -550,12 +551,12 @@ impl Evaluator<'_> {
                     // The name stands for a declaration that failed, so that its uses do not
                     // each report it again as undeclared.
                     let failed = super::value::UnsupportedDecl::failed(target.name.span);
-                    let _ = self.assign(local, &target, failed);
+                    let _ = self.assign_at(depth, local, &target, failed);
                     return Err(d);
                 }
             };
             self.optional_semicolon();
-            return self.assign(local, &target, v);
+            return self.assign_at(depth, local, &target, v);
         }
         features.dedup();
         let kept: Vec<Diagnostic> = self
@@ -588,7 +589,8 @@ impl Evaluator<'_> {
             .at(target.name.span, "declared here"),
         );
         let at = target.name.span;
-        self.assign(
+        self.assign_at(
+            depth,
             local,
             &target,
             Value::Unsupported(Rc::new(super::value::UnsupportedDecl { features, at })),
@@ -964,6 +966,12 @@ impl Evaluator<'_> {
     }
 
     pub(super) fn assign(&mut self, local: bool, target: &LValue, v: Value) -> EResult<()> {
+        let depth = self.scopes.depth();
+        self.assign_at(depth, local, target, v)
+    }
+
+    /// `assign` for a directive that started with `depth` tables of names.
+    fn assign_at(&mut self, depth: usize, local: bool, target: &LValue, v: Value) -> EResult<()> {
         let name = &target.name;
         if name.reserved {
             return Err(Diagnostic::error(
@@ -975,9 +983,9 @@ impl Evaluator<'_> {
         }
         if target.indices.is_empty() {
             if local {
-                self.scopes.local(&name.text, v);
+                self.scopes.local_at(depth, &name.text, v);
             } else {
-                self.scopes.declare(&name.text, v);
+                self.scopes.declare_at(depth, &name.text, v);
             }
             return Ok(());
         }

@@ -22,6 +22,7 @@ mod mesh;
 pub mod random;
 mod read;
 pub mod scope;
+mod trace;
 pub mod value;
 
 use std::path::{Path, PathBuf};
@@ -301,6 +302,8 @@ pub(crate) struct Evaluator<'s> {
     camera_seen: bool,
     /// The parameters of the function whose body is being read: names not to resolve.
     function_params: Vec<Rc<str>>,
+    /// The objects `trace()` has prepared.
+    traced: trace::Traced,
     /// Images read so far, by file and decoding: each is read once however many maps use it.
     images: std::collections::HashMap<(PathBuf, String), Arc<crate::scene::image::Image>>,
     /// Fonts read so far, by their canonical path.
@@ -362,6 +365,7 @@ impl<'s> Evaluator<'s> {
             debug_output: String::new(),
             camera_seen: false,
             function_params: Vec::new(),
+            traced: trace::Traced::default(),
             images: Default::default(),
             fonts: Default::default(),
             noise_generator: None,

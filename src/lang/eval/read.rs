@@ -598,6 +598,25 @@ impl Evaluator<'_> {
     fn operator_next(&mut self, full: bool) -> EResult<Option<BinaryOp>> {
         if full {
             self.expand_macros()?;
+        } else {
+            // A value that ends its branch of a conditional goes on after it, as POV-Ray reads
+            // it: arrays.inc's `#if (...) Array[i] #else #error ... #end` in a macro called as
+            // `Rand_Array_Item(A, S) * 0.5`.
+            while let Some(Token {
+                tok: Tok::Directive(d),
+                ..
+            }) = self.peek_through()
+                && matches!(&**d, "else" | "elseif" | "end")
+                && self.conds.last().is_some_and(|c| {
+                    matches!(
+                        c.cond,
+                        super::cursor::Cond::If | super::cursor::Cond::Switch
+                    )
+                })
+            {
+                let t = self.raw_next().expect("peeked");
+                self.directive(t)?;
+            }
         }
         Ok(self.peek_through().and_then(|t| match &t.tok {
             Tok::Op(o) => binary_op(o, full),

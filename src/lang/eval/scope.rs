@@ -95,6 +95,38 @@ impl Scopes {
         }
     }
 
+    /// `#declare` as seen from the first `depth` tables: a directive started in a macro's
+    /// caller whose value a macro wrote (`#declare X = M();`, the `;` in `M`) declares where it
+    /// started.
+    pub fn declare_at(&mut self, depth: usize, name: &Rc<str>, value: Value) {
+        let depth = depth.clamp(1, self.tables.len());
+        match self.tables[..depth]
+            .iter()
+            .rev()
+            .find_map(|t| t.vars.get(name))
+        {
+            Some(slot) => *slot.borrow_mut() = value,
+            None => {
+                self.tables[0]
+                    .vars
+                    .insert(name.clone(), Rc::new(RefCell::new(value)));
+            }
+        }
+    }
+
+    /// `#local` into table `depth - 1`, the innermost when the directive started.
+    pub fn local_at(&mut self, depth: usize, name: &Rc<str>, value: Value) {
+        let depth = depth.clamp(1, self.tables.len());
+        let table = &mut self.tables[depth - 1];
+        if let Some(slot) = table.vars.get(name) {
+            *slot.borrow_mut() = value;
+        } else {
+            table
+                .vars
+                .insert(name.clone(), Rc::new(RefCell::new(value)));
+        }
+    }
+
     pub fn local(&mut self, name: &Rc<str>, value: Value) {
         let top = self
             .tables

@@ -514,6 +514,17 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
         Shape::Triangle(_) | Shape::Mesh(_) | Shape::Bicubic(_) => 0.0,
         // Found to its accuracy only, as POV-Ray finds it: see the isosurface tests.
         Shape::Isosurface(_) => 0.0,
+        Shape::Ovus(o) => {
+            // The nearest of its three surfaces, each where it is the surface.
+            let (lo, hi) = o.band();
+            if p.y < lo {
+                (p.length() - o.bottom).abs()
+            } else if p.y > hi {
+                ((p - DVec3::new(0.0, o.bottom, 0.0)).length() - o.top).abs()
+            } else {
+                o.band_distance(p)
+            }
+        }
         Shape::Text(t) => {
             // On a cap's plane, or on a wall: within the caps and on one of the (straight)
             // segments, seen along z.
@@ -559,6 +570,10 @@ fn shapes(k: f64) -> Vec<Shape> {
         Shape::Plane(Plane::new(DVec3::new(0.3, 1.0, -0.2), 0.4 * k).unwrap()),
         Shape::Box(BoxShape::new(v(-1.0, -0.5, -0.7), v(0.8, 1.1, 0.6))),
         Shape::Torus(Torus::new(1.0 * k, 0.3 * k)),
+        // A spindle torus (its minor radius the larger), and both kinds of ovus.
+        Shape::Torus(Torus::new(0.4 * k, 0.9 * k)),
+        Shape::Ovus(prism::geometry::Ovus::new(1.0 * k, 0.5 * k)),
+        Shape::Ovus(prism::geometry::Ovus::new(0.6 * k, 1.0 * k)),
         // An ellipsoid with a mixed term, centred off the origin: (x - 0.2k)^2/k^2 + ...
         Shape::Quadric(Quadric {
             square: DVec3::new(1.0, 1.5, 0.8) / (k * k),

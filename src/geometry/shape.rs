@@ -11,8 +11,8 @@ use std::sync::Arc;
 use glam::{DVec2, DVec3};
 
 use super::{
-    Bicubic, Blob, HeightField, Isosurface, Julia, Lathe, Polygon, Sor, Superellipsoid, Torus,
-    Triangle, mesh::Mesh,
+    Bicubic, Blob, HeightField, Isosurface, Julia, Lathe, Ovus, Polygon, Sor, Superellipsoid,
+    Torus, Triangle, mesh::Mesh,
 };
 use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
 use crate::math::{Aabb, Ray};
@@ -188,6 +188,7 @@ shapes! {
     Bicubic(Arc<Bicubic>) "bicubic_patch",
     /// Shared, with what rendering learns of its function's slope.
     Isosurface(Arc<Isosurface>) "isosurface",
+    Ovus(Ovus) "ovus",
 }
 
 impl Shape {

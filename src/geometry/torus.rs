@@ -82,13 +82,21 @@ impl Primitive for Torus {
         for s in roots {
             let t = s + shift;
             let p = ray.at(t);
-            // Snap onto the surface: the nearest point of the tube around the ring.
+            // Snap onto the surface: the nearest point of the tube around the ring, about the
+            // ring's point on the near side of the axis, or (on a spindle torus's inner sheet,
+            // minor > major) the far one.
             let ring = DVec3::new(p.x, 0.0, p.z);
             let rl = ring.length();
-            let centre = if rl > 0.0 {
+            let near = if rl > 0.0 {
                 ring * (big / rl)
             } else {
                 DVec3::new(big, 0.0, 0.0)
+            };
+            let off_by = |c: DVec3| ((p - c).length() - small).abs();
+            let centre = if off_by(-near) < off_by(near) {
+                -near
+            } else {
+                near
             };
             let off = p - centre;
             let ol = off.length();

@@ -41,6 +41,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("julia_fractal", |ev, b| ev.primitive(b, julia)),
     ObjectEntry::new("bicubic_patch", |ev, b| ev.primitive(b, bicubic)),
     ObjectEntry::new("isosurface", |ev, b| ev.primitive(b, isosurface)),
+    ObjectEntry::new("ovus", |ev, b| ev.primitive(b, ovus)),
     ObjectEntry::new("box", |ev, b| ev.primitive(b, box_shape)),
     ObjectEntry::new("cylinder", |ev, b| ev.primitive(b, cylinder)),
     ObjectEntry::new("cone", |ev, b| ev.primitive(b, cone)),
@@ -96,6 +97,7 @@ const SHAPE_FLAGS: &[(&str, SetFlag)] = &[
                 | Shape::Lathe(_)
                 | Shape::Sor(_)
                 | Shape::Blob(_)
+                | Shape::Ovus(_)
         )
     }),
     // A smooth triangle or mesh says so before its modifiers; this is for the shapes that take
@@ -1007,4 +1009,40 @@ fn container(
         while ev.next()?.is_some() {}
         Ok(c)
     })
+}
+
+/// `ovus { bottom_radius, top_radius }`: radii not negative; a top radius of twice the bottom
+/// one or more (or a bottom radius of 0) makes a sphere of the top radius on the bottom one's
+/// pole, with POV-Ray's warning.
+fn ovus(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    let at = ev.peek()?.map_or(b.keyword.span, |e| e.span());
+    let bottom = ev.expect_float("the bottom radius")?;
+    ev.skip_comma()?;
+    let top = ev.expect_float("the top radius")?;
+    let at = at.to(ev.end_span());
+    if bottom < 0.0 || top < 0.0 {
+        return Err(Diagnostic::error(
+            Code::EvalDegenerateShape,
+            "an ovus's radii cannot be negative",
+        )
+        .at(at, "these radii")
+        .help("write ovus { 1, 0.5 }: the bottom radius, then the top one"));
+    }
+    if top >= 2.0 * bottom {
+        ev.warn(
+            Diagnostic::warning(
+                Code::EvalDegenerateShape,
+                "an ovus's top radius must be less than twice its bottom one: this one is a sphere",
+            )
+            .at(at, "these radii")
+            .help("POV-Ray makes it a sphere of the top radius on the bottom sphere's pole too"),
+        );
+        return Ok(Geometry::Shape(Shape::Sphere(Sphere::new(
+            DVec3::new(0.0, bottom, 0.0),
+            top,
+        ))));
+    }
+    Ok(Geometry::Shape(Shape::Ovus(crate::geometry::Ovus::new(
+        bottom, top,
+    ))))
 }

@@ -17,7 +17,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "scattering",
     "density",
     "projected_through",
-    "ovus",
     "lemon",
 ];
 

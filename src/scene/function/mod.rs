@@ -28,8 +28,9 @@ pub struct Function {
     code: Box<[Op]>,
     /// Parameters plus locals.
     slots: usize,
-    /// The deepest the stack goes.
-    depth: usize,
+    /// The frame a call needs, the frames of what it calls included (they run in the part of
+    /// its stack above their arguments).
+    frame: usize,
 }
 
 /// Functions compare as the same compiled code.
@@ -231,6 +232,8 @@ pub enum Op {
     Binary(Math2),
     /// `a op c` with the constant on the right: the commonest shape of a term.
     BinaryConst(Math2, f64),
+    /// `a op slot`: the right operand a parameter or local, not pushed first.
+    BinarySlot(Math2, u16),
     /// Pop; jump to the operation at this index if it was zero.
     JumpIfZero(u32),
     /// Pop; jump if it was less than zero (`select`'s test).
@@ -281,7 +284,7 @@ impl Assembler {
         let (pops, pushes) = match &op {
             Op::Const(_) | Op::Load(_) => (0, 1),
             Op::Store(_) | Op::JumpIfZero(_) | Op::JumpIfNegative(_) => (1, 0),
-            Op::Unary(_) | Op::BinaryConst(..) => (1, 1),
+            Op::Unary(_) | Op::BinaryConst(..) | Op::BinarySlot(..) => (1, 1),
             Op::Binary(_) => (2, 1),
             Op::Jump(_) => (0, 0),
             Op::Call(f) => (f.params, 1),
@@ -332,29 +335,42 @@ impl Assembler {
 
     pub fn finish(self, params: usize) -> Function {
         debug_assert_eq!(self.depth, 1, "a function leaves one value");
+        let callees = self
+            .code
+            .iter()
+            .filter_map(|op| match op {
+                Op::Call(f) => Some(f.frame),
+                _ => None,
+            })
+            .max()
+            .unwrap_or(0);
         Function {
             params,
             code: self.code.into_boxed_slice(),
             slots: self.slots,
-            depth: self.max_depth,
+            frame: self.slots + self.max_depth + callees,
         }
     }
 }
 
-/// Frames up to this size live on the machine stack.
-const SMALL: usize = 48;
-
 impl Function {
     /// The function of `args` (as many as it takes; missing ones are 0, extra ones unread).
     pub fn eval(&self, args: &[f64]) -> f64 {
-        let size = self.slots + self.depth;
-        if size <= SMALL {
-            let mut frame = [0.0; SMALL];
-            self.run(args, &mut frame)
-        } else {
-            let mut frame = vec![0.0; size];
-            self.run(args, &mut frame)
+        // A frame of the smallest of a few sizes that holds it, on the machine stack.
+        match self.frame {
+            0..=16 => self.eval_in::<16>(args),
+            17..=64 => self.eval_in::<64>(args),
+            65..=256 => self.eval_in::<256>(args),
+            _ => {
+                let mut frame = vec![0.0; self.frame];
+                self.run(args, &mut frame)
+            }
         }
+    }
+
+    fn eval_in<const N: usize>(&self, args: &[f64]) -> f64 {
+        let mut frame = [0.0; N];
+        self.run(args, &mut frame)
     }
 
     /// The function of a point, for the patterns and shapes that read x, y, z.
@@ -365,6 +381,12 @@ impl Function {
     fn run(&self, args: &[f64], frame: &mut [f64]) -> f64 {
         let n = args.len().min(self.params);
         frame[..n].copy_from_slice(&args[..n]);
+        frame[n..self.params].fill(0.0);
+        self.run_frame(frame)
+    }
+
+    /// Runs in `frame`, whose first slots hold the arguments already.
+    fn run_frame(&self, frame: &mut [f64]) -> f64 {
         let (slots, stack) = frame.split_at_mut(self.slots);
         let mut sp = 0usize;
         let mut pc = 0usize;
@@ -384,11 +406,28 @@ impl Function {
                     slots[*i as usize] = stack[sp];
                 }
                 Op::Unary(m) => stack[sp - 1] = m.apply(stack[sp - 1]),
+                // The four arithmetic operations have their own arms, clear of the generic
+                // operation's second dispatch.
+                Op::Binary(Math2::Add) => {
+                    sp -= 1;
+                    stack[sp - 1] += stack[sp];
+                }
+                Op::Binary(Math2::Mul) => {
+                    sp -= 1;
+                    stack[sp - 1] *= stack[sp];
+                }
                 Op::Binary(m) => {
                     sp -= 1;
                     stack[sp - 1] = m.apply(stack[sp - 1], stack[sp]);
                 }
+                Op::BinaryConst(Math2::Add, c) => stack[sp - 1] += *c,
+                Op::BinaryConst(Math2::Sub, c) => stack[sp - 1] -= *c,
+                Op::BinaryConst(Math2::Mul, c) => stack[sp - 1] *= *c,
                 Op::BinaryConst(m, c) => stack[sp - 1] = m.apply(stack[sp - 1], *c),
+                Op::BinarySlot(Math2::Add, i) => stack[sp - 1] += slots[*i as usize],
+                Op::BinarySlot(Math2::Sub, i) => stack[sp - 1] -= slots[*i as usize],
+                Op::BinarySlot(Math2::Mul, i) => stack[sp - 1] *= slots[*i as usize],
+                Op::BinarySlot(m, i) => stack[sp - 1] = m.apply(stack[sp - 1], slots[*i as usize]),
                 Op::JumpIfZero(t) => {
                     sp -= 1;
                     if stack[sp] == 0.0 {
@@ -408,8 +447,9 @@ impl Function {
                     continue;
                 }
                 Op::Call(f) => {
+                    // The callee's frame starts at its arguments, on this stack.
                     sp -= f.params;
-                    stack[sp] = f.eval(&stack[sp..sp + f.params]);
+                    stack[sp] = f.run_frame(&mut stack[sp..]);
                     sp += 1;
                 }
                 Op::Internal(i) => {

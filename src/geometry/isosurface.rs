@@ -131,7 +131,8 @@ struct Stretch {
     exit: Option<Side>,
 }
 
-/// What a search finds: a depth in world units, and whether it is a container face.
+/// What a search finds: a depth in world units, and whether it is a container face (a box's
+/// side, or none for a sphere's) rather than the function's surface.
 #[derive(Clone, Copy, Debug)]
 struct Found {
     t: f64,
@@ -280,12 +281,13 @@ impl Isosurface {
         let (mut near, mut far) = (s.near.max(0.0), s.far);
         let mut sign = 1.0;
         let mut roots = 0u32;
-        let mut faces: [Option<Found>; 1] = [None];
+        // The container face the ray shows, found before the roots (at most one).
+        let mut face: Option<Found> = None;
         if !self.open {
             if near > a {
                 // From outside: the entry face shows where the material meets it.
                 if search.value(near) < 0.0 {
-                    faces[0] = Some(Found {
+                    face = Some(Found {
                         t: near,
                         face: Some(s.entry),
                     });
@@ -302,7 +304,7 @@ impl Isosurface {
                 }
                 // From inside: the exit face, which does not count among the roots.
                 if search.value(far) < 0.0 {
-                    faces[0] = Some(Found {
+                    face = Some(Found {
                         t: far,
                         face: Some(s.exit),
                     });
@@ -315,7 +317,7 @@ impl Isosurface {
             self.gradients_after(&search);
             return;
         }
-        if let Some(f) = faces[0] {
+        if let Some(f) = face {
             found(f);
         }
         let g = search.gradient * scale;

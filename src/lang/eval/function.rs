@@ -402,15 +402,7 @@ impl Evaluator<'_> {
         slots: &mut Slots,
     ) -> EResult<()> {
         if args.len() != want {
-            return Err(Diagnostic::error(
-                Code::EvalFunctionArguments,
-                format!(
-                    "function `{name}` takes {want} argument(s), found {}",
-                    args.len()
-                ),
-            )
-            .at(span, "this call")
-            .help("pass one value for each of the function's parameters"));
+            return Err(wrong_arguments(name, want, args.len(), span));
         }
         for Arg::Expr(e) in args {
             self.compile(e, a, slots)?;
@@ -574,15 +566,7 @@ impl Evaluator<'_> {
     ) -> EResult<Value> {
         let want = f.params();
         if args.len() != want {
-            return Err(Diagnostic::error(
-                Code::EvalFunctionArguments,
-                format!(
-                    "function `{name}` takes {want} argument(s), found {}",
-                    args.len()
-                ),
-            )
-            .at(span, "this call")
-            .help("pass one value for each of the function's parameters"));
+            return Err(wrong_arguments(name, want, args.len(), span));
         }
         let mut values = vec![0.0; want.max(3)];
         for (slot, Arg::Expr(e)) in values.iter_mut().zip(args) {
@@ -645,4 +629,14 @@ fn count(min: usize, max: usize) -> String {
         (a, usize::MAX) => format!("at least {a} arguments"),
         (a, b) => format!("{a} to {b} arguments"),
     }
+}
+
+/// A call with other than as many arguments as its function takes.
+fn wrong_arguments(name: &str, want: usize, found: usize, span: Span) -> Diagnostic {
+    Diagnostic::error(
+        Code::EvalFunctionArguments,
+        format!("function `{name}` takes {want} argument(s), found {found}"),
+    )
+    .at(span, "this call")
+    .help("pass one value for each of the function's parameters")
 }

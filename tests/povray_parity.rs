@@ -187,6 +187,7 @@ const SCENES: &[(&str, &str, u32, u32, Aa)] = &[
         240,
         Aa::Off,
     ),
+    ("78_sphere_sweep", "78_sphere_sweep", 320, 240, Aa::Off),
     ("../../scenes/showcase.scn", "showcase", 320, 240, Aa::Off),
     (
         "../../scenes/showcase.scn",

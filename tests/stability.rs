@@ -9,11 +9,12 @@ use common::*;
 use glam::{DVec2, DVec3};
 use prism::geometry::blob::Component;
 use prism::geometry::prism::{Spline, Sweep};
+use prism::geometry::sphere_sweep::SweepSpline;
 use prism::geometry::text::{Glyph, Segment};
 use prism::geometry::transform::Transform;
 use prism::geometry::{
     Blob, BoxShape, Cone, Disc, HeightField, Lathe, Plane, Poly, Polygon, Prism, Quadric, Shape,
-    Sor, Sphere, Superellipsoid, Text, Torus, Triangle,
+    Sor, Sphere, SphereSweep, Superellipsoid, Text, Torus, Triangle,
 };
 use prism::math::Ray;
 use prism::render::optics::{fresnel, refract};
@@ -498,6 +499,9 @@ fn residual(shape: &Shape, p: DVec3) -> f64 {
         Shape::Prism(pr) => pr.residual(p),
         Shape::Lathe(l) => l.residual(p),
         Shape::Sor(s) => s.residual(p),
+        // The least distance from the surface of any of its swept spheres: zero on the
+        // outer surface, below zero (so off) at a buried point.
+        Shape::SphereSweep(s) => s.residual(p),
         Shape::HeightField(f) => f.residual(p),
         Shape::Julia(j) => j.residual(p),
         Shape::Polygon(pg) => {
@@ -554,7 +558,7 @@ fn text_ring(k: f64) -> Shape {
 
 fn shapes(k: f64) -> Vec<Shape> {
     let v = |x, y, z| DVec3::new(x, y, z) * k;
-    vec![
+    let mut shapes = vec![
         Shape::Sphere(Sphere::new(v(0.3, -0.2, 0.1), 0.9 * k)),
         Shape::Plane(Plane::new(DVec3::new(0.3, 1.0, -0.2), 0.4 * k).unwrap()),
         Shape::Box(BoxShape::new(v(-1.0, -0.5, -0.7), v(0.8, 1.1, 0.6))),
@@ -603,7 +607,37 @@ fn shapes(k: f64) -> Vec<Shape> {
         Shape::Superellipsoid(Superellipsoid::new(0.3, 2.5).expect("positive")),
         Shape::Superellipsoid(Superellipsoid::new(2.5, 0.4).expect("positive")),
         height_field_of(),
-    ]
+    ];
+    // Below a hundredth the sweep's polynomial has every coefficient under POV-Ray's absolute
+    // 1e-10, which drops them as POV-Ray does (and so loses the envelope, as POV-Ray does).
+    if k >= 1e-2 {
+        shapes.extend(
+            [
+                SweepSpline::Linear,
+                SweepSpline::BSpline,
+                SweepSpline::Cubic,
+            ]
+            .map(|s| sweep_of(s, k)),
+        );
+    }
+    shapes
+}
+
+/// A sphere sweep about `k` across, steered by six spheres of changing radius (a cubic_spline
+/// one passes through the middle four, a b_spline one through none).
+fn sweep_of(spline: SweepSpline, k: f64) -> Shape {
+    let v = |x, y, z| DVec3::new(x, y, z) * k;
+    let spheres = [
+        (v(-0.9, -0.5, 0.2), 0.15 * k),
+        (v(-0.6, 0.4, -0.1), 0.3 * k),
+        (v(-0.1, -0.2, 0.3), 0.2 * k),
+        (v(0.3, 0.5, 0.0), 0.35 * k),
+        (v(0.7, -0.3, -0.3), 0.1 * k),
+        (v(0.5, -0.6, 0.4), 0.25 * k),
+    ];
+    Shape::SphereSweep(std::sync::Arc::new(
+        SphereSweep::new(spline, &spheres, 1e-6).expect("enough spheres"),
+    ))
 }
 
 /// A prism `k` across: a closed curve of the spline's kind with a hole in it (a smaller copy,

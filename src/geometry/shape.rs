@@ -11,8 +11,8 @@ use std::sync::Arc;
 use glam::{DVec2, DVec3};
 
 use super::{
-    Bicubic, Blob, HeightField, Isosurface, Julia, Lathe, Polygon, Sor, Superellipsoid, Torus,
-    Triangle, mesh::Mesh,
+    Bicubic, Blob, HeightField, Isosurface, Julia, Lathe, Polygon, Sor, SphereSweep,
+    Superellipsoid, Torus, Triangle, mesh::Mesh,
 };
 use super::{BoxShape, Cone, Crossings, Disc, LocalHit, Plane, Poly, Prism, Quadric, Sphere, Text};
 use crate::math::{Aabb, Ray};
@@ -188,6 +188,8 @@ shapes! {
     Bicubic(Arc<Bicubic>) "bicubic_patch",
     /// Shared, with what rendering learns of its function's slope.
     Isosurface(Arc<Isosurface>) "isosurface",
+    /// Shared, as a sor is.
+    SphereSweep(Arc<SphereSweep>) "sphere_sweep",
 }
 
 impl Shape {
@@ -196,8 +198,8 @@ impl Shape {
     }
 
     /// The shape as it must be drawn seen through `to_world`, where that changes it (a
-    /// bicubic patch is cut by how flat it looks there, as POV-Ray cuts it); `None` for the
-    /// rest.
+    /// bicubic patch is cut by how flat it looks there, as POV-Ray cuts it; a sphere sweep's
+    /// tolerance is a world length); `None` for the rest.
     pub fn seen_through(&self, to_world: &super::transform::Transform) -> Option<Shape> {
         match self {
             Shape::Bicubic(b) => b
@@ -206,6 +208,9 @@ impl Shape {
             Shape::Isosurface(i) => i
                 .seen_through(to_world)
                 .map(|i| Shape::Isosurface(Arc::new(i))),
+            Shape::SphereSweep(s) => s
+                .seen_through(to_world)
+                .map(|s| Shape::SphereSweep(Arc::new(s))),
             _ => None,
         }
     }

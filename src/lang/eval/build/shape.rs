@@ -32,6 +32,7 @@ pub(super) const SHAPES: &[ObjectEntry] = &[
     ObjectEntry::new("prism", |ev, b| ev.primitive(b, prism)),
     ObjectEntry::new("lathe", |ev, b| ev.primitive(b, lathe)),
     ObjectEntry::new("sor", |ev, b| ev.primitive(b, sor)),
+    ObjectEntry::new("sphere_sweep", |ev, b| ev.primitive(b, sphere_sweep)),
     ObjectEntry::new("blob", |ev, b| ev.primitive(b, blob)),
     ObjectEntry::new("superellipsoid", |ev, b| ev.primitive(b, superellipsoid)),
     ObjectEntry::new("polygon", |ev, b| ev.primitive(b, polygon)),
@@ -689,6 +690,74 @@ fn sor(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
             .help(help)
     })?;
     Ok(Geometry::Shape(Shape::Sor(std::sync::Arc::new(sor))))
+}
+
+/// `sphere_sweep { linear_spline | b_spline | cubic_spline n, <c1>, r1, ... [tolerance T] }`:
+/// the spline first, the number truncated to a whole one, every comma optional, the tolerance
+/// only straight after the spheres (as POV-Ray reads them). Radii may be negative, as in
+/// POV-Ray (the spheres' normals turn inward and their bounds inside out).
+fn sphere_sweep(ev: &mut Evaluator<'_>, b: &Block) -> EResult<Geometry> {
+    use crate::geometry::sphere_sweep::{SphereSweep, SweepSpline};
+    let spline = match ev.peek()? {
+        Some(Element::Keyword(k)) if k.name == "linear_spline" => SweepSpline::Linear,
+        Some(Element::Keyword(k)) if k.name == "b_spline" => SweepSpline::BSpline,
+        Some(Element::Keyword(k)) if k.name == "cubic_spline" => SweepSpline::Cubic,
+        other => {
+            return Err(Diagnostic::error(
+                Code::EvalExpectedValue,
+                "a sphere_sweep starts with its spline: linear_spline, b_spline or cubic_spline",
+            )
+            .at(
+                other.map_or(b.keyword.span, |e| e.span()),
+                "expected the spline here",
+            )
+            .help("write sphere_sweep { linear_spline 2, <0, 0, 0>, 0.5, <1, 0, 0>, 0.25 }"));
+        }
+    };
+    ev.advance();
+    let e = ev.expect_expr("the number of spheres", "4")?;
+    let n = ev.float(&e, "the number of spheres")?.trunc();
+    let min = spline.min_spheres();
+    if !(n >= min as f64 && n <= 1e7) {
+        let help = match spline {
+            SweepSpline::Linear => "a linear_spline sweep joins each sphere to the next: give two \
+                                    or more"
+                .to_string(),
+            _ => format!(
+                "a {} sweep's first and last spheres only steer its ends: give 4 or more",
+                spline.name()
+            ),
+        };
+        return Err(Diagnostic::error(
+            Code::EvalDegenerateShape,
+            format!(
+                "a {} sphere_sweep takes at least {min} spheres, found {n}",
+                spline.name()
+            ),
+        )
+        .at(e.span(), "this number of spheres")
+        .help(help));
+    }
+    let mut spheres = Vec::with_capacity((n as usize).min(1 << 12));
+    for _ in 0..n as usize {
+        ev.skip_comma()?;
+        let c = ev.expect_vector("the centre of a sphere of the sweep")?;
+        ev.skip_comma()?;
+        let r = ev.expect_float("the radius of a sphere of the sweep")?;
+        spheres.push((c, r));
+    }
+    ev.skip_comma()?;
+    let mut tolerance = 1e-6;
+    if let Some(Element::Keyword(k)) = ev.peek()?
+        && k.name == "tolerance"
+    {
+        ev.advance();
+        tolerance = ev.expect_float("the sweep's tolerance")?;
+    }
+    let sweep = SphereSweep::new(spline, &spheres, tolerance).expect("counted above");
+    Ok(Geometry::Shape(Shape::SphereSweep(std::sync::Arc::new(
+        sweep,
+    ))))
 }
 
 /// A 4-D vector (a float fills all four).

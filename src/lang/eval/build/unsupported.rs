@@ -9,7 +9,6 @@ pub(in crate::lang::eval) const UNSUPPORTED: &[&str] = &[
     "radiosity",
     "photons",
     "rainbow",
-    "sphere_sweep",
     "parametric",
     "spline",
     "light_group",

@@ -129,6 +129,22 @@ impl Crossings {
         Crossings::first_four(hits)
     }
 
+    /// The nearest of the crossings `each` calls back with inside `tmin < t < tmax`: a shape's
+    /// `intersect` from the walk its `all` makes.
+    pub fn nearest_of(
+        each: impl FnOnce(&mut dyn FnMut(LocalHit)),
+        tmin: f64,
+        tmax: f64,
+    ) -> Option<LocalHit> {
+        let mut best: Option<LocalHit> = None;
+        each(&mut |h| {
+            if h.t > tmin && h.t < best.map_or(tmax, |b| b.t) {
+                best = Some(h);
+            }
+        });
+        best
+    }
+
     /// The nearest four of any number of crossings.
     pub fn first_four(mut hits: Vec<LocalHit>) -> Crossings {
         hits.sort_by(|a, b| a.t.total_cmp(&b.t));

@@ -699,13 +699,7 @@ impl Primitive for SphereSweep {
     }
 
     fn intersect(&self, ray: &Ray, tmin: f64, tmax: f64) -> Option<LocalHit> {
-        let mut best: Option<LocalHit> = None;
-        self.each(ray, &mut |h| {
-            if h.t > tmin && h.t < best.map_or(tmax, |b| b.t) {
-                best = Some(h);
-            }
-        });
-        best
+        Crossings::nearest_of(|f| self.each(ray, &mut |h| f(h)), tmin, tmax)
     }
 
     fn all(&self, ray: &Ray, f: &mut dyn FnMut(LocalHit)) {
